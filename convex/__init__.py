@@ -1,0 +1,1 @@
+"""mechmanip.convex: convex programs for closure, equilibrium, grasp quality and pushing."""

@@ -1,0 +1,407 @@
+"""Point contacts and the wrenches they can apply (Mason 2001, sections 5.3 and 6.1-6.4).
+
+A :class:`Contact` is a point of the body, the unit normal along which the
+contact pushes on the body (the body's inward normal), a Coulomb friction
+coefficient ``mu >= 0`` and a model:
+
+``frictionless``
+    the contact applies ``f = c n`` with ``c >= 0`` (section 5.3);
+``coulomb``
+    a hard finger: any force in the cone ``|f_t| <= mu f_n`` (section 6.1);
+``soft_finger``
+    a Coulomb point contact that also resists torsion about the normal up to
+    ``torsion * f_n`` (spatial only; ``torsion`` is a length).
+
+A contact is planar when its point has 2 coordinates and spatial when it has 3.
+Planar wrenches are ``(fx, fy, n)``, spatial wrenches ``(f, n0)``.
+
+Examples
+--------
+>>> from mechmanip.contact import Contact
+>>> c = Contact([1.0, 0.0], [-1.0, 0.0], mu=0.5)
+>>> c.wrench_generators()
+array([[-1. ,  0.5,  0.5],
+       [-1. , -0.5, -0.5]])
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from mechmanip.errors import NormalError, ValidationError
+from mechmanip.tolerances import UNIT_ATOL
+from mechmanip.typing import ArrayLike, FloatArray, IntArray
+from mechmanip.validation import (
+    as_friction,
+    as_unit_vector,
+    as_vector,
+    as_vector_of_size,
+    frozen_copy,
+)
+
+__all__ = [
+    "Contact",
+    "ContactModel",
+    "FrictionConeData",
+    "planar_cross",
+    "tangent_basis",
+    "wrench_matrix",
+]
+
+
+class ContactModel(enum.Enum):
+    """How a contact transmits force (Salisbury's taxonomy, figure 4.8, restricted to statics)."""
+
+    FRICTIONLESS = "frictionless"
+    COULOMB = "coulomb"
+    SOFT_FINGER = "soft_finger"
+
+
+def planar_cross(a: ArrayLike, b: ArrayLike) -> float:
+    """The scalar planar cross product ``ax by - ay bx``.
+
+    Examples
+    --------
+    >>> planar_cross([1, 0], [0, 1])
+    1.0
+    """
+    u = as_vector(a, 2, name="a")
+    v = as_vector(b, 2, name="b")
+    return float(u[0] * v[1] - u[1] * v[0])
+
+
+def tangent_basis(normal: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
+    """Unit tangents of a unit normal: one row ``(-ny, nx)`` in the plane; two rows
+    ``(t1, t2)`` in space with ``(t1, t2, n)`` right-handed.
+
+    The spatial ``t1`` is built from the coordinate axis least aligned with
+    ``n``, so the basis is well conditioned for every normal.
+
+    Examples
+    --------
+    >>> tangent_basis([0.0, 1.0])
+    array([[-1.,  0.]])
+    >>> t = tangent_basis([0.0, 0.0, 1.0])
+    >>> bool(np.allclose(np.cross(t[0], t[1]), [0, 0, 1]))
+    True
+    """
+    n = np.asarray(normal, dtype=np.float64)
+    if n.shape == (2,):
+        u = as_unit_vector(n, 2, name="normal", atol=atol)
+        return np.array([[-u[1], u[0]]])
+    u = as_unit_vector(n, 3, name="normal", atol=atol)
+    axis = np.zeros(3)
+    axis[int(np.argmin(np.abs(u)))] = 1.0
+    t1 = np.cross(axis, u)
+    t1 /= float(np.linalg.norm(t1))
+    t2 = np.cross(u, t1)
+    return np.vstack((t1, t2))
+
+
+@dataclass(frozen=True, slots=True)
+class FrictionConeData:
+    """An exact friction cone as a linear image of a second-order cone.
+
+    The contact wrenches are ``basis @ y`` for ``y`` in the second-order cone
+    ``Q^m = {y : ||y[1:]|| <= y[0]}`` (for ``m = 1``, ``y[0] >= 0``).
+    ``y[0]`` is the normal force; ``y[1:]`` are the tangential force and, for
+    soft fingers, torsion, scaled by ``mu`` (and ``torsion``) into the columns.
+
+    Attributes
+    ----------
+    basis : numpy.ndarray, shape (d, m)
+        Columns: normal wrench, then ``mu`` times the tangent wrenches, then
+        ``torsion`` times the pure normal couple (soft finger).
+
+    Examples
+    --------
+    >>> cone = Contact([0.0, 0.0, 0.0], [0.0, 0.0, 1.0], mu=0.5).friction_cone()
+    >>> wrench = cone.basis @ [1.0, 1.0, 0.0]      # on the cone boundary
+    >>> float(np.hypot(*wrench[:2]) / wrench[2])   # |f_t| / f_n = mu
+    0.5
+    """
+
+    basis: FloatArray
+
+    @property
+    def size(self) -> int:
+        """The cone dimension ``m``."""
+        return int(self.basis.shape[1])
+
+
+@dataclass(frozen=True, slots=True)
+class Contact:
+    """A point contact on a rigid body (planar or spatial).
+
+    Parameters
+    ----------
+    point : array_like, shape (2,) or (3,)
+        Contact point in the body's (or world) frame.
+    normal : array_like, same shape
+        Unit normal along which the contact pushes on the body. It is checked,
+        not normalised; use :meth:`from_direction` to normalise.
+    mu : float
+        Coulomb friction coefficient, ``>= 0``. Must be 0 for frictionless.
+    model : ContactModel or str
+        ``"frictionless"``, ``"coulomb"`` (default) or ``"soft_finger"``.
+    torsion : float
+        Soft-finger torsional friction coefficient (a length): the torsional
+        moment is at most ``torsion * f_n``. Only for ``soft_finger``.
+
+    Raises
+    ------
+    ShapeError, NonFiniteError
+        For malformed points or normals.
+    NormalError
+        For a zero or non-unit normal.
+    FrictionError
+        For negative, NaN or infinite ``mu``.
+    ValidationError
+        For inconsistent combinations (frictionless with ``mu > 0``, planar
+        soft fingers, torsion without a soft finger).
+
+    Examples
+    --------
+    >>> Contact([0, 0, 0], [0, 0, 1], mu=0.3).dim
+    3
+    >>> Contact([0, 0], [0, 2])
+    Traceback (most recent call last):
+    ...
+    mechmanip.errors.NormalError: Expected normal to be a unit vector, got norm 2
+    """
+
+    point: FloatArray
+    normal: FloatArray
+    mu: float = 0.0
+    model: ContactModel = ContactModel.COULOMB
+    torsion: float = 0.0
+
+    def __post_init__(self) -> None:
+        p = as_vector_of_size(self.point, (2, 3), name="point")
+        n = as_unit_vector(self.normal, p.shape[0], name="normal")
+        mu = as_friction(self.mu, name="mu")
+        try:
+            model = ContactModel(self.model)
+        except ValueError:
+            options = ", ".join(repr(m.value) for m in ContactModel)
+            raise ValidationError(
+                f"Expected model to be one of {options}, got {self.model!r}"
+            ) from None
+        torsion = as_friction(self.torsion, name="torsion")
+        if model is ContactModel.FRICTIONLESS and mu != 0.0:
+            raise ValidationError(
+                f"Expected mu = 0 for a frictionless contact, got mu = {mu:g}; "
+                "use model='coulomb' for a frictional contact"
+            )
+        if model is ContactModel.SOFT_FINGER and p.shape[0] == 2:
+            raise ValidationError(
+                "Expected a spatial point for a soft-finger contact: in the plane, torsion "
+                "about the in-plane normal is out of the plane; use model='coulomb'"
+            )
+        if torsion != 0.0 and model is not ContactModel.SOFT_FINGER:
+            raise ValidationError(
+                f"Expected torsion = 0 unless model='soft_finger', got torsion = {torsion:g}"
+            )
+        object.__setattr__(self, "point", frozen_copy(p))
+        object.__setattr__(self, "normal", frozen_copy(n))
+        object.__setattr__(self, "mu", mu)
+        object.__setattr__(self, "model", model)
+        object.__setattr__(self, "torsion", torsion)
+
+    @classmethod
+    def from_direction(
+        cls,
+        point: ArrayLike,
+        direction: ArrayLike,
+        mu: float = 0.0,
+        model: ContactModel | str = ContactModel.COULOMB,
+        torsion: float = 0.0,
+    ) -> Contact:
+        """A contact whose normal is ``direction`` normalised (zero is rejected).
+
+        Examples
+        --------
+        >>> Contact.from_direction([0, 0], [0, 5]).normal
+        array([0., 1.])
+        """
+        d = as_vector_of_size(direction, (2, 3), name="direction")
+        length = float(np.linalg.norm(d))
+        if length == 0.0:
+            raise NormalError("Expected a non-zero normal direction, got the zero vector")
+        return cls(point, d / length, mu, ContactModel(model), torsion)
+
+    @classmethod
+    def frictionless(cls, point: ArrayLike, normal: ArrayLike) -> Contact:
+        """A frictionless contact.
+
+        Examples
+        --------
+        >>> Contact.frictionless([0, 0], [1, 0]).wrench_generators()
+        array([[1., 0., 0.]])
+        """
+        return cls(point, normal, 0.0, ContactModel.FRICTIONLESS)
+
+    @property
+    def dim(self) -> int:
+        """2 for a planar contact, 3 for a spatial one."""
+        return int(self.point.shape[0])
+
+    @property
+    def is_planar(self) -> bool:
+        """Whether the contact is planar."""
+        return self.dim == 2
+
+    @property
+    def wrench_dim(self) -> int:
+        """Dimension of wrench space: 3 planar, 6 spatial."""
+        return 3 if self.is_planar else 6
+
+    @property
+    def friction_angle(self) -> float:
+        """Half-angle ``atan(mu)`` of the friction cone (section 6.1)."""
+        return math.atan(self.mu)
+
+    def tangents(self) -> FloatArray:
+        """Unit tangent rows (see :func:`tangent_basis`)."""
+        return tangent_basis(self.normal)
+
+    def force_wrench(self, force: ArrayLike) -> FloatArray:
+        """The wrench of a force applied at the contact point.
+
+        Planar: ``(fx, fy, px fy - py fx)``; spatial: ``(f, p x f)``.
+
+        Examples
+        --------
+        >>> Contact([1, 0], [-1, 0]).force_wrench([0, 1])
+        array([0., 1., 1.])
+        """
+        f = as_vector(force, self.dim, name="force")
+        p = self.point
+        if self.is_planar:
+            return np.array([f[0], f[1], p[0] * f[1] - p[1] * f[0]])
+        return np.concatenate((f, np.cross(p, f)))
+
+    def normal_wrench(self) -> FloatArray:
+        """The wrench of a unit force along the normal (the contact screw, eq. 3.150, 5.12)."""
+        return self.force_wrench(self.normal)
+
+    def _torsion_wrench(self) -> FloatArray:
+        return np.concatenate((np.zeros(3), self.normal))
+
+    def wrench_generators(self, *, edges: int = 4, inscribed: bool = True) -> FloatArray:
+        """Generators of the cone of wrenches the contact can apply, one per row.
+
+        * frictionless (or ``mu = 0``): the normal wrench;
+        * planar Coulomb: the two friction-cone edges ``n -/+ mu t`` (exact);
+        * spatial Coulomb: ``edges`` edges ``n + mu (cos a_i t1 + sin a_i t2)``
+          of a pyramid inscribed in the cone (``inscribed=False`` scales ``mu``
+          by ``1 / cos(pi / edges)`` to circumscribe it);
+        * soft finger: the pyramid edges plus ``n_wrench -/+ torsion (0, n)``,
+          the linearised torsional friction.
+
+        Every generator has unit normal component.
+
+        Parameters
+        ----------
+        edges : int
+            Number of pyramid edges for spatial friction cones (``>= 3``).
+        inscribed : bool
+            Inscribe (conservative, default) or circumscribe the exact cone.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, 3) or (k, 6)
+
+        Examples
+        --------
+        >>> g = Contact([0, 0, 0], [0, 0, 1], mu=1.0).wrench_generators(edges=4)
+        >>> g.shape
+        (4, 6)
+        """
+        if isinstance(edges, bool) or int(edges) != edges or edges < 3:
+            raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+        normal = self.normal_wrench()
+        if self.model is ContactModel.FRICTIONLESS or (self.mu == 0.0 and self.torsion == 0.0):
+            return normal[None, :]
+        if self.is_planar:
+            t = self.tangents()[0]
+            return np.vstack(
+                (
+                    self.force_wrench(self.normal - self.mu * t),
+                    self.force_wrench(self.normal + self.mu * t),
+                )
+            )
+        rows: list[FloatArray] = []
+        if self.mu > 0.0:
+            mu = self.mu if inscribed else self.mu / math.cos(math.pi / int(edges))
+            t1, t2 = self.tangents()
+            for k in range(int(edges)):
+                a = 2.0 * math.pi * k / int(edges)
+                rows.append(
+                    self.force_wrench(self.normal + mu * (math.cos(a) * t1 + math.sin(a) * t2))
+                )
+        else:
+            rows.append(normal)
+        if self.model is ContactModel.SOFT_FINGER and self.torsion > 0.0:
+            rows.append(normal + self.torsion * self._torsion_wrench())
+            rows.append(normal - self.torsion * self._torsion_wrench())
+        return np.vstack(rows)
+
+    def friction_cone(self) -> FrictionConeData:
+        """The exact friction cone as a linear image of a second-order cone.
+
+        Examples
+        --------
+        >>> Contact([0, 0, 0], [0, 0, 1], mu=0.5).friction_cone().size
+        3
+        """
+        cols = [self.normal_wrench()]
+        if self.model is not ContactModel.FRICTIONLESS:
+            cols.extend(self.mu * self.force_wrench(t) for t in self.tangents())
+            if self.model is ContactModel.SOFT_FINGER:
+                cols.append(self.torsion * self._torsion_wrench())
+        return FrictionConeData(frozen_copy(np.column_stack(cols)))
+
+
+def wrench_matrix(
+    contacts: Sequence[Contact], *, edges: int = 4, inscribed: bool = True
+) -> tuple[FloatArray, IntArray]:
+    """Stack the wrench generators of several contacts as the columns of ``W``.
+
+    Parameters
+    ----------
+    contacts : sequence of Contact
+        All planar or all spatial.
+    edges, inscribed
+        See :meth:`Contact.wrench_generators`.
+
+    Returns
+    -------
+    W : numpy.ndarray, shape (d, K)
+        Generator columns (``d = 3`` planar, ``6`` spatial).
+    owner : numpy.ndarray of int, shape (K,)
+        Index of the contact that owns each column.
+
+    Examples
+    --------
+    >>> W, owner = wrench_matrix([Contact([1, 0], [-1, 0]), Contact([-1, 0], [1, 0])])
+    >>> W.shape, owner.tolist()
+    ((3, 2), [0, 1])
+    """
+    items = list(contacts)
+    if not items:
+        raise ValidationError("Expected at least one contact, got none")
+    for i, c in enumerate(items):
+        if not isinstance(c, Contact):
+            raise ValidationError(f"Expected contacts[{i}] to be a Contact, got {type(c).__name__}")
+    dims = {c.dim for c in items}
+    if len(dims) != 1:
+        raise ValidationError("Expected all contacts to be planar or all spatial, got a mixture")
+    blocks = [c.wrench_generators(edges=edges, inscribed=inscribed) for c in items]
+    owner = np.concatenate([np.full(b.shape[0], i, dtype=np.int64) for i, b in enumerate(blocks)])
+    return np.vstack(blocks).T.copy(), owner

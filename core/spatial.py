@@ -1,0 +1,119 @@
+"""Spatial kinematics in one namespace: rotations, transforms, lines, screws, twists, wrenches.
+
+This module gathers :mod:`mechmanip.rotation` (Mason 2001, section 3.1-3.2:
+rotation matrices, quaternions, ZYZ Euler angles, homogeneous transforms) and
+:mod:`mechmanip.screws` (section 3.2-3.3: Plücker lines, screws, twists,
+wrenches, Chasles and Poinsot, contact screws and first-order constraint).
+
+Examples
+--------
+>>> import numpy as np
+>>> from mechmanip import spatial
+>>> q = spatial.quaternion_from_rotation(spatial.rotation_from_axis_angle([0, 0, 1], np.pi))
+>>> np.round(q, 12)
+array([0., 0., 0., 1.])
+"""
+
+from __future__ import annotations
+
+from mechmanip.rotation import (
+    axis_angle_from_rotation,
+    compose_transforms,
+    cross_matrix,
+    differential_rotation,
+    euler_zyz_from_rotation,
+    invert_transform,
+    quaternion_angle,
+    quaternion_conjugate,
+    quaternion_distance,
+    quaternion_from_axis_angle,
+    quaternion_from_rotation,
+    quaternion_inverse,
+    quaternion_multiply,
+    quaternion_rotate,
+    random_quaternions,
+    random_rotations,
+    rotation_angle,
+    rotation_from_axis_angle,
+    rotation_from_euler_zyz,
+    rotation_from_quaternion,
+    transform,
+    transform_parts,
+    transform_point,
+    uncross_matrix,
+)
+from mechmanip.screws import (
+    Line,
+    PlanarTwist,
+    PlanarWrench,
+    PoinsotReduction,
+    Reciprocity,
+    ScrewMotion,
+    Twist,
+    Wrench,
+    classify_reciprocity,
+    contact_screw,
+    line_angle,
+    line_distance,
+    line_moment,
+    line_through,
+    lines_intersect,
+    poinsot_reduction,
+    reciprocal_product,
+    reciprocal_twists,
+    screw_axis,
+    screw_from_displacement,
+    screw_from_line,
+    screw_pitch,
+    twist_is_feasible,
+)
+
+__all__ = [
+    "Line",
+    "PlanarTwist",
+    "PlanarWrench",
+    "PoinsotReduction",
+    "Reciprocity",
+    "ScrewMotion",
+    "Twist",
+    "Wrench",
+    "axis_angle_from_rotation",
+    "classify_reciprocity",
+    "compose_transforms",
+    "contact_screw",
+    "cross_matrix",
+    "differential_rotation",
+    "euler_zyz_from_rotation",
+    "invert_transform",
+    "line_angle",
+    "line_distance",
+    "line_moment",
+    "line_through",
+    "lines_intersect",
+    "poinsot_reduction",
+    "quaternion_angle",
+    "quaternion_conjugate",
+    "quaternion_distance",
+    "quaternion_from_axis_angle",
+    "quaternion_from_rotation",
+    "quaternion_inverse",
+    "quaternion_multiply",
+    "quaternion_rotate",
+    "random_quaternions",
+    "random_rotations",
+    "reciprocal_product",
+    "reciprocal_twists",
+    "rotation_angle",
+    "rotation_from_axis_angle",
+    "rotation_from_euler_zyz",
+    "rotation_from_quaternion",
+    "screw_axis",
+    "screw_from_displacement",
+    "screw_from_line",
+    "screw_pitch",
+    "transform",
+    "transform_parts",
+    "transform_point",
+    "twist_is_feasible",
+    "uncross_matrix",
+]

@@ -1,0 +1,324 @@
+"""Validators: one per kind of input, with messages that state what was expected.
+
+Each validator converts its input to a fresh ``float64`` array (or float) and
+raises a subclass of :class:`mechmanip.errors.ValidationError` when the input
+cannot be used. Messages name the argument, the expected shape or range, and
+what was received, in the style ``Expected normal as a vector of shape (3,),
+got an array of shape (5,)``.
+
+Examples
+--------
+>>> from mechmanip.validation import as_vector, as_unit_vector, as_friction
+>>> as_vector([1, 2, 3], 3, name="point")
+array([1., 2., 3.])
+>>> as_unit_vector([0, 0, 1], 3, name="normal")
+array([0., 0., 1.])
+>>> as_friction(0.5)
+0.5
+>>> as_vector([1, 2], 3, name="point")
+Traceback (most recent call last):
+...
+mechmanip.errors.ShapeError: Expected point as a vector of shape (3,), got an array of shape (2,)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from mechmanip.errors import (
+    FrictionError,
+    NonFiniteError,
+    NormalError,
+    ShapeError,
+    ValidationError,
+)
+from mechmanip.tolerances import UNIT_ATOL
+from mechmanip.typing import ArrayLike, FloatArray
+
+__all__ = [
+    "as_finite_array",
+    "as_friction",
+    "as_matrix",
+    "as_positive",
+    "as_rotation_matrix",
+    "as_unit_vector",
+    "as_vector",
+    "as_vector_of_size",
+    "frozen_copy",
+]
+
+
+def _to_float_array(value: ArrayLike, name: str) -> FloatArray:
+    try:
+        array = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ShapeError(
+            f"Expected {name} as an array of real numbers, got {type(value).__name__}: {exc}"
+        ) from None
+    return array
+
+
+def _check_finite(array: FloatArray, name: str) -> None:
+    if not np.all(np.isfinite(array)):
+        bad = "NaN" if np.any(np.isnan(array)) else "infinity"
+        raise NonFiniteError(f"Expected {name} to be finite, got an array containing {bad}")
+
+
+def as_finite_array(
+    value: ArrayLike, *, name: str = "array", shape: Sequence[int | None] | None = None
+) -> FloatArray:
+    """Return ``value`` as a finite ``float64`` array, optionally of a given shape.
+
+    Parameters
+    ----------
+    value : array_like
+        The input.
+    name : str
+        Argument name used in error messages.
+    shape : sequence of int or None, optional
+        Expected shape; ``None`` entries accept any length along that axis.
+
+    Returns
+    -------
+    numpy.ndarray
+        A new float64 array.
+
+    Raises
+    ------
+    ShapeError
+        If the shape does not match or the input is not numeric.
+    NonFiniteError
+        If the array contains NaN or infinity.
+
+    Examples
+    --------
+    >>> as_finite_array([[1, 2], [3, 4]], shape=(None, 2)).shape
+    (2, 2)
+    """
+    array = _to_float_array(value, name)
+    if shape is not None:
+        expected = tuple(shape)
+        ok = array.ndim == len(expected) and all(
+            e is None or e == s for e, s in zip(expected, array.shape, strict=True)
+        )
+        if not ok:
+            pretty = "(" + ", ".join("n" if e is None else str(e) for e in expected)
+            pretty += ",)" if len(expected) == 1 else ")"
+            raise ShapeError(
+                f"Expected {name} as an array of shape {pretty}, "
+                f"got an array of shape {array.shape}"
+            )
+    _check_finite(array, name)
+    return array
+
+
+def as_vector(value: ArrayLike, n: int, *, name: str = "vector") -> FloatArray:
+    """Return ``value`` as a finite vector of shape ``(n,)``.
+
+    Parameters
+    ----------
+    value : array_like
+        The input, e.g. a list of ``n`` numbers.
+    n : int
+        Required length.
+    name : str
+        Argument name used in error messages.
+
+    Returns
+    -------
+    numpy.ndarray of shape (n,)
+
+    Raises
+    ------
+    ShapeError, NonFiniteError
+
+    Examples
+    --------
+    >>> as_vector((1, 0), 2, name="point")
+    array([1., 0.])
+    """
+    array = _to_float_array(value, name)
+    if array.shape != (n,):
+        raise ShapeError(
+            f"Expected {name} as a vector of shape ({n},), got an array of shape {array.shape}"
+        )
+    _check_finite(array, name)
+    return array
+
+
+def as_vector_of_size(
+    value: ArrayLike, sizes: Sequence[int], *, name: str = "vector"
+) -> FloatArray:
+    """Return ``value`` as a finite vector whose length is one of ``sizes``.
+
+    Used where both planar and spatial inputs are accepted (2 or 3 coordinates,
+    3 or 6 screw coordinates).
+
+    Examples
+    --------
+    >>> as_vector_of_size([1, 2], (2, 3), name="point")
+    array([1., 2.])
+    """
+    array = _to_float_array(value, name)
+    if array.ndim != 1 or array.shape[0] not in sizes:
+        options = " or ".join(f"({s},)" for s in sizes)
+        raise ShapeError(
+            f"Expected {name} as a vector of shape {options}, got an array of shape {array.shape}"
+        )
+    _check_finite(array, name)
+    return array
+
+
+def as_unit_vector(
+    value: ArrayLike, n: int, *, name: str = "unit vector", atol: float = UNIT_ATOL
+) -> FloatArray:
+    """Return ``value`` as a unit vector of shape ``(n,)``, rejecting zero or non-unit input.
+
+    The vector is checked, not silently normalised: a normal of length 2 is
+    usually a modelling mistake. Use :func:`numpy.linalg.norm` to normalise
+    deliberately, or ``Contact.from_direction``.
+
+    Parameters
+    ----------
+    value : array_like
+        The input.
+    n : int
+        Required length.
+    name : str
+        Argument name used in error messages.
+    atol : float
+        Accepted deviation of the norm from 1 (default
+        :data:`mechmanip.tolerances.UNIT_ATOL`).
+
+    Returns
+    -------
+    numpy.ndarray of shape (n,)
+        The vector, rescaled to unit length exactly.
+
+    Raises
+    ------
+    ShapeError, NonFiniteError
+    NormalError
+        If the vector is zero or its norm differs from 1 by more than ``atol``.
+
+    Examples
+    --------
+    >>> as_unit_vector([0, 2], 2, name="normal")
+    Traceback (most recent call last):
+    ...
+    mechmanip.errors.NormalError: Expected normal to be a unit vector, got norm 2
+    """
+    array = as_vector(value, n, name=name)
+    norm = float(np.linalg.norm(array))
+    if norm == 0.0:
+        raise NormalError(f"Expected {name} to be a unit vector, got the zero vector")
+    if abs(norm - 1.0) > atol:
+        raise NormalError(f"Expected {name} to be a unit vector, got norm {norm:.6g}")
+    return array / norm
+
+
+def as_friction(value: float, *, name: str = "mu") -> float:
+    """Return ``value`` as a Coulomb friction coefficient: a finite float ``>= 0``.
+
+    Examples
+    --------
+    >>> as_friction(0)
+    0.0
+    >>> as_friction(-0.1)
+    Traceback (most recent call last):
+    ...
+    mechmanip.errors.FrictionError: Expected mu to be a finite friction coefficient >= 0, got -0.1
+    """
+    try:
+        mu = float(value)
+    except (TypeError, ValueError):
+        raise FrictionError(
+            f"Expected {name} to be a real friction coefficient >= 0, got {value!r}"
+        ) from None
+    if not math.isfinite(mu) or mu < 0.0:
+        raise FrictionError(
+            f"Expected {name} to be a finite friction coefficient >= 0, got {value!r}"
+        )
+    return mu
+
+
+def as_positive(value: float, *, name: str = "value", allow_zero: bool = False) -> float:
+    """Return ``value`` as a finite positive float (or non-negative with ``allow_zero``).
+
+    Examples
+    --------
+    >>> as_positive(2, name="length")
+    2.0
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ShapeError(f"Expected {name} to be a real number, got {value!r}") from None
+    if not math.isfinite(x):
+        raise NonFiniteError(f"Expected {name} to be finite, got {value!r}")
+    if x < 0.0 or (x == 0.0 and not allow_zero):
+        bound = ">= 0" if allow_zero else "> 0"
+        raise ShapeError(f"Expected {name} {bound}, got {value!r}")
+    return x
+
+
+def as_matrix(value: ArrayLike, rows: int, cols: int, *, name: str = "matrix") -> FloatArray:
+    """Return ``value`` as a finite ``(rows, cols)`` matrix.
+
+    Examples
+    --------
+    >>> as_matrix([[1, 0], [0, 1]], 2, 2).shape
+    (2, 2)
+    """
+    return as_finite_array(value, name=name, shape=(rows, cols))
+
+
+def as_rotation_matrix(
+    value: ArrayLike, *, name: str = "rotation", atol: float = 1e-8
+) -> FloatArray:
+    """Return ``value`` as a 3x3 rotation matrix, checking ``R^T R = I`` and ``det R = +1``.
+
+    Parameters
+    ----------
+    atol : float
+        Accepted max-norm deviation of ``R^T R`` from the identity and of
+        ``det R`` from 1 (default ``1e-8``, generous enough for products of a
+        few thousand rotations).
+
+    Raises
+    ------
+    ShapeError, NonFiniteError
+    ValidationError
+        If the matrix is not orthonormal with determinant +1.
+
+    Examples
+    --------
+    >>> as_rotation_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])[0]
+    array([ 0., -1.,  0.])
+    """
+    r = as_matrix(value, 3, 3, name=name)
+    err = float(np.max(np.abs(r.T @ r - np.eye(3))))
+    det = float(np.linalg.det(r))
+    if err > atol or abs(det - 1.0) > atol:
+        raise ValidationError(
+            f"Expected {name} to be a rotation matrix (R^T R = I, det R = 1), "
+            f"got max|R^T R - I| = {err:.3g} and det R = {det:.6g}"
+        )
+    return r
+
+
+def frozen_copy(array: FloatArray) -> FloatArray:
+    """Return a read-only copy of ``array`` (used by frozen value types).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> frozen_copy(np.zeros(2)).flags.writeable
+    False
+    """
+    out = np.array(array, dtype=np.float64, copy=True)
+    out.setflags(write=False)
+    return out

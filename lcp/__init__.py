@@ -1,0 +1,1 @@
+"""mechmanip.lcp: complementarity problems, contact dynamics and impact."""

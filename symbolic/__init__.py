@@ -1,0 +1,1 @@
+"""mechmanip.symbolic: SymPy derivations (Lie brackets, Euler's equations, impact laws)."""
