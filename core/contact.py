@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mechmanip._values import ArrayValue
 from mechmanip.errors import NormalError, ValidationError
 from mechmanip.tolerances import UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
@@ -103,8 +104,8 @@ def tangent_basis(normal: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
     return np.vstack((t1, t2))
 
 
-@dataclass(frozen=True, slots=True)
-class FrictionConeData:
+@dataclass(frozen=True, slots=True, eq=False)
+class FrictionConeData(ArrayValue):
     """An exact friction cone as a linear image of a second-order cone.
 
     The contact wrenches are ``basis @ y`` for ``y`` in the second-order cone
@@ -134,8 +135,8 @@ class FrictionConeData:
         return int(self.basis.shape[1])
 
 
-@dataclass(frozen=True, slots=True)
-class Contact:
+@dataclass(frozen=True, slots=True, init=False, eq=False)
+class Contact(ArrayValue):
     """A point contact on a rigid body (planar or spatial).
 
     Parameters
@@ -177,22 +178,27 @@ class Contact:
 
     point: FloatArray
     normal: FloatArray
-    mu: float = 0.0
-    model: ContactModel = ContactModel.COULOMB
-    torsion: float = 0.0
+    mu: float
+    model: ContactModel
+    torsion: float
 
-    def __post_init__(self) -> None:
-        p = as_vector_of_size(self.point, (2, 3), name="point")
-        n = as_unit_vector(self.normal, p.shape[0], name="normal")
-        mu = as_friction(self.mu, name="mu")
+    def __init__(
+        self,
+        point: ArrayLike,
+        normal: ArrayLike,
+        mu: float = 0.0,
+        model: ContactModel | str = ContactModel.COULOMB,
+        torsion: float = 0.0,
+    ) -> None:
+        p = as_vector_of_size(point, (2, 3), name="point")
+        n = as_unit_vector(normal, p.shape[0], name="normal")
+        mu = as_friction(mu, name="mu")
         try:
-            model = ContactModel(self.model)
+            model = ContactModel(model)
         except ValueError:
             options = ", ".join(repr(m.value) for m in ContactModel)
-            raise ValidationError(
-                f"Expected model to be one of {options}, got {self.model!r}"
-            ) from None
-        torsion = as_friction(self.torsion, name="torsion")
+            raise ValidationError(f"Expected model to be one of {options}, got {model!r}") from None
+        torsion = as_friction(torsion, name="torsion")
         if model is ContactModel.FRICTIONLESS and mu != 0.0:
             raise ValidationError(
                 f"Expected mu = 0 for a frictionless contact, got mu = {mu:g}; "

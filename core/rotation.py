@@ -337,7 +337,8 @@ def quaternion_rotate(q: ArrayLike, point: ArrayLike, *, atol: float = UNIT_ATOL
     q0, v = u[0], u[1:]
     # Expanded product: x + 2 q0 (v x x) + 2 v x (v x x).
     t = 2.0 * np.cross(v, x)
-    return x + q0 * t + np.cross(v, t)
+    out: FloatArray = x + q0 * t + np.cross(v, t)
+    return out
 
 
 def rotation_from_quaternion(q: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
@@ -586,9 +587,8 @@ def random_quaternions(n: int, *, rng: np.random.Generator | int | None = None) 
     if isinstance(n, bool) or int(n) != n or n < 0:
         raise ValidationError(f"Expected n to be a non-negative integer, got {n!r}")
     gen = np.random.default_rng(rng)
-    q = gen.standard_normal((int(n), 4))
-    norms = np.linalg.norm(q, axis=1, keepdims=True)
-    q = q / norms
+    q: FloatArray = gen.standard_normal((int(n), 4))
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
     q[q[:, 0] < 0.0] *= -1.0
     return q
 

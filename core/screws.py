@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 
+from mechmanip._values import ArrayValue
 from mechmanip.errors import ValidationError
 from mechmanip.rotation import axis_angle_from_rotation, transform_parts
 from mechmanip.tolerances import GEOMETRY_ATOL, RANK_RTOL
@@ -85,8 +86,8 @@ def _as_screw(value: ArrayLike | Line | Twist | Wrench, name: str) -> FloatArray
 # ----------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class Line:
+@dataclass(frozen=True, slots=True, init=False, eq=False)
+class Line(ArrayValue):
     """A directed line in Plücker coordinates ``(q, q0)``, ``q0 = p x q`` (eq. 3.110-3.114).
 
     The coordinates are homogeneous: ``k (q, q0)`` with ``k > 0`` is the same
@@ -110,9 +111,9 @@ class Line:
     direction: FloatArray
     moment: FloatArray
 
-    def __post_init__(self) -> None:
-        q = as_vector(self.direction, 3, name="direction")
-        q0 = as_vector(self.moment, 3, name="moment")
+    def __init__(self, direction: ArrayLike, moment: ArrayLike) -> None:
+        q = as_vector(direction, 3, name="direction")
+        q0 = as_vector(moment, 3, name="moment")
         scale = max(float(np.linalg.norm(q)), float(np.linalg.norm(q0)))
         if scale == 0.0:
             raise ValidationError(
@@ -222,8 +223,8 @@ class Line:
         return err <= atol * float(np.linalg.norm(self.direction))
 
 
-@dataclass(frozen=True, slots=True)
-class Twist:
+@dataclass(frozen=True, slots=True, init=False, eq=False)
+class Twist(ArrayValue):
     """A spatial differential twist ``(omega, v0)`` (eq. 3.145).
 
     Parameters
@@ -245,9 +246,9 @@ class Twist:
     angular: FloatArray
     linear: FloatArray
 
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "angular", frozen_copy(as_vector(self.angular, 3, name="angular")))
-        object.__setattr__(self, "linear", frozen_copy(as_vector(self.linear, 3, name="linear")))
+    def __init__(self, angular: ArrayLike, linear: ArrayLike) -> None:
+        object.__setattr__(self, "angular", frozen_copy(as_vector(angular, 3, name="angular")))
+        object.__setattr__(self, "linear", frozen_copy(as_vector(linear, 3, name="linear")))
 
     @classmethod
     def from_vector(cls, coordinates: ArrayLike) -> Twist:
@@ -306,8 +307,8 @@ class Twist:
         return Twist(w, r @ self.linear + np.cross(d, w))
 
 
-@dataclass(frozen=True, slots=True)
-class Wrench:
+@dataclass(frozen=True, slots=True, init=False, eq=False)
+class Wrench(ArrayValue):
     """A spatial wrench ``(f, n0)``: force, then moment about the origin (eq. 5.20-5.21).
 
     Examples
@@ -322,9 +323,9 @@ class Wrench:
     force: FloatArray
     moment: FloatArray
 
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "force", frozen_copy(as_vector(self.force, 3, name="force")))
-        object.__setattr__(self, "moment", frozen_copy(as_vector(self.moment, 3, name="moment")))
+    def __init__(self, force: ArrayLike, moment: ArrayLike) -> None:
+        object.__setattr__(self, "force", frozen_copy(as_vector(force, 3, name="force")))
+        object.__setattr__(self, "moment", frozen_copy(as_vector(moment, 3, name="moment")))
 
     @classmethod
     def from_vector(cls, coordinates: ArrayLike) -> Wrench:
@@ -673,8 +674,8 @@ def screw_from_line(line: Line, pitch: float) -> FloatArray:
     return np.concatenate((line.direction, line.moment + h * line.direction))
 
 
-@dataclass(frozen=True, slots=True)
-class ScrewMotion:
+@dataclass(frozen=True, slots=True, eq=False)
+class ScrewMotion(ArrayValue):
     """Chasles decomposition of a displacement (theorem 2.7): rotate by ``angle`` about
     ``axis`` and translate by ``translation`` along it.
 
@@ -738,7 +739,7 @@ def screw_from_displacement(t: ArrayLike, *, atol: float = GEOMETRY_ATOL) -> Scr
     if theta <= atol:
         dist = float(np.linalg.norm(d))
         if dist == 0.0:
-            return ScrewMotion(Line([0.0, 0.0, 1.0], np.zeros(3)), 0.0, 0.0, 0.0)
+            return ScrewMotion(Line([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]), 0.0, 0.0, 0.0)
         return ScrewMotion(Line(d / dist, np.zeros(3)), 0.0, dist, math.inf)
     along = float(n @ d)
     perp = d - along * n
@@ -746,8 +747,8 @@ def screw_from_displacement(t: ArrayLike, *, atol: float = GEOMETRY_ATOL) -> Scr
     return ScrewMotion(Line(n, np.cross(c, n)), theta, along, along / theta)
 
 
-@dataclass(frozen=True, slots=True)
-class PoinsotReduction:
+@dataclass(frozen=True, slots=True, eq=False)
+class PoinsotReduction(ArrayValue):
     """A wrench reduced to a force along ``line`` plus a parallel couple (Poinsot, section 5.1).
 
     ``force`` is the force vector, ``couple`` the couple vector parallel to it
@@ -784,9 +785,11 @@ def poinsot_reduction(
     f, n0 = v[:3], v[3:]
     h = screw_pitch(v, atol=atol)
     if math.isinf(h):
-        return PoinsotReduction(Line.at_infinity(n0), np.zeros(3), n0.copy(), math.inf)
+        return PoinsotReduction(
+            Line.at_infinity(n0), frozen_copy(np.zeros(3)), frozen_copy(n0), math.inf
+        )
     r = np.cross(f, n0) / float(f @ f)
-    return PoinsotReduction(Line(f, np.cross(r, f)), f.copy(), h * f, h)
+    return PoinsotReduction(Line(f, np.cross(r, f)), frozen_copy(f), frozen_copy(h * f), h)
 
 
 # ----------------------------------------------------------------------------
