@@ -331,32 +331,7 @@ class Contact(ArrayValue):
         """
         if isinstance(edges, bool) or int(edges) != edges or edges < 3:
             raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
-        normal = self.normal_wrench()
-        if self.model is ContactModel.FRICTIONLESS or (self.mu == 0.0 and self.torsion == 0.0):
-            return normal[None, :]
-        if self.is_planar:
-            t = self.tangents()[0]
-            return np.vstack(
-                (
-                    self.force_wrench(self.normal - self.mu * t),
-                    self.force_wrench(self.normal + self.mu * t),
-                )
-            )
-        rows: list[FloatArray] = []
-        if self.mu > 0.0:
-            mu = self.mu if inscribed else self.mu / math.cos(math.pi / int(edges))
-            t1, t2 = self.tangents()
-            for k in range(int(edges)):
-                a = 2.0 * math.pi * k / int(edges)
-                rows.append(
-                    self.force_wrench(self.normal + mu * (math.cos(a) * t1 + math.sin(a) * t2))
-                )
-        else:
-            rows.append(normal)
-        if self.model is ContactModel.SOFT_FINGER and self.torsion > 0.0:
-            rows.append(normal + self.torsion * self._torsion_wrench())
-            rows.append(normal - self.torsion * self._torsion_wrench())
-        return np.vstack(rows)
+        return _generators(self, int(edges), inscribed)
 
     def friction_cone(self) -> FrictionConeData:
         """The exact friction cone as a linear image of a second-order cone.
@@ -372,6 +347,39 @@ class Contact(ArrayValue):
             if self.model is ContactModel.SOFT_FINGER:
                 cols.append(self.torsion * self._torsion_wrench())
         return FrictionConeData(frozen_copy(np.column_stack(cols)))
+
+
+def _wrenches_of_forces(point: FloatArray, forces: FloatArray) -> FloatArray:
+    """Rows ``(f, p x f)`` (spatial) or ``(fx, fy, px fy - py fx)`` (planar) for rows of forces."""
+    if point.shape[0] == 2:
+        moments = point[0] * forces[:, 1] - point[1] * forces[:, 0]
+        return np.column_stack((forces, moments))
+    return np.hstack((forces, np.cross(point, forces)))
+
+
+def _generators(contact: Contact, edges: int, inscribed: bool) -> FloatArray:
+    """Wrench generators of a validated contact (see :meth:`Contact.wrench_generators`)."""
+    n = contact.normal
+    if contact.model is ContactModel.FRICTIONLESS or (contact.mu == 0.0 and contact.torsion == 0.0):
+        return _wrenches_of_forces(contact.point, n[None, :])
+    if contact.is_planar:
+        t = np.array([-n[1], n[0]])
+        return _wrenches_of_forces(
+            contact.point, np.vstack((n - contact.mu * t, n + contact.mu * t))
+        )
+    if contact.mu > 0.0:
+        mu = contact.mu if inscribed else contact.mu / math.cos(math.pi / edges)
+        t1, t2 = tangent_basis(n)
+        a = 2.0 * math.pi * np.arange(edges) / edges
+        dirs = n + mu * (np.cos(a)[:, None] * t1 + np.sin(a)[:, None] * t2)
+    else:
+        dirs = n[None, :]
+    rows = _wrenches_of_forces(contact.point, dirs)
+    if contact.model is ContactModel.SOFT_FINGER and contact.torsion > 0.0:
+        normal = rows[:1] if contact.mu == 0.0 else _wrenches_of_forces(contact.point, n[None, :])
+        twist_part = np.concatenate((np.zeros(3), contact.torsion * n))
+        rows = np.vstack((rows, normal + twist_part, normal - twist_part))
+    return rows
 
 
 def wrench_matrix(
@@ -408,6 +416,47 @@ def wrench_matrix(
     dims = {c.dim for c in items}
     if len(dims) != 1:
         raise ValidationError("Expected all contacts to be planar or all spatial, got a mixture")
-    blocks = [c.wrench_generators(edges=edges, inscribed=inscribed) for c in items]
+    if isinstance(edges, bool) or int(edges) != edges or edges < 3:
+        raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+    if all(c.model is not ContactModel.SOFT_FINGER for c in items):
+        return _stacked_generators(items, int(edges), inscribed)
+    blocks = [_generators(c, int(edges), inscribed) for c in items]
     owner = np.concatenate([np.full(b.shape[0], i, dtype=np.int64) for i, b in enumerate(blocks)])
     return np.vstack(blocks).T.copy(), owner
+
+
+def _stacked_generators(
+    items: list[Contact], edges: int, inscribed: bool
+) -> tuple[FloatArray, IntArray]:
+    """Vectorised generators of frictionless and Coulomb contacts (the closure hot path)."""
+    n_c = len(items)
+    p = np.array([c.point for c in items])
+    n = np.array([c.normal for c in items])
+    mu = np.array([0.0 if c.model is ContactModel.FRICTIONLESS else c.mu for c in items])
+    frictional = mu > 0.0
+    index = np.arange(n_c)
+    if p.shape[1] == 2:
+        t = np.column_stack((-n[:, 1], n[:, 0]))
+        f = np.concatenate((n - mu[:, None] * t, (n + mu[:, None] * t)[frictional]))
+        owner = np.concatenate((index, index[frictional]))
+        pts = p[owner]
+        w = np.vstack((f.T, pts[:, 0] * f[:, 1] - pts[:, 1] * f[:, 0]))
+    else:
+        scale = 1.0 if inscribed else 1.0 / math.cos(math.pi / edges)
+        axis = np.zeros((n_c, 3))
+        axis[index, np.argmin(np.abs(n), axis=1)] = 1.0
+        t1 = np.cross(axis, n)
+        t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+        t2 = np.cross(n, t1)
+        a = 2.0 * math.pi * np.arange(edges) / edges
+        tang = np.cos(a)[None, :, None] * t1[:, None, :] + np.sin(a)[None, :, None] * t2[:, None, :]
+        cone = n[:, None, :] + (scale * mu)[:, None, None] * tang  # (n_c, edges, 3)
+        f = np.concatenate((n[~frictional], cone[frictional].reshape(-1, 3)))
+        owner = np.concatenate((index[~frictional], np.repeat(index[frictional], edges)))
+        order = np.argsort(owner, kind="stable")
+        f, owner = f[order], owner[order]
+        w = np.vstack((f.T, np.cross(p[owner], f).T))
+    if p.shape[1] == 2:
+        order = np.argsort(owner, kind="stable")
+        w, owner = w[:, order], owner[order]
+    return np.ascontiguousarray(w), owner.astype(np.int64)

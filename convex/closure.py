@@ -1,0 +1,451 @@
+"""Form and force closure of grasps and fixtures, with certificates (Mason 2001, 5.3, 7.1).
+
+A set of contacts is in **force closure** when the wrenches the contacts can
+apply positively span wrench space (def. 7.1): any external wrench can be
+balanced. **First-order form closure** is force closure with frictionless
+contacts (def. 7.3), i.e. of the contact normals alone.
+
+Two formulations are provided:
+
+``friction="pyramid"`` (default)
+    Each friction cone is replaced by its generators (planar: the two exact
+    edges; spatial: an inscribed pyramid with ``edges`` edges; soft fingers add
+    two torsion edges). Closure is then :func:`~mechmanip.convex.cones.cone_is_full_space`
+    of the generators: one non-negative least-squares solve that yields the
+    strictly positive multipliers ``k`` with ``W k = 0`` when closure holds,
+    or a non-zero twist ``t`` with ``W^T t >= 0`` when it does not.
+``friction="cone"``
+    The exact second-order cones, decided by Clarabel (a conic feasibility
+    problem). Closure holds iff ``sum_i B_i y_i = -sum_i B_i e_0`` has a
+    solution with every ``y_i`` in its second-order cone and ``rank B = d``;
+    the forces ``y_i + e_0`` are strictly inside their cones and sum to zero.
+    When infeasible, Clarabel's certificate is a twist ``t`` with
+    ``B_i^T t`` in the cone for every contact: every wrench any contact can
+    apply does non-negative power on ``t``.
+
+Every certificate is re-checked in NumPy before the result is returned; a
+failed check raises :class:`~mechmanip.errors.CertificateError`.
+
+Examples
+--------
+The square of figure 5.8 with four frictionless fingers (signs restored):
+
+>>> from mechmanip import Contact
+>>> from mechmanip.convex.closure import form_closure
+>>> fingers = [Contact.frictionless([-1, -1], [0, 1]), Contact.frictionless([-1, -1], [1, 0]),
+...            Contact.frictionless([1, 1], [0, -1]), Contact.frictionless([1, 1], [-1, 0])]
+>>> form_closure(fingers).holds
+True
+"""
+
+from __future__ import annotations
+
+import enum
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from mechmanip._values import ArrayValue
+from mechmanip.contact import Contact, wrench_matrix
+from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
+from mechmanip.errors import CertificateError, SolverError, ValidationError
+from mechmanip.tolerances import RANK_RTOL
+from mechmanip.typing import ArrayLike, FloatArray, IntArray
+from mechmanip.validation import as_finite_array, as_positive, frozen_copy
+
+__all__ = [
+    "ClosureResult",
+    "ClosureStatus",
+    "force_closure",
+    "force_closure_planar_batch",
+    "form_closure",
+]
+
+
+class ClosureStatus(enum.Enum):
+    """Outcome of a closure test."""
+
+    CLOSURE = "closure"
+    NOT_CLOSURE = "not_closure"
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ClosureResult(ArrayValue):
+    """A closure decision with its proof.
+
+    Attributes
+    ----------
+    status : ClosureStatus
+    margin : float
+        Positive when closure holds, negative when not (see
+        :class:`~mechmanip.convex.cones.FullSpaceTest`; for exact cones, the
+        smallest relative depth of a contact force inside its cone).
+    wrenches : numpy.ndarray, shape (d, K)
+        The generator columns ``W`` used (pyramid) or the cone bases ``B``
+        stacked side by side (exact cones).
+    owner : numpy.ndarray of int, shape (K,)
+        Contact index of each column.
+    multipliers : numpy.ndarray or None
+        Closure: strictly positive ``k`` (pyramid) or forces ``y`` strictly
+        inside their cones (exact), with ``W k = 0``, scaled to ``sum = 1``.
+    escape_twist : numpy.ndarray or None
+        No closure: a unit twist ``t`` with ``W^T t >= 0``: a motion that no
+        contact wrench can resist (every contact does non-negative power).
+    rank : int
+        Rank of ``W``.
+    solver : str
+        ``"nnls"`` (pyramid) or ``"clarabel"`` / ``"cvxpy"`` (exact).
+    seconds : float
+        Wall time of the decision.
+
+    Examples
+    --------
+    >>> from mechmanip import Contact
+    >>> r = form_closure([Contact.frictionless([0, 0], [0, 1])])
+    >>> r.status, r.holds
+    (<ClosureStatus.NOT_CLOSURE: 'not_closure'>, False)
+    """
+
+    status: ClosureStatus
+    margin: float
+    wrenches: FloatArray
+    owner: IntArray
+    multipliers: FloatArray | None
+    escape_twist: FloatArray | None
+    rank: int
+    solver: str
+    seconds: float
+
+    @property
+    def holds(self) -> bool:
+        """Whether closure holds."""
+        return self.status is ClosureStatus.CLOSURE
+
+
+def _contacts(contacts: Sequence[Contact]) -> list[Contact]:
+    items = list(contacts)
+    if not items:
+        raise ValidationError("Expected at least one contact, got an empty contact list")
+    for i, c in enumerate(items):
+        if not isinstance(c, Contact):
+            raise ValidationError(f"Expected contacts[{i}] to be a Contact, got {type(c).__name__}")
+    if len({c.dim for c in items}) != 1:
+        raise ValidationError("Expected all contacts planar or all spatial, got a mixture")
+    return items
+
+
+def _scaled(w: FloatArray, torque_scale: float) -> FloatArray:
+    """Divide the moment rows of a (d, K) wrench matrix by a characteristic length."""
+    out = w.copy()
+    moments = slice(2, 3) if w.shape[0] == 3 else slice(3, 6)
+    out[moments] /= torque_scale
+    return out
+
+
+def _pyramid_closure(
+    contacts: list[Contact],
+    *,
+    edges: int,
+    inscribed: bool,
+    torque_scale: float,
+    atol: float,
+    rtol: float,
+    start: float,
+) -> ClosureResult:
+    w, owner = wrench_matrix(contacts, edges=edges, inscribed=inscribed)
+    w = _scaled(w, torque_scale)
+    test = _full_space(w.T, atol=atol, rtol=rtol, start=start)
+    status = ClosureStatus.CLOSURE if test.holds else ClosureStatus.NOT_CLOSURE
+    return ClosureResult(
+        status,
+        test.margin,
+        frozen_copy(w),
+        owner,
+        test.multipliers,
+        test.escape,
+        test.rank,
+        "nnls",
+        time.perf_counter() - start,
+    )
+
+
+def _cone_blocks(contacts: list[Contact], torque_scale: float) -> list[FloatArray]:
+    return [_scaled(np.array(c.friction_cone().basis), torque_scale) for c in contacts]
+
+
+def _check_cone_closure(
+    blocks: list[FloatArray], y: FloatArray, atol: float
+) -> tuple[FloatArray, float]:
+    """Re-check exact-cone closure forces; return them scaled to sum 1 and the margin."""
+    forces = []
+    depth = np.inf
+    offset = 0
+    for b in blocks:
+        m = b.shape[1]
+        yi = y[offset : offset + m].copy()
+        yi[0] += 1.0
+        slack = yi[0] - float(np.linalg.norm(yi[1:]))
+        depth = min(depth, slack / yi[0])
+        forces.append(yi)
+        offset += m
+    k = np.concatenate(forces)
+    k = k / float(np.sum(np.concatenate([f[:1] for f in forces])))
+    resid = float(np.linalg.norm(np.hstack(blocks) @ k))
+    if not depth > 0.0 or resid > 1e3 * atol * max(1.0, float(np.abs(np.hstack(blocks)).max())):
+        raise CertificateError(
+            f"exact-cone closure: force check failed (min depth {depth:.3g}, |B y| = {resid:.3g})"
+        )
+    return k, float(depth)
+
+
+def _check_cone_escape(blocks: list[FloatArray], t: FloatArray, atol: float) -> FloatArray:
+    t = t / float(np.linalg.norm(t))
+    for i, b in enumerate(blocks):
+        u = b.T @ t
+        gap = float(u[0] - np.linalg.norm(u[1:])) if u.size > 1 else float(u[0])
+        if gap < -1e3 * atol * max(1.0, float(np.abs(b).max())):
+            raise CertificateError(
+                f"exact-cone closure: escape twist check failed at contact {i} (gap {gap:.3g})"
+            )
+    return t
+
+
+def _clarabel_cone_closure(
+    contacts: list[Contact], *, torque_scale: float, atol: float, rtol: float, start: float
+) -> ClosureResult:
+    import clarabel
+    from scipy import sparse
+
+    blocks = _cone_blocks(contacts, torque_scale)
+    b_all = np.hstack(blocks)
+    d, n = b_all.shape
+    owner = np.concatenate([np.full(b.shape[1], i, dtype=np.int64) for i, b in enumerate(blocks)])
+    sv = np.linalg.svd(b_all, compute_uv=False)
+    rank = int(np.sum(sv > rtol * float(sv[0])))
+    if rank < d:
+        _, _, vt = np.linalg.svd(b_all.T)
+        t = _check_cone_escape(blocks, vt[-1] if vt.shape[0] == d else np.eye(d)[0], atol)
+        # a null twist has zero power against every contact: t and -t both escape
+        return ClosureResult(
+            ClosureStatus.NOT_CLOSURE, -1.0, frozen_copy(b_all), owner, None, frozen_copy(t),
+            rank, "clarabel", time.perf_counter() - start,
+        )  # fmt: skip
+    c = b_all[:, np.cumsum([0] + [b.shape[1] for b in blocks[:-1]])].sum(axis=1)
+    a = sparse.vstack([sparse.csc_matrix(b_all), -sparse.identity(n, format="csc")]).tocsc()
+    rhs = np.concatenate([-c, np.zeros(n)])
+    cones: list[object] = [clarabel.ZeroConeT(d)]
+    for b in blocks:
+        m = b.shape[1]
+        cones.append(clarabel.NonnegativeConeT(1) if m == 1 else clarabel.SecondOrderConeT(m))
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    solver = clarabel.DefaultSolver(sparse.csc_matrix((n, n)), np.zeros(n), a, rhs, cones, settings)
+    sol = solver.solve()
+    status = str(sol.status)
+    if status in ("Solved", "AlmostSolved"):
+        k, depth = _check_cone_closure(blocks, np.asarray(sol.x), atol)
+        return ClosureResult(
+            ClosureStatus.CLOSURE, depth, frozen_copy(b_all), owner, frozen_copy(k), None,
+            rank, "clarabel", time.perf_counter() - start,
+        )  # fmt: skip
+    if status in ("PrimalInfeasible", "AlmostPrimalInfeasible"):
+        z = np.asarray(sol.z)[:d]
+        t = _check_cone_escape(blocks, z, atol)
+        margin = -float(np.linalg.norm(z)) / max(1.0, float(np.linalg.norm(np.asarray(sol.z))))
+        return ClosureResult(
+            ClosureStatus.NOT_CLOSURE, min(margin, -1e-300), frozen_copy(b_all), owner, None,
+            frozen_copy(t), rank, "clarabel", time.perf_counter() - start,
+        )  # fmt: skip
+    raise SolverError(f"Clarabel failed on the exact-cone closure problem: status {status}")
+
+
+def force_closure(
+    contacts: Sequence[Contact],
+    *,
+    friction: str = "pyramid",
+    edges: int = 8,
+    inscribed: bool = True,
+    torque_scale: float = 1.0,
+    atol: float = CERTIFICATE_ATOL,
+    rtol: float = RANK_RTOL,
+) -> ClosureResult:
+    """Decide force closure of planar or spatial contacts (def. 7.1), with a certificate.
+
+    Parameters
+    ----------
+    contacts : sequence of Contact
+        All planar or all spatial; each contact's own ``mu`` and model are used.
+    friction : {"pyramid", "cone"}
+        Linearised friction cones (exact in the plane) or exact second-order
+        cones (solved with Clarabel).
+    edges : int
+        Pyramid edges per spatial Coulomb contact.
+    inscribed : bool
+        Inscribed (conservative) or circumscribed pyramids.
+    torque_scale : float
+        Characteristic length dividing the moment components (changes the
+        margin, never the decision).
+    atol, rtol : float
+        Certificate tolerance (relative to the data scale) and rank tolerance.
+
+    Returns
+    -------
+    ClosureResult
+
+    Raises
+    ------
+    ValidationError
+        Empty or mixed contact lists, unknown ``friction``.
+    CertificateError, SolverError
+        If the solver's answer fails its re-check.
+
+    Examples
+    --------
+    Two frictional fingers squeezing a disc along a diameter: with
+    ``mu = 0.5`` the grasp is in force closure in the plane.
+
+    >>> from mechmanip import Contact
+    >>> grasp = [Contact([1, 0], [-1, 0], mu=0.5), Contact([-1, 0], [1, 0], mu=0.5)]
+    >>> force_closure(grasp).holds
+    True
+    >>> force_closure([Contact([1, 0], [-1, 0]), Contact([-1, 0], [1, 0])]).holds
+    False
+    """
+    start = time.perf_counter()
+    items = _contacts(contacts)
+    scale = as_positive(torque_scale, name="torque_scale")
+    if friction == "pyramid":
+        return _pyramid_closure(
+            items, edges=edges, inscribed=inscribed, torque_scale=scale, atol=atol, rtol=rtol,
+            start=start,
+        )  # fmt: skip
+    if friction == "cone":
+        return _clarabel_cone_closure(items, torque_scale=scale, atol=atol, rtol=rtol, start=start)
+    raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
+
+
+def form_closure(
+    contacts: Sequence[Contact],
+    *,
+    torque_scale: float = 1.0,
+    atol: float = CERTIFICATE_ATOL,
+    rtol: float = RANK_RTOL,
+) -> ClosureResult:
+    """First-order form closure (def. 7.3): force closure of the contact normals alone.
+
+    Friction coefficients are ignored. In the plane at least 4 contacts are
+    needed, in space at least 7 (theorem 5.6).
+
+    Examples
+    --------
+    >>> from mechmanip import Contact
+    >>> three = [Contact([0, -1], [0, 1]), Contact([1, 0], [-1, 0]), Contact([-1, 0], [1, 0])]
+    >>> form_closure(three).holds
+    False
+    """
+    start = time.perf_counter()
+    items = [Contact.frictionless(c.point, c.normal) for c in _contacts(contacts)]
+    scale = as_positive(torque_scale, name="torque_scale")
+    return _pyramid_closure(
+        items, edges=4, inscribed=True, torque_scale=scale, atol=atol, rtol=rtol, start=start
+    )
+
+
+# ----------------------------------------------------------------------------
+# Batched planar closure (exact, vectorised)
+# ----------------------------------------------------------------------------
+
+
+def force_closure_planar_batch(
+    points: ArrayLike,
+    normals: ArrayLike,
+    mu: ArrayLike | float = 0.0,
+    *,
+    atol: float = CERTIFICATE_ATOL,
+) -> tuple[np.ndarray, FloatArray]:
+    """Force closure of many planar grasps at once, exactly, without a solver.
+
+    In the plane, wrench space is 3-dimensional and ``pos(W) != R^3`` iff some
+    plane through the origin has every generator on one side. Such a plane
+    can always be turned until it contains two generators (or the generators
+    span less than the space), so it suffices to test the normals
+    ``t = w_i x w_j`` of all pairs: closure fails iff for some pair
+    ``W^T t >= 0`` or ``W^T t <= 0`` (with ``t != 0``), or all pairs are
+    degenerate. This is vectorised over the batch.
+
+    Parameters
+    ----------
+    points, normals : array_like, shape (B, n, 2)
+        Contact points and unit inward normals of ``B`` grasps of ``n`` contacts.
+    mu : float or array_like, shape (B, n)
+        Friction coefficients (0 for frictionless).
+    atol : float
+        Relative tolerance on the sign tests.
+
+    Returns
+    -------
+    holds : numpy.ndarray of bool, shape (B,)
+    escape : numpy.ndarray, shape (B, 3)
+        For grasps not in closure, a unit twist ``t`` with ``W^T t >= 0``
+        (re-checked); zero rows where closure holds.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = np.array([[[-1, -1], [-1, -1], [1, 1], [1, 1]]], dtype=float)
+    >>> n = np.array([[[0, 1], [1, 0], [0, -1], [-1, 0]]], dtype=float)
+    >>> holds, _ = force_closure_planar_batch(p, n)
+    >>> holds
+    array([ True])
+    """
+    p = as_finite_array(points, name="points", shape=(None, None, 2))
+    nrm = as_finite_array(normals, name="normals", shape=p.shape)
+    bsz, n, _ = p.shape
+    if n == 0:
+        raise ValidationError("Expected at least one contact per grasp, got n = 0")
+    lengths = np.linalg.norm(nrm, axis=2)
+    if np.any(np.abs(lengths - 1.0) > 1e-9):
+        raise ValidationError("Expected unit normals, got some normals with |n| != 1")
+    m = np.broadcast_to(np.asarray(mu, dtype=np.float64), (bsz, n))
+    if not np.all(np.isfinite(m)) or np.any(m < 0.0):
+        raise ValidationError("Expected friction coefficients that are finite and >= 0")
+    tang = np.stack((-nrm[..., 1], nrm[..., 0]), axis=-1)
+    dirs = np.concatenate((nrm - m[..., None] * tang, nrm + m[..., None] * tang), axis=1)
+    pts = np.concatenate((p, p), axis=1)
+    w = np.empty((bsz, 2 * n, 3))
+    w[..., :2] = dirs
+    w[..., 2] = pts[..., 0] * dirs[..., 1] - pts[..., 1] * dirs[..., 0]
+    k = 2 * n
+    ii, jj = np.triu_indices(k, 1)
+    t = np.cross(w[:, ii, :], w[:, jj, :])  # (B, P, 3)
+    tnorm = np.linalg.norm(t, axis=2)
+    scale = np.max(np.linalg.norm(w, axis=2), axis=1)  # (B,)
+    valid = tnorm > atol * scale[:, None] ** 2
+    t_unit = np.where(valid[..., None], t / np.where(valid, tnorm, 1.0)[..., None], 0.0)
+    powers = np.einsum("bpd,bkd->bpk", t_unit, w)  # (B, P, K)
+    tol = (atol * scale)[:, None, None]
+    nonneg = np.all(powers >= -tol, axis=2) & valid
+    nonpos = np.all(powers <= tol, axis=2) & valid
+    separating = nonneg | nonpos
+    any_sep = np.any(separating, axis=1)
+    # rank < 3 (all pairs degenerate or all generators coplanar with the origin)
+    rank_short = ~np.any(valid, axis=1)
+    holds = ~(any_sep | rank_short)
+    escape = np.zeros((bsz, 3))
+    idx = np.nonzero(any_sep)[0]
+    if idx.size:
+        first = np.argmax(separating[idx], axis=1)
+        sign = np.where(nonneg[idx, first], 1.0, -1.0)
+        escape[idx] = sign[:, None] * t_unit[idx, first]
+    for b in np.nonzero(rank_short & ~any_sep)[0]:
+        _, _, vt = np.linalg.svd(w[b])
+        escape[b] = vt[-1]
+    check = np.einsum("bd,bkd->bk", escape, w)
+    bad = (~holds) & np.any(check < -1e3 * atol * scale[:, None], axis=1)
+    if np.any(bad):
+        raise CertificateError(
+            f"planar batch closure: escape twist check failed for {int(bad.sum())} grasps"
+        )
+    return holds, escape

@@ -1,0 +1,264 @@
+"""Polyhedral convex cones by their generators (Mason 2001, section 5.2).
+
+A cone ``pos(G)`` is the set of non-negative combinations of the rows of
+``G`` (shape ``(k, d)``). Membership, and the full-space test of theorem 5.5,
+are decided by one non-negative least-squares problem whose optimality
+conditions are also the certificate:
+
+* ``v`` is in ``pos(G)`` iff ``min_{x >= 0} |G^T x - v| = 0``; the minimiser
+  ``x`` gives the multipliers. When the residual ``r = G^T x - v`` is not zero,
+  the KKT conditions give ``G r >= 0`` and ``r . v = -|r|^2 < 0``: ``-r``
+  separates ``v`` from the cone (Farkas's lemma).
+* ``pos(G) = R^d`` iff ``rank G = d`` and ``-c`` is in ``pos(G)``, where
+  ``c`` is the sum of the generators: then ``k = 1 + x`` is a strictly
+  positive combination with ``G^T k = 0`` (theorem 5.5). Otherwise the
+  residual (or a null vector of ``G^T`` when the rank is short) is a non-zero
+  ``t`` with ``G t >= 0``: a direction no generator can oppose.
+
+Examples
+--------
+>>> import numpy as np
+>>> from mechmanip.convex.cones import cone_contains, cone_is_full_space
+>>> square = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])
+>>> cone_is_full_space(square).holds
+True
+>>> cone_contains(square[:2], [1.0, 2.0]).multipliers
+array([1., 2.])
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from mechmanip._values import ArrayValue
+from mechmanip.convex.nnls import nnls_checked
+from mechmanip.errors import CertificateError, ValidationError
+from mechmanip.tolerances import RANK_RTOL
+from mechmanip.typing import ArrayLike, FloatArray
+from mechmanip.validation import as_finite_array, as_vector, frozen_copy
+
+__all__ = [
+    "CERTIFICATE_ATOL",
+    "ConeMembership",
+    "FullSpaceTest",
+    "cone_contains",
+    "cone_is_full_space",
+    "generator_matrix",
+]
+
+#: Default tolerance of decisions and certificate checks, relative to the
+#: scale of the data (the largest generator norm).
+CERTIFICATE_ATOL: float = 1e-9
+
+
+def generator_matrix(generators: ArrayLike, *, name: str = "generators") -> FloatArray:
+    """Validate cone generators as a finite ``(k, d)`` array with ``k >= 1``, ``d >= 1``.
+
+    Examples
+    --------
+    >>> generator_matrix([[1, 0], [0, 1]]).shape
+    (2, 2)
+    """
+    g = as_finite_array(generators, name=name, shape=(None, None))
+    if g.shape[0] == 0 or g.shape[1] == 0:
+        raise ValidationError(
+            f"Expected at least one generator of dimension >= 1, got shape {g.shape}"
+        )
+    return g
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ConeMembership(ArrayValue):
+    """Whether ``v`` is in ``pos(G)``, with the proof.
+
+    Attributes
+    ----------
+    holds : bool
+        ``v`` is in the cone.
+    multipliers : numpy.ndarray, shape (k,)
+        Non-negative ``x`` minimising ``|G^T x - v|`` (``G^T x = v`` when ``holds``).
+    separating : numpy.ndarray, shape (d,) or None
+        When ``v`` is outside: ``s`` with ``G s <= 0`` and ``s . v > 0``.
+    residual : float
+        ``|G^T x - v|``.
+
+    Examples
+    --------
+    >>> m = cone_contains([[1.0, 0.0]], [-1.0, 0.0])
+    >>> m.holds, m.separating
+    (False, array([-1.,  0.]))
+    """
+
+    holds: bool
+    multipliers: FloatArray
+    separating: FloatArray | None
+    residual: float
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class FullSpaceTest(ArrayValue):
+    """Whether ``pos(G) = R^d`` (theorem 5.5), with the proof.
+
+    Attributes
+    ----------
+    holds : bool
+    multipliers : numpy.ndarray or None
+        When ``holds``: strictly positive ``k`` with ``G^T k = 0``, scaled to
+        ``sum(k) = 1``.
+    escape : numpy.ndarray or None
+        When not: a unit ``t`` with ``G t >= 0`` (no generator has a negative
+        component along ``t``, so ``-t`` is not in the cone).
+    margin : float
+        ``min(k) * k.size`` (in ``(0, 1]``) when it holds; ``-|r| / |c|``, the
+        relative residual of ``-c`` outside the cone, when it does not
+        (``-1`` when the rank is short).
+    rank : int
+        Numerical rank of ``G``.
+
+    Examples
+    --------
+    >>> cone_is_full_space([[1.0, 0.0], [0.0, 1.0]]).escape
+    array([0.70710678, 0.70710678])
+    """
+
+    holds: bool
+    multipliers: FloatArray | None
+    escape: FloatArray | None
+    margin: float
+    rank: int
+    seconds: float
+
+
+def _scale(g: FloatArray) -> float:
+    s = float(np.max(np.linalg.norm(g, axis=1)))
+    return s if s > 0.0 else 1.0
+
+
+def cone_contains(
+    generators: ArrayLike, v: ArrayLike, *, atol: float = CERTIFICATE_ATOL
+) -> ConeMembership:
+    """Decide ``v in pos(G)`` and return the multipliers or a separating direction.
+
+    Parameters
+    ----------
+    generators : array_like, shape (k, d)
+        Rows are the cone's generators.
+    v : array_like, shape (d,)
+    atol : float
+        Membership holds when the residual is at most ``atol`` times
+        ``max(|v|, max |g_i|)``.
+
+    Returns
+    -------
+    ConeMembership
+
+    Raises
+    ------
+    CertificateError
+        If the separating direction fails its NumPy re-check.
+
+    Examples
+    --------
+    >>> cone_contains([[1.0, 0.0], [1.0, 1.0]], [2.0, 1.0]).holds
+    True
+    """
+    g = generator_matrix(generators)
+    target = as_vector(v, g.shape[1], name="v")
+    x = nnls_checked(g.T, target)
+    r = g.T @ x - target
+    res = float(np.linalg.norm(r))
+    scale = max(_scale(g), float(np.linalg.norm(target)))
+    if res <= atol * scale:
+        return ConeMembership(True, frozen_copy(x), None, res)
+    s = -r / res + 0.0
+    if np.any(g @ s > atol * scale) or float(s @ target) <= 0.0:
+        raise CertificateError(
+            "cone membership: the separating direction failed its check "
+            f"(max g.s = {float(np.max(g @ s)):.3g}, s.v = {float(s @ target):.3g})"
+        )
+    return ConeMembership(False, frozen_copy(x), frozen_copy(s), res)
+
+
+def cone_is_full_space(
+    generators: ArrayLike, *, atol: float = CERTIFICATE_ATOL, rtol: float = RANK_RTOL
+) -> FullSpaceTest:
+    """Decide ``pos(G) = R^d`` (theorem 5.5) with a certificate either way.
+
+    Parameters
+    ----------
+    generators : array_like, shape (k, d)
+    atol : float
+        Tolerance of the membership residual and of the certificate checks,
+        relative to the largest generator norm.
+    rtol : float
+        Relative singular-value threshold for the rank.
+
+    Returns
+    -------
+    FullSpaceTest
+
+    Raises
+    ------
+    CertificateError
+        If a certificate fails its NumPy re-check (a solver failure, never an answer).
+
+    Examples
+    --------
+    Three vectors at 120 degrees positively span the plane; two do not:
+
+    >>> import numpy as np
+    >>> a = np.radians([90.0, 210.0, 330.0])
+    >>> cone_is_full_space(np.column_stack([np.cos(a), np.sin(a)])).holds
+    True
+    >>> cone_is_full_space(np.column_stack([np.cos(a), np.sin(a)])[:2]).holds
+    False
+    """
+    start = time.perf_counter()
+    g = generator_matrix(generators)
+    return _full_space(g, atol=atol, rtol=rtol, start=start)
+
+
+def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> FullSpaceTest:
+    k, d = g.shape
+    scale = _scale(g)
+    tol = atol * scale * max(1.0, float(k))
+    c = g.sum(axis=0)
+    x = nnls_checked(g.T, -c)
+    r = g.T @ x + c
+    res = float(np.linalg.norm(r))
+    if res > tol:
+        # -c is outside pos(G): the KKT residual is an escape direction, G r >= 0.
+        t = r / res + 0.0
+        worst = float(np.min(g @ t))
+        if worst < -tol:
+            raise CertificateError(
+                f"full-space test: escape direction check failed (min G t = {worst:.3g})"
+            )
+        c_norm = float(np.linalg.norm(c))
+        margin = -res / c_norm if c_norm > 0.0 else -1.0
+        rank = int(np.linalg.matrix_rank(g, tol=rtol * scale))
+        return FullSpaceTest(False, None, frozen_copy(t), margin, rank, time.perf_counter() - start)
+    sv = np.linalg.svd(g, compute_uv=False)
+    rank = int(np.sum(sv > rtol * float(sv[0])))
+    if rank < d:
+        # a twist reciprocal to every generator: both it and its negative escape
+        _, _, vt = np.linalg.svd(g, full_matrices=True)
+        t = vt[-1] / float(np.linalg.norm(vt[-1]))
+        worst = float(np.max(np.abs(g @ t)))
+        if worst > 2.0 * rtol * float(sv[0]) + atol * scale:
+            raise CertificateError(f"full-space test: null twist check failed ({worst:.3g})")
+        return FullSpaceTest(False, None, frozen_copy(t), -1.0, rank, time.perf_counter() - start)
+    multipliers = 1.0 + x
+    multipliers = multipliers / float(multipliers.sum())
+    err = float(np.linalg.norm(g.T @ multipliers))
+    if not np.all(multipliers > 0.0) or err > 10.0 * tol:
+        raise CertificateError(
+            f"full-space test: positive combination check failed (|G^T k| = {err:.3g})"
+        )
+    margin = float(multipliers.min()) * k
+    return FullSpaceTest(
+        True, frozen_copy(multipliers), None, margin, rank, time.perf_counter() - start
+    )

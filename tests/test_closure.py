@@ -1,0 +1,199 @@
+"""Closure and cone decisions against independent references, with certificate checks."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, QhullError
+
+from mechmanip import Contact, ValidationError, wrench_matrix
+from mechmanip.convex.closure import force_closure, force_closure_planar_batch, form_closure
+from mechmanip.convex.cones import cone_contains, cone_is_full_space
+
+
+def _qhull_closure(w: np.ndarray) -> tuple[bool, float]:
+    """Reference: origin strictly inside conv(columns of w); returns (decision, depth)."""
+    try:
+        hull = ConvexHull(w.T)
+    except QhullError:
+        return False, 0.0
+    depth = float(np.min(-hull.equations[:, -1]))
+    return depth > 0.0, depth
+
+
+def _random_planar_grasp(rng: np.random.Generator, n: int) -> list[Contact]:
+    ang = rng.uniform(0, 2 * np.pi, n)
+    pts = np.column_stack([np.cos(ang), np.sin(ang)]) * rng.uniform(0.5, 1.5, (n, 1))
+    nang = ang + np.pi + rng.normal(0, 0.6, n)
+    normals = np.column_stack([np.cos(nang), np.sin(nang)])
+    return [
+        Contact(p, q, mu=float(m))
+        for p, q, m in zip(pts, normals, rng.uniform(0, 0.6, n), strict=True)
+    ]
+
+
+def _check_certificate(result, w: np.ndarray) -> None:
+    if result.holds:
+        k = result.multipliers
+        assert k is not None and np.all(k > 0)
+        assert np.linalg.norm(w @ k) <= 1e-8 * max(1.0, np.abs(w).max())
+        assert np.linalg.matrix_rank(w) == w.shape[0]
+    else:
+        t = result.escape_twist
+        assert t is not None and np.linalg.norm(t) == pytest.approx(1.0)
+        assert np.min(w.T @ t) >= -1e-8
+
+
+def test_square_with_four_fingers_is_closure_and_pinwheel_is_not() -> None:
+    """Figure 5.8 (signs restored) and the pinwheel variation."""
+    square = [
+        Contact.frictionless([-1, -1], [0, 1]),
+        Contact.frictionless([-1, -1], [1, 0]),
+        Contact.frictionless([1, 1], [0, -1]),
+        Contact.frictionless([1, 1], [-1, 0]),
+    ]
+    w, _ = wrench_matrix(square)
+    assert w.T.tolist() == [[0, 1, -1], [1, 0, 1], [0, -1, -1], [-1, 0, 1]]
+    result = form_closure(square)
+    assert result.holds and result.margin > 0
+    _check_certificate(result, result.wrenches)
+    pinwheel = [
+        Contact.frictionless([1, -0.5], [-1, 0]),
+        Contact.frictionless([-1, 0.5], [1, 0]),
+        Contact.frictionless([0.5, 1], [0, -1]),
+        Contact.frictionless([-0.5, -1], [0, 1]),
+    ]
+    w, _ = wrench_matrix(pinwheel)
+    assert np.all(w[2] < 0)  # every moment has the same sign
+    result = form_closure(pinwheel)
+    assert not result.holds and result.margin < 0
+    _check_certificate(result, result.wrenches)
+    assert result.escape_twist[2] < 0  # the escape is a rotation against the moments
+
+
+@pytest.mark.parametrize("dim,count", [(2, 3), (3, 6)])
+def test_too_few_frictionless_contacts_never_close(dim: int, count: int, rng) -> None:
+    """Theorem 5.6: 4 frictionless contacts are needed in the plane, 7 in space."""
+    for _ in range(200):
+        pts = rng.normal(size=(count, dim))
+        contacts = [Contact.from_direction(p, -p + rng.normal(0, 0.3, dim)) for p in pts]
+        result = form_closure(contacts)
+        assert not result.holds
+        _check_certificate(result, result.wrenches)
+
+
+def test_planar_decisions_agree_with_qhull_and_batch(rng) -> None:
+    n_agree = 0
+    grasps = [_random_planar_grasp(rng, int(rng.integers(2, 5))) for _ in range(1500)]
+    for contacts in grasps:
+        result = force_closure(contacts)
+        w, _ = wrench_matrix(contacts)
+        ref, depth = _qhull_closure(w)
+        _check_certificate(result, w)
+        if abs(depth) < 1e-7:
+            continue
+        assert result.holds == ref
+        n_agree += 1
+    assert n_agree > 1000
+    three = [g for g in grasps if len(g) == 3]
+    pts = np.array([[c.point for c in g] for g in three])
+    nrm = np.array([[c.normal for c in g] for g in three])
+    mus = np.array([[c.mu for c in g] for g in three])
+    holds, _ = force_closure_planar_batch(pts, nrm, mus)
+    single = np.array([force_closure(g).holds for g in three])
+    assert np.array_equal(holds, single)
+    assert 0.05 < holds.mean() < 0.95  # the sample exercises both answers
+
+
+def test_spatial_pyramids_sandwich_the_exact_cone(rng) -> None:
+    """Inscribed pyramid closure => exact cone closure => circumscribed pyramid closure."""
+    both = 0
+    for _ in range(120):
+        pts = rng.normal(size=(4, 3))
+        contacts = [
+            Contact.from_direction(p, -p + rng.normal(0, 0.5, 3), mu=float(rng.uniform(0, 1)))
+            for p in pts
+        ]
+        inner = force_closure(contacts, edges=16)
+        exact = force_closure(contacts, friction="cone")
+        outer = force_closure(contacts, edges=16, inscribed=False)
+        assert (not inner.holds) or exact.holds
+        assert (not exact.holds) or outer.holds
+        for r in (inner, outer):
+            _check_certificate(r, r.wrenches)
+        if exact.holds:
+            both += 1
+            y = exact.multipliers
+            assert np.linalg.norm(exact.wrenches @ y) < 1e-6
+        else:
+            t = exact.escape_twist
+            for i, c in enumerate(contacts):
+                u = c.friction_cone().basis.T @ t
+                assert u[0] >= np.linalg.norm(u[1:]) - 1e-6, i
+    assert 10 < both < 110
+
+
+def test_spatial_decision_agrees_with_linprog(rng) -> None:
+    """Independent LP: max s with W k = 0, k >= s, sum k = 1; closure iff s > 0 and rank 6."""
+    for _ in range(60):
+        pts = rng.normal(size=(4, 3))
+        contacts = [Contact.from_direction(p, -p + rng.normal(0, 0.4, 3), mu=0.6) for p in pts]
+        result = force_closure(contacts, edges=6)
+        w = result.wrenches
+        k = w.shape[1]
+        c = np.zeros(k + 1)
+        c[-1] = -1.0
+        a_eq = np.vstack([np.hstack([w, np.zeros((6, 1))]), np.hstack([np.ones(k), [0.0]])])
+        b_eq = np.concatenate([np.zeros(6), [1.0]])
+        a_ub = np.hstack([-np.eye(k), np.ones((k, 1))])
+        lp = linprog(c, A_ub=a_ub, b_ub=np.zeros(k), A_eq=a_eq, b_eq=b_eq, bounds=(None, None))
+        s = -lp.fun
+        if abs(s) < 1e-7:
+            continue
+        assert result.holds == (s > 0 and np.linalg.matrix_rank(w) == 6)
+
+
+def test_closure_is_invariant_under_rigid_motion_and_scaling(rng) -> None:
+    for _ in range(100):
+        contacts = _random_planar_grasp(rng, 3)
+        base = force_closure(contacts).holds
+        th = rng.uniform(-np.pi, np.pi)
+        rot = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+        shift, scale = rng.normal(size=2) * 3, rng.uniform(0.1, 10)
+        moved = [Contact(scale * rot @ c.point + shift, rot @ c.normal, mu=c.mu) for c in contacts]
+        assert force_closure(moved).holds == base
+        assert force_closure(contacts, torque_scale=7.0).holds == base
+
+
+def test_degenerate_and_bad_input() -> None:
+    with pytest.raises(ValidationError, match="empty contact list"):
+        force_closure([])
+    with pytest.raises(ValidationError, match="'pyramid' or 'cone'"):
+        force_closure([Contact([0, 0], [0, 1])], friction="exact")
+    mixed = [Contact([0, 0], [0, 1]), Contact([0, 0, 0], [0, 0, 1])]
+    with pytest.raises(ValidationError, match="mixture"):
+        force_closure(mixed)
+    # coincident contacts with opposite normals: a line of force, never closure
+    pair = [Contact([0, 0], [0, 1], mu=0.0), Contact([0, 0], [0, -1], mu=0.0)]
+    result = force_closure(pair)
+    assert not result.holds and result.rank == 1
+    # zero friction at two antipodal points: no closure; with friction: closure
+    squeeze = [Contact([1, 0], [-1, 0], mu=0.0), Contact([-1, 0], [1, 0], mu=0.0)]
+    assert not force_closure(squeeze).holds
+    assert not force_closure(squeeze, friction="cone").holds
+
+
+def test_cone_membership_certificates(rng) -> None:
+    for _ in range(200):
+        g = rng.normal(size=(int(rng.integers(1, 6)), 3))
+        v = rng.normal(size=3)
+        m = cone_contains(g, v)
+        if m.holds:
+            assert np.all(m.multipliers >= 0)
+            assert np.allclose(g.T @ m.multipliers, v, atol=1e-8)
+        else:
+            s = m.separating
+            assert np.all(g @ s <= 1e-9) and s @ v > 0
+    assert cone_is_full_space(np.vstack([np.eye(3), -np.ones((1, 3))])).holds
+    assert not cone_is_full_space(np.eye(3)).holds
