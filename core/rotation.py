@@ -318,6 +318,8 @@ def quaternion_from_axis_angle(
     array([0., 0., 0., 1.])
     """
     n = as_unit_vector(axis, 3, name="axis", atol=atol)
+    if not math.isfinite(float(angle)):
+        raise ValidationError(f"Expected angle to be a finite number, got {angle!r}")
     half = 0.5 * float(angle)
     return np.concatenate(([math.cos(half)], math.sin(half) * n))
 
@@ -539,17 +541,18 @@ def euler_zyz_from_rotation(
     (0.4, 0.0, 0.4)
     """
     r = as_rotation_matrix(rotation, atol=atol)
-    a_s = math.atan2(r[1, 2], r[0, 2])  # alpha, scaled by sin(beta)
-    g_s = math.atan2(r[2, 1], -r[2, 0])  # gamma, scaled by sin(beta)
+    # "+ 0.0" turns -0.0 into +0.0: atan2(0, -0) would be pi where the angle is undetermined
+    a_s = math.atan2(r[1, 2] + 0.0, r[0, 2] + 0.0)  # alpha, scaled by sin(beta)
+    g_s = math.atan2(r[2, 1] + 0.0, -r[2, 0] + 0.0)  # gamma, scaled by sin(beta)
     if r[2, 2] >= 0.0:
         sigma = math.atan2(r[1, 0] - r[0, 1], r[1, 1] + r[0, 0])
         delta = a_s - g_s
     else:
-        delta = math.atan2(-(r[1, 0] + r[0, 1]), r[1, 1] - r[0, 0])
+        delta = math.atan2(-(r[1, 0] + r[0, 1]) + 0.0, r[1, 1] - r[0, 0])
         sigma = a_s + g_s
     alpha = 0.5 * (sigma + delta)
     gamma = 0.5 * (sigma - delta)
-    beta = math.atan2(r[0, 2] * math.cos(alpha) + r[1, 2] * math.sin(alpha), r[2, 2])
+    beta = math.atan2(r[0, 2] * math.cos(alpha) + r[1, 2] * math.sin(alpha) + 0.0, r[2, 2])
     if beta < 0.0:  # (alpha + pi, -beta, gamma + pi) is the same rotation
         beta, alpha, gamma = -beta, alpha + math.pi, gamma + math.pi
     return _wrap(alpha), beta, _wrap(gamma)

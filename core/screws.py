@@ -597,7 +597,8 @@ def line_distance(l1: Line, l2: Line, *, atol: float = GEOMETRY_ATOL) -> float:
 def lines_intersect(l1: Line, l2: Line, *, atol: float = 1e-9) -> bool:
     """Whether two lines meet: ``l1 * l2 = 0`` (eq. 3.121); parallel lines meet at infinity.
 
-    ``atol`` bounds ``|l1 * l2| / (|l1| |l2|)`` with each line's coordinate vector norm.
+    ``atol`` bounds ``|l1 * l2| / (|q1| |q2|) = d sin(theta)``, a length, so the
+    test is invariant under rigid motions (a line at infinity is sized by ``|q0|``).
 
     Examples
     --------
@@ -606,8 +607,10 @@ def lines_intersect(l1: Line, l2: Line, *, atol: float = 1e-9) -> bool:
     >>> lines_intersect(line_through([0, 0, 0], [1, 0, 0]), line_through([0, 0, 1], [0, 1, 0]))
     False
     """
-    scale = float(np.linalg.norm(l1.vector) * np.linalg.norm(l2.vector))
-    return abs(reciprocal_product(l1, l2)) <= atol * scale
+    def size(line: Line) -> float:
+        return float(np.linalg.norm(line.moment if line.is_at_infinity else line.direction))
+
+    return abs(reciprocal_product(l1, l2)) <= atol * size(l1) * size(l2)
 
 
 # ----------------------------------------------------------------------------
@@ -618,7 +621,8 @@ def lines_intersect(l1: Line, l2: Line, *, atol: float = 1e-9) -> bool:
 def screw_pitch(screw: ArrayLike | Twist | Wrench, *, atol: float = GEOMETRY_ATOL) -> float:
     """Pitch ``s . s0 / s . s`` of screw coordinates (eq. 3.135); ``inf`` when ``s = 0``.
 
-    ``atol`` bounds ``|s|`` relative to ``|s0|`` below which the pitch is infinite.
+    The pitch is infinite when ``|s| <= atol |s0|`` (a relative test, so scaling
+    the homogeneous coordinates never changes the answer).
 
     Examples
     --------
@@ -630,7 +634,7 @@ def screw_pitch(screw: ArrayLike | Twist | Wrench, *, atol: float = GEOMETRY_ATO
     v = _as_screw(screw, "screw")
     s, s0 = v[:3], v[3:]
     ss = float(s @ s)
-    if math.sqrt(ss) <= atol * max(1.0, float(np.linalg.norm(s0))):
+    if ss == 0.0 or math.sqrt(ss) <= atol * float(np.linalg.norm(s0)):
         if not np.any(s0):
             raise ValidationError("Expected non-zero screw coordinates, got the zero 6-vector")
         return math.inf
@@ -843,6 +847,8 @@ def classify_reciprocity(
 
 
 def _constraint_matrix(screws: ArrayLike | list[Line]) -> FloatArray:
+    if isinstance(screws, list | tuple) and len(screws) == 0:
+        return np.zeros((0, 6))
     if isinstance(screws, list | tuple) and screws and isinstance(screws[0], Line):
         rows = np.array([np.asarray(s) for s in screws])
     else:

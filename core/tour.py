@@ -152,11 +152,49 @@ def frictionless_contact_wrench() -> TourResult:
     )
 
 
+def grubler_mobility() -> TourResult:
+    """Grübler's formula: the four-bar (M = 1) and the three-finger hand of figure 4.7 (M = 6)."""
+    from mechmanip.planar import grubler
+
+    four_bar = grubler(4, [1, 1, 1, 1])
+    # palm + 9 finger links + object; 9 revolute joints and 3 spherical (point) contacts
+    hand = grubler(11, [1] * 9 + [3] * 3, spatial=True)
+    return TourResult(
+        "Grübler mobility: four-bar and three-finger hand",
+        "section 2.6, eq. 2.21-2.25; section 4.3, figure 4.7",
+        f"four-bar M = {four_bar}, hand M = {hand}",
+        "four-bar M = 1, hand M = 6",
+        four_bar == 1 and hand == 6,
+    )
+
+
+def planar_instantaneous_center() -> TourResult:
+    """Section 5.6: the instantaneous centre (-vy/w, vx/w) has zero velocity."""
+    from mechmanip.planar import instantaneous_center
+    from mechmanip.screws import PlanarTwist
+
+    twist = PlanarTwist(1.0, 4.0, 2.0)
+    ic = instantaneous_center(twist)
+    c = ic.euclidean
+    ok = bool(np.allclose(c, [-2.0, 0.5])) and ic.sign == 1
+    ok = ok and bool(np.allclose(twist.velocity_at(c), 0.0))
+    ok = ok and instantaneous_center(PlanarTwist(1.0, 0.0, 0.0)).is_at_infinity()
+    return TourResult(
+        "instantaneous centre of the planar twist (1, 4, 2)",
+        "section 5.6, eq. 3.169",
+        f"({c[0]:g}, {c[1]:g}) with sign {ic.sign:+d}; (1, 0, 0) at infinity",
+        "(-2, 0.5) with sign +1; a translation's centre is at infinity",
+        ok,
+    )
+
+
 EXAMPLES: list[TourExample] = [
     cube_face_diagonals,
     six_fingers_on_cube,
     planar_restriction,
     frictionless_contact_wrench,
+    planar_instantaneous_center,
+    grubler_mobility,
 ]
 
 
