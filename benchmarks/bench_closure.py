@@ -1,0 +1,125 @@
+"""Force-closure timings: mechmanip against cvxpy+Clarabel, scipy linprog and qhull, in one run.
+
+Run with ``python benchmarks/bench_closure.py [--grasps N]``. Prints the time per
+grasp of each method and the ratio to mechmanip. Not part of the unit suite.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from collections.abc import Callable
+
+import cvxpy as cp
+import numpy as np
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, QhullError
+
+from mechmanip import Contact, wrench_matrix
+from mechmanip.convex.closure import force_closure, force_closure_planar_batch
+
+
+def planar_grasp(rng: np.random.Generator, n: int = 4) -> list[Contact]:
+    ang = rng.uniform(0, 2 * np.pi, n)
+    pts = np.column_stack([np.cos(ang), np.sin(ang)])
+    nang = ang + np.pi + rng.normal(0, 0.5, n)
+    nrm = np.column_stack([np.cos(nang), np.sin(nang)])
+    return [Contact(p, q, mu=0.3) for p, q in zip(pts, nrm, strict=True)]
+
+
+def spatial_grasp(rng: np.random.Generator, n: int = 4) -> list[Contact]:
+    pts = rng.normal(size=(n, 3))
+    return [Contact.from_direction(p, -p + rng.normal(0, 0.3, 3), mu=0.5) for p in pts]
+
+
+def by_cvxpy(w: np.ndarray) -> bool:
+    k = cp.Variable(w.shape[1])
+    s = cp.Variable()
+    prob = cp.Problem(cp.Maximize(s), [w @ k == 0, k >= s, cp.sum(k) == 1])
+    prob.solve(solver=cp.CLARABEL)
+    return bool(prob.value > 1e-9) and np.linalg.matrix_rank(w) == w.shape[0]
+
+
+def by_linprog(w: np.ndarray) -> bool:
+    d, k = w.shape
+    c = np.zeros(k + 1)
+    c[-1] = -1.0
+    a_eq = np.vstack([np.hstack([w, np.zeros((d, 1))]), np.hstack([np.ones(k), [0.0]])])
+    b_eq = np.concatenate([np.zeros(d), [1.0]])
+    a_ub = np.hstack([-np.eye(k), np.ones((k, 1))])
+    lp = linprog(c, A_ub=a_ub, b_ub=np.zeros(k), A_eq=a_eq, b_eq=b_eq, bounds=(None, None))
+    return bool(-lp.fun > 1e-9) and np.linalg.matrix_rank(w) == d
+
+
+def by_qhull(w: np.ndarray) -> bool:
+    try:
+        hull = ConvexHull(w.T)
+    except QhullError:
+        return False
+    return bool(np.all(hull.equations[:, -1] < 0))
+
+
+def per_call(fn: Callable[[], object], repeat: int) -> float:
+    fn()
+    start = time.perf_counter()
+    for _ in range(repeat):
+        fn()
+    return (time.perf_counter() - start) / repeat
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--grasps", type=int, default=10_000, help="batch size")
+    parser.add_argument("--repeat", type=int, default=300, help="repetitions of single calls")
+    args = parser.parse_args()
+    rng = np.random.default_rng(0)
+    for label, make, edges in (
+        ("planar, 4 contacts", planar_grasp, 8),
+        ("spatial, 4 x 8 edges", spatial_grasp, 8),
+    ):
+        grasp = make(rng)
+        w, _ = wrench_matrix(grasp, edges=edges)
+        times = {
+            "mechmanip": per_call(lambda g=grasp, e=edges: force_closure(g, edges=e), args.repeat),
+            "cvxpy+clarabel": per_call(lambda w=w: by_cvxpy(w), max(10, args.repeat // 30)),
+            "scipy linprog": per_call(lambda w=w: by_linprog(w), max(20, args.repeat // 10)),
+            "qhull": per_call(lambda w=w: by_qhull(w), args.repeat),
+        }
+        base = times["mechmanip"]
+        print(f"\n{label}: one grasp")
+        for name, t in times.items():
+            print(f"  {name:16s} {t * 1e6:10.1f} us   ratio to mechmanip {t / base:8.2f}")
+    # batches
+    n = args.grasps
+    grasps = [planar_grasp(rng) for _ in range(n)]
+    pts = np.array([[c.point for c in g] for g in grasps])
+    nrm = np.array([[c.normal for c in g] for g in grasps])
+    start = time.perf_counter()
+    force_closure_planar_batch(pts, nrm, 0.3)
+    t_batch = time.perf_counter() - start
+    start = time.perf_counter()
+    for g in grasps[: n // 10]:
+        by_qhull(wrench_matrix(g)[0])
+    t_qhull = (time.perf_counter() - start) * 10
+    print(
+        f"\nplanar batch of {n}: mechmanip {n / t_batch:,.0f} grasps/s; "
+        f"qhull loop {n / t_qhull:,.0f} grasps/s; ratio {t_qhull / t_batch:.1f}"
+    )
+    sgrasps = [spatial_grasp(rng) for _ in range(n // 10)]
+    start = time.perf_counter()
+    for g in sgrasps:
+        force_closure(g)
+    t_s = time.perf_counter() - start
+    start = time.perf_counter()
+    for g in sgrasps[: len(sgrasps) // 5]:
+        by_qhull(wrench_matrix(g)[0])
+    t_sq = (time.perf_counter() - start) * 5
+    m = len(sgrasps)
+    print(
+        f"spatial loop of {m}: mechmanip {m / t_s:,.0f} grasps/s; "
+        f"qhull loop {m / t_sq:,.0f} grasps/s; ratio {t_sq / t_s:.1f}"
+    )
+
+
+if __name__ == "__main__":
+    main()
