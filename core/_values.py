@@ -51,6 +51,7 @@ class ArrayValue:
 
     def __hash__(self) -> int:
         parts = tuple(
-            (v.shape, v.tobytes()) if isinstance(v, np.ndarray) else v for v in self._fields()
+            (v.shape, (v + 0.0).tobytes()) if isinstance(v, np.ndarray) else v
+            for v in self._fields()
         )
         return hash((type(self).__name__, parts))

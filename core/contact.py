@@ -91,7 +91,7 @@ def tangent_basis(normal: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
     >>> bool(np.allclose(np.cross(t[0], t[1]), [0, 0, 1]))
     True
     """
-    n = np.asarray(normal, dtype=np.float64)
+    n = as_vector_of_size(normal, (2, 3), name="normal")
     if n.shape == (2,):
         u = as_unit_vector(n, 2, name="normal", atol=atol)
         return np.array([[-u[1], u[0]]])
@@ -239,7 +239,7 @@ class Contact(ArrayValue):
         length = float(np.linalg.norm(d))
         if length == 0.0:
             raise NormalError("Expected a non-zero normal direction, got the zero vector")
-        return cls(point, d / length, mu, ContactModel(model), torsion)
+        return cls(point, d / length, mu, model, torsion)
 
     @classmethod
     def frictionless(cls, point: ArrayLike, normal: ArrayLike) -> Contact:
@@ -329,8 +329,7 @@ class Contact(ArrayValue):
         >>> g.shape
         (4, 6)
         """
-        if isinstance(edges, bool) or int(edges) != edges or edges < 3:
-            raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+        _check_edges(edges)
         return _generators(self, int(edges), inscribed)
 
     def friction_cone(self) -> FrictionConeData:
@@ -347,6 +346,15 @@ class Contact(ArrayValue):
             if self.model is ContactModel.SOFT_FINGER:
                 cols.append(self.torsion * self._torsion_wrench())
         return FrictionConeData(frozen_copy(np.column_stack(cols)))
+
+
+def _check_edges(edges: int) -> None:
+    try:
+        integral = not isinstance(edges, bool) and float(edges).is_integer()
+    except (TypeError, ValueError):
+        integral = False
+    if not integral or edges < 3:
+        raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
 
 
 def _wrenches_of_forces(point: FloatArray, forces: FloatArray) -> FloatArray:
@@ -416,8 +424,7 @@ def wrench_matrix(
     dims = {c.dim for c in items}
     if len(dims) != 1:
         raise ValidationError("Expected all contacts to be planar or all spatial, got a mixture")
-    if isinstance(edges, bool) or int(edges) != edges or edges < 3:
-        raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+    _check_edges(edges)
     if all(c.model is not ContactModel.SOFT_FINGER for c in items):
         return _stacked_generators(items, int(edges), inscribed)
     blocks = [_generators(c, int(edges), inscribed) for c in items]

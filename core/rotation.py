@@ -135,7 +135,10 @@ def differential_rotation(omega: ArrayLike, dt: float = 1.0) -> FloatArray:
     >>> differential_rotation([0, 0, 1e-3]) @ [1, 0, 0]
     array([1.   , 0.001, 0.   ])
     """
-    return np.eye(3) + float(dt) * cross_matrix(omega)
+    step = float(dt)
+    if not math.isfinite(step):
+        raise ValidationError(f"Expected dt to be a finite number, got {dt!r}")
+    return np.eye(3) + step * cross_matrix(omega)
 
 
 # ----------------------------------------------------------------------------
@@ -587,7 +590,7 @@ def random_quaternions(n: int, *, rng: np.random.Generator | int | None = None) 
     >>> q.shape, bool(abs(np.linalg.norm(q, axis=1) - 1).max() < 1e-15)
     ((3, 4), True)
     """
-    if isinstance(n, bool) or int(n) != n or n < 0:
+    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 0:
         raise ValidationError(f"Expected n to be a non-negative integer, got {n!r}")
     gen = np.random.default_rng(rng)
     q: FloatArray = gen.standard_normal((int(n), 4))

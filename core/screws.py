@@ -607,6 +607,7 @@ def lines_intersect(l1: Line, l2: Line, *, atol: float = 1e-9) -> bool:
     >>> lines_intersect(line_through([0, 0, 0], [1, 0, 0]), line_through([0, 0, 1], [0, 1, 0]))
     False
     """
+
     def size(line: Line) -> float:
         return float(np.linalg.norm(line.moment if line.is_at_infinity else line.direction))
 
@@ -831,7 +832,8 @@ def classify_reciprocity(
 ) -> Reciprocity:
     """Whether two screws are reciprocal, repelling or contrary (def. 3.3).
 
-    ``atol`` is relative to the product of the coordinate norms.
+    ``atol`` is relative to the product of the norms of both screws' coordinates
+    taken about a point of ``a``'s axis, so the answer does not depend on the origin.
 
     Examples
     --------
@@ -841,9 +843,23 @@ def classify_reciprocity(
     x = _as_screw(a, "a")
     y = _as_screw(b, "b")
     value = reciprocal_product(x, y)
-    if abs(value) <= atol * float(np.linalg.norm(x) * np.linalg.norm(y)):
+    if abs(value) <= atol * _product_scale(x, y):
         return Reciprocity.RECIPROCAL
     return Reciprocity.REPELLING if value > 0 else Reciprocity.CONTRARY
+
+
+def _product_scale(a: FloatArray, b: FloatArray) -> float:
+    """A translation-invariant size for ``|a * b|``: the norms of both screws' coordinates
+    taken about a point ``r`` of ``a``'s axis (the product is the same about any point)."""
+    s, s0 = a[:3], a[3:]
+    w, w0 = b[:3], b[3:]
+    ss = float(s @ s)
+    r = np.cross(s, s0) / ss if ss > 0.0 else np.zeros(3)
+    b0_r = w0 - np.cross(r, w)
+    a0_r = s0 - np.cross(r, s)
+    size_a = math.sqrt(ss + float(a0_r @ a0_r))
+    size_b = math.sqrt(float(w @ w) + float(b0_r @ b0_r))
+    return size_a * size_b
 
 
 def _constraint_matrix(screws: ArrayLike | list[Line]) -> FloatArray:
@@ -914,8 +930,9 @@ def twist_is_feasible(
     """
     t = _as_screw(twist, "twist")
     a = _constraint_matrix(screws)
+    # rows of a are (c0, c); the screws themselves are (c, c0)
     products = a @ t
-    scale = atol * float(np.linalg.norm(t)) * np.linalg.norm(a, axis=1)
+    scale = atol * np.array([_product_scale(np.concatenate((row[3:], row[:3])), t) for row in a])
     if unilateral:
         return bool(np.all(products >= -scale))
     return bool(np.all(np.abs(products) <= scale))

@@ -261,7 +261,7 @@ def as_positive(value: float, *, name: str = "value", allow_zero: bool = False) 
         raise NonFiniteError(f"Expected {name} to be finite, got {value!r}")
     if x < 0.0 or (x == 0.0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
-        raise ShapeError(f"Expected {name} {bound}, got {value!r}")
+        raise ValidationError(f"Expected {name} {bound}, got {value!r}")
     return x
 
 

@@ -1,4 +1,4 @@
-"""The distribution's layout: every sub-package folder is listed, names are mapped, tools configured."""
+"""The distribution's layout: sub-package folders listed, names mapped, tools configured."""
 
 from __future__ import annotations
 
@@ -28,7 +28,8 @@ def _folder_packages() -> set[str]:
 def test_every_subpackage_folder_is_listed_in_packages() -> None:
     listed = set(SETUPTOOLS["packages"])
     on_disk = _folder_packages()
-    assert on_disk - listed == set(), f"folders missing from [tool.setuptools] packages: {on_disk - listed}"
+    missing = on_disk - listed
+    assert missing == set(), f"folders missing from [tool.setuptools] packages: {missing}"
     assert listed - on_disk == set(), f"packages listed without a folder: {listed - on_disk}"
 
 

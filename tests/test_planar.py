@@ -680,7 +680,7 @@ def test_four_bar_errors() -> None:
         four_bar_poses([0, 0], [2.5, 0], 1.0, 1.0, 1.0, [0.0, math.pi])
     with pytest.raises(ValidationError, match="branch to be"):
         four_bar_poses(*FOUR_BAR, [0.0], branch=0)
-    with pytest.raises(ShapeError, match="crank > 0"):
+    with pytest.raises(ValidationError, match="crank > 0"):
         four_bar_poses([0, 0], [2, 0], -1.0, 2.0, 1.0, [0.0])
     with pytest.raises(ShapeError, match=r"crank_angles as an array of shape \(n,\)"):
         four_bar_poses(*FOUR_BAR, 0.5)
