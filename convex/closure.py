@@ -48,7 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.contact import Contact, wrench_matrix
+from mechmanip.contact import Contact, validate_contacts, wrench_matrix
 from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.tolerances import RANK_RTOL
@@ -122,18 +122,6 @@ class ClosureResult(ArrayValue):
     def holds(self) -> bool:
         """Whether closure holds."""
         return self.status is ClosureStatus.CLOSURE
-
-
-def _contacts(contacts: Sequence[Contact]) -> list[Contact]:
-    items = list(contacts)
-    if not items:
-        raise ValidationError("Expected at least one contact, got an empty contact list")
-    for i, c in enumerate(items):
-        if not isinstance(c, Contact):
-            raise ValidationError(f"Expected contacts[{i}] to be a Contact, got {type(c).__name__}")
-    if len({c.dim for c in items}) != 1:
-        raise ValidationError("Expected all contacts planar or all spatial, got a mixture")
-    return items
 
 
 def _scaled(w: FloatArray, torque_scale: float) -> FloatArray:
@@ -314,7 +302,7 @@ def force_closure(
     False
     """
     start = time.perf_counter()
-    items = _contacts(contacts)
+    items = validate_contacts(contacts)
     scale = as_positive(torque_scale, name="torque_scale")
     if friction == "pyramid":
         return _pyramid_closure(
@@ -346,7 +334,7 @@ def form_closure(
     False
     """
     start = time.perf_counter()
-    items = [Contact.frictionless(c.point, c.normal) for c in _contacts(contacts)]
+    items = [Contact.frictionless(c.point, c.normal) for c in validate_contacts(contacts)]
     scale = as_positive(torque_scale, name="torque_scale")
     return _pyramid_closure(
         items, edges=4, inscribed=True, torque_scale=scale, atol=atol, rtol=rtol, start=start

@@ -51,6 +51,7 @@ __all__ = [
     "FrictionConeData",
     "planar_cross",
     "tangent_basis",
+    "validate_contacts",
     "wrench_matrix",
 ]
 
@@ -390,6 +391,34 @@ def _generators(contact: Contact, edges: int, inscribed: bool) -> FloatArray:
     return rows
 
 
+def validate_contacts(contacts: Sequence[Contact]) -> list[Contact]:
+    """Check a non-empty sequence of contacts, all planar or all spatial; return it as a list.
+
+    Raises
+    ------
+    ValidationError
+        For an empty list, a non-Contact item, or a mixture of planar and spatial contacts.
+
+    Examples
+    --------
+    >>> len(validate_contacts([Contact([0, 0], [0, 1])]))
+    1
+    >>> validate_contacts([])
+    Traceback (most recent call last):
+    ...
+    mechmanip.errors.ValidationError: Expected at least one contact, got an empty contact list
+    """
+    items = list(contacts)
+    if not items:
+        raise ValidationError("Expected at least one contact, got an empty contact list")
+    for i, c in enumerate(items):
+        if not isinstance(c, Contact):
+            raise ValidationError(f"Expected contacts[{i}] to be a Contact, got {type(c).__name__}")
+    if len({c.dim for c in items}) != 1:
+        raise ValidationError("Expected all contacts to be planar or all spatial, got a mixture")
+    return items
+
+
 def wrench_matrix(
     contacts: Sequence[Contact], *, edges: int = 4, inscribed: bool = True
 ) -> tuple[FloatArray, IntArray]:
@@ -415,15 +444,7 @@ def wrench_matrix(
     >>> W.shape, owner.tolist()
     ((3, 2), [0, 1])
     """
-    items = list(contacts)
-    if not items:
-        raise ValidationError("Expected at least one contact, got none")
-    for i, c in enumerate(items):
-        if not isinstance(c, Contact):
-            raise ValidationError(f"Expected contacts[{i}] to be a Contact, got {type(c).__name__}")
-    dims = {c.dim for c in items}
-    if len(dims) != 1:
-        raise ValidationError("Expected all contacts to be planar or all spatial, got a mixture")
+    items = validate_contacts(contacts)
     _check_edges(edges)
     if all(c.model is not ContactModel.SOFT_FINGER for c in items):
         return _stacked_generators(items, int(edges), inscribed)

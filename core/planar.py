@@ -53,10 +53,10 @@ import numpy as np
 import numpy.typing as npt
 
 from mechmanip._values import ArrayValue
-from mechmanip.errors import NonFiniteError, ShapeError, ValidationError
+from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.tolerances import GEOMETRY_ATOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, BoolArray, FloatArray
-from mechmanip.validation import as_finite_array, as_positive, as_vector, frozen_copy
+from mechmanip.validation import as_finite_array, as_positive, as_real, as_vector, frozen_copy
 
 __all__ = [
     "Centrodes",
@@ -655,13 +655,7 @@ def wrench_from_dual(dual: OrientedPoint | ArrayLike, *, moment: float | None = 
 
 
 def _as_angle(value: float, name: str) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ShapeError(f"Expected {name} to be a real number, got {value!r}") from None
-    if not math.isfinite(x):
-        raise NonFiniteError(f"Expected {name} to be finite, got {value!r}")
-    return x
+    return as_real(value, name=name)
 
 
 def _wrap_angle(theta: float) -> float:

@@ -43,6 +43,7 @@ __all__ = [
     "as_friction",
     "as_matrix",
     "as_positive",
+    "as_real",
     "as_rotation_matrix",
     "as_unit_vector",
     "as_vector",
@@ -245,6 +246,27 @@ def as_friction(value: float, *, name: str = "mu") -> float:
     return mu
 
 
+def as_real(value: float, *, name: str = "value") -> float:
+    """Return ``value`` as a finite float.
+
+    Examples
+    --------
+    >>> as_real(3, name="angle")
+    3.0
+    >>> as_real(float("nan"), name="angle")
+    Traceback (most recent call last):
+    ...
+    mechmanip.errors.NonFiniteError: Expected angle to be finite, got nan
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ShapeError(f"Expected {name} to be a real number, got {value!r}") from None
+    if not math.isfinite(x):
+        raise NonFiniteError(f"Expected {name} to be finite, got {value!r}")
+    return x
+
+
 def as_positive(value: float, *, name: str = "value", allow_zero: bool = False) -> float:
     """Return ``value`` as a finite positive float (or non-negative with ``allow_zero``).
 
@@ -253,12 +275,7 @@ def as_positive(value: float, *, name: str = "value", allow_zero: bool = False) 
     >>> as_positive(2, name="length")
     2.0
     """
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ShapeError(f"Expected {name} to be a real number, got {value!r}") from None
-    if not math.isfinite(x):
-        raise NonFiniteError(f"Expected {name} to be finite, got {value!r}")
+    x = as_real(value, name=name)
     if x < 0.0 or (x == 0.0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
         raise ValidationError(f"Expected {name} {bound}, got {value!r}")
