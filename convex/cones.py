@@ -28,13 +28,15 @@ array([1., 2.])
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import nnls as _scipy_nnls
 
 from mechmanip._values import ArrayValue
-from mechmanip.convex.nnls import nnls_checked
+from mechmanip.convex.nnls import lawson_hanson, nnls_checked
 from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.tolerances import RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
@@ -222,43 +224,48 @@ def cone_is_full_space(
 
 
 def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> FullSpaceTest:
+    """Theorem 5.5 by one NNLS solve; both certificates are checked before returning.
+
+    SciPy's NNLS is used directly; if its answer fails the certificate check (it
+    is then not a KKT point), the checked Lawson-Hanson solver is used instead.
+    """
     k, d = g.shape
-    scale = _scale(g)
+    wt = g.T
+    scale = max(float(g.max()), -float(g.min()), 1e-300)  # max-norm scale of the data
     tol = atol * scale * max(1.0, float(k))
-    c = g.sum(axis=0)
-    x = nnls_checked(g.T, -c)
-    r = g.T @ x + c
-    res = float(np.linalg.norm(r))
-    if res > tol:
-        # -c is outside pos(G): the KKT residual is an escape direction, G r >= 0.
-        t = r / res + 0.0
-        worst = float(np.min(g @ t))
-        if worst < -tol:
-            raise CertificateError(
-                f"full-space test: escape direction check failed (min G t = {worst:.3g})"
+    c = wt.sum(axis=1)
+    for attempt in range(2):
+        x = _scipy_nnls(wt, -c)[0] if attempt == 0 else lawson_hanson(wt, -c)
+        r = wt @ x + c
+        res = math.sqrt(float(r @ r))
+        if res > tol:
+            # -c is outside pos(G): the KKT residual is an escape direction, G r >= 0.
+            t = r / res + 0.0
+            if float((g @ t).min()) >= -tol:
+                c_norm = math.sqrt(float(c @ c))
+                margin = -res / c_norm if c_norm > 0.0 else -1.0
+                sv = np.linalg.svd(g, compute_uv=False)
+                rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
+                return FullSpaceTest(
+                    False, None, frozen_copy(t), margin, rank, time.perf_counter() - start
+                )
+            continue  # not a KKT point: retry with the reference solver
+        sv = np.linalg.svd(g, compute_uv=False)
+        rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
+        if rank < d:
+            # a twist reciprocal to every generator: both it and its negative escape
+            vt = np.linalg.svd(g, full_matrices=True)[2]
+            t = vt[-1] / float(np.linalg.norm(vt[-1]))
+            if float(np.max(np.abs(g @ t))) > 2.0 * rtol * float(sv[0]) + atol * scale:
+                raise CertificateError("full-space test: the null twist failed its check")
+            seconds = time.perf_counter() - start
+            return FullSpaceTest(False, None, frozen_copy(t), -1.0, rank, seconds)
+        multipliers = (1.0 + x) / float(k + x.sum())
+        e = wt @ multipliers
+        err = math.sqrt(float(e @ e))
+        if err <= 10.0 * tol / k:
+            margin = float(multipliers.min()) * k
+            return FullSpaceTest(
+                True, frozen_copy(multipliers), None, margin, rank, time.perf_counter() - start
             )
-        c_norm = float(np.linalg.norm(c))
-        margin = -res / c_norm if c_norm > 0.0 else -1.0
-        rank = int(np.linalg.matrix_rank(g, tol=rtol * scale))
-        return FullSpaceTest(False, None, frozen_copy(t), margin, rank, time.perf_counter() - start)
-    sv = np.linalg.svd(g, compute_uv=False)
-    rank = int(np.sum(sv > rtol * float(sv[0])))
-    if rank < d:
-        # a twist reciprocal to every generator: both it and its negative escape
-        _, _, vt = np.linalg.svd(g, full_matrices=True)
-        t = vt[-1] / float(np.linalg.norm(vt[-1]))
-        worst = float(np.max(np.abs(g @ t)))
-        if worst > 2.0 * rtol * float(sv[0]) + atol * scale:
-            raise CertificateError(f"full-space test: null twist check failed ({worst:.3g})")
-        return FullSpaceTest(False, None, frozen_copy(t), -1.0, rank, time.perf_counter() - start)
-    multipliers = 1.0 + x
-    multipliers = multipliers / float(multipliers.sum())
-    err = float(np.linalg.norm(g.T @ multipliers))
-    if not np.all(multipliers > 0.0) or err > 10.0 * tol:
-        raise CertificateError(
-            f"full-space test: positive combination check failed (|G^T k| = {err:.3g})"
-        )
-    margin = float(multipliers.min()) * k
-    return FullSpaceTest(
-        True, frozen_copy(multipliers), None, margin, rank, time.perf_counter() - start
-    )
+    raise CertificateError("full-space test: no NNLS solver produced a certificate that checks")

@@ -35,7 +35,11 @@ class ArrayValue:
     __slots__ = ()
 
     def _fields(self) -> tuple[Any, ...]:
-        return tuple(getattr(self, f.name) for f in dataclasses.fields(self))  # type: ignore[arg-type]
+        return tuple(
+            getattr(self, f.name)
+            for f in dataclasses.fields(self)  # type: ignore[arg-type]
+            if f.compare
+        )
 
     def __eq__(self, other: object) -> bool:
         if type(other) is not type(self):

@@ -29,7 +29,7 @@ from __future__ import annotations
 import enum
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -182,6 +182,7 @@ class Contact(ArrayValue):
     mu: float
     model: ContactModel
     torsion: float
+    _cache: dict[tuple[int, bool], FloatArray] = field(repr=False, compare=False)
 
     def __init__(
         self,
@@ -219,6 +220,8 @@ class Contact(ArrayValue):
         object.__setattr__(self, "mu", mu)
         object.__setattr__(self, "model", model)
         object.__setattr__(self, "torsion", torsion)
+        # generators are computed once per (edges, inscribed) and shared read-only
+        object.__setattr__(self, "_cache", {})
 
     @classmethod
     def from_direction(
@@ -331,7 +334,15 @@ class Contact(ArrayValue):
         (4, 6)
         """
         _check_edges(edges)
-        return _generators(self, int(edges), inscribed)
+        return self._cached_generators(int(edges), bool(inscribed)).copy()
+
+    def _cached_generators(self, edges: int, inscribed: bool) -> FloatArray:
+        key = (edges, inscribed) if self.dim == 3 else (0, True)
+        rows = self._cache.get(key)
+        if rows is None:
+            rows = frozen_copy(_generators(self, edges, inscribed))
+            self._cache[key] = rows
+        return rows
 
     def friction_cone(self) -> FrictionConeData:
         """The exact friction cone as a linear image of a second-order cone.
@@ -446,9 +457,16 @@ def wrench_matrix(
     """
     items = validate_contacts(contacts)
     _check_edges(edges)
-    if all(c.model is not ContactModel.SOFT_FINGER for c in items):
-        return _stacked_generators(items, int(edges), inscribed)
-    blocks = [_generators(c, int(edges), inscribed) for c in items]
+    edges, inscribed = int(edges), bool(inscribed)
+    key = (edges, inscribed) if items[0].dim == 3 else (0, True)
+    if any(key not in c._cache for c in items) and all(
+        c.model is not ContactModel.SOFT_FINGER for c in items
+    ):
+        w, owner = _stacked_generators(items, edges, inscribed)
+        for i, c in enumerate(items):
+            c._cache.setdefault(key, frozen_copy(w[:, owner == i].T))
+        return w, owner
+    blocks = [c._cached_generators(edges, inscribed) for c in items]
     owner = np.concatenate([np.full(b.shape[0], i, dtype=np.int64) for i, b in enumerate(blocks)])
     return np.vstack(blocks).T.copy(), owner
 
