@@ -51,6 +51,7 @@ from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
 from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
 from mechmanip.errors import CertificateError, SolverError, ValidationError
+from mechmanip.screws import power_covector
 from mechmanip.tolerances import RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_finite_array, as_positive, frozen_copy
@@ -91,8 +92,9 @@ class ClosureResult(ArrayValue):
         Closure: strictly positive ``k`` (pyramid) or forces ``y`` strictly
         inside their cones (exact), with ``W k = 0``, scaled to ``sum = 1``.
     escape_twist : numpy.ndarray or None
-        No closure: a unit twist ``t`` with ``W^T t >= 0``: a motion that no
-        contact wrench can resist (every contact does non-negative power).
+        No closure: a unit twist ``t`` (``(vx, vy, omega)`` planar, ``(omega, v0)``
+        spatial) on which every contact wrench does non-negative power,
+        ``W^T power_covector(t) >= 0``: a motion no contact can resist.
     rank : int
         Rank of ``W``.
     solver : str
@@ -152,7 +154,7 @@ def _pyramid_closure(
         frozen_copy(w),
         owner,
         test.multipliers,
-        test.escape,
+        None if test.escape is None else frozen_copy(power_covector(test.escape)),
         test.rank,
         "nnls",
         time.perf_counter() - start,
@@ -217,7 +219,8 @@ def _clarabel_cone_closure(
         t = _check_cone_escape(blocks, vt[-1] if vt.shape[0] == d else np.eye(d)[0], atol)
         # a null twist has zero power against every contact: t and -t both escape
         return ClosureResult(
-            ClosureStatus.NOT_CLOSURE, -1.0, frozen_copy(b_all), owner, None, frozen_copy(t),
+            ClosureStatus.NOT_CLOSURE, -1.0, frozen_copy(b_all), owner, None,
+            frozen_copy(power_covector(t)),
             rank, "clarabel", time.perf_counter() - start,
         )  # fmt: skip
     c = b_all[:, np.cumsum([0] + [b.shape[1] for b in blocks[:-1]])].sum(axis=1)
@@ -244,7 +247,7 @@ def _clarabel_cone_closure(
         margin = -float(np.linalg.norm(z)) / max(1.0, float(np.linalg.norm(np.asarray(sol.z))))
         return ClosureResult(
             ClosureStatus.NOT_CLOSURE, min(margin, -1e-300), frozen_copy(b_all), owner, None,
-            frozen_copy(t), rank, "clarabel", time.perf_counter() - start,
+            frozen_copy(power_covector(t)), rank, "clarabel", time.perf_counter() - start,
         )  # fmt: skip
     raise SolverError(f"Clarabel failed on the exact-cone closure problem: status {status}")
 

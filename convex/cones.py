@@ -36,8 +36,8 @@ import numpy as np
 from scipy.optimize import nnls as _scipy_nnls
 
 from mechmanip._values import ArrayValue
-from mechmanip.convex.nnls import lawson_hanson, nnls_checked
-from mechmanip.errors import CertificateError, ValidationError
+from mechmanip.convex.nnls import nnls_checked, reference_nnls
+from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.tolerances import RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_vector, frozen_copy
@@ -227,7 +227,7 @@ def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> Ful
     """Theorem 5.5 by one NNLS solve; both certificates are checked before returning.
 
     SciPy's NNLS is used directly; if its answer fails the certificate check (it
-    is then not a KKT point), the checked Lawson-Hanson solver is used instead.
+    is then not a KKT point), the slower reference BVLS solver is used instead.
     """
     k, d = g.shape
     wt = g.T
@@ -235,7 +235,7 @@ def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> Ful
     tol = atol * scale * max(1.0, float(k))
     c = wt.sum(axis=1)
     for attempt in range(2):
-        x = _scipy_nnls(wt, -c)[0] if attempt == 0 else lawson_hanson(wt, -c)
+        x = _scipy_nnls(wt, -c)[0] if attempt == 0 else reference_nnls(wt, -c)
         r = wt @ x + c
         res = math.sqrt(float(r @ r))
         if res > tol:
@@ -268,4 +268,56 @@ def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> Ful
             return FullSpaceTest(
                 True, frozen_copy(multipliers), None, margin, rank, time.perf_counter() - start
             )
-    raise CertificateError("full-space test: no NNLS solver produced a certificate that checks")
+    return _full_space_lp(g, tol=tol, rtol=rtol, start=start)
+
+
+def _full_space_lp(g: FloatArray, *, tol: float, rtol: float, start: float) -> FullSpaceTest:
+    """Fallback near the boundary of closure, where NNLS residuals are too small to give a
+    usable escape direction: decide by the LP ``max s : G t >= s, |t|_inf <= 1``
+    (HiGHS). ``s > -tol`` gives an escape ``t`` (``G t >= -tol``); otherwise the
+    dual LP ``max s : G^T k = 0, k >= s, sum k = 1`` gives the positive multipliers.
+    """
+    from scipy.optimize import linprog
+
+    k, d = g.shape
+    sv = np.linalg.svd(g, compute_uv=False)
+    rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
+    cost = np.zeros(d + 1)
+    cost[-1] = -1.0
+    primal = linprog(
+        cost,
+        A_ub=np.hstack([-g, np.ones((k, 1))]),
+        b_ub=np.zeros(k),
+        bounds=[(-1.0, 1.0)] * d + [(None, None)],
+        method="highs",
+    )
+    if primal.status != 0:
+        raise SolverError(f"full-space test: HiGHS failed on the escape LP ({primal.message})")
+    t = np.asarray(primal.x[:d], dtype=np.float64)
+    if -float(primal.fun) > -tol and np.any(t):
+        t = t / float(np.linalg.norm(t)) + 0.0
+        if float((g @ t).min()) >= -tol * math.sqrt(d):
+            return FullSpaceTest(
+                False, None, frozen_copy(t), 0.0, rank, time.perf_counter() - start
+            )
+    cost = np.zeros(k + 1)
+    cost[-1] = -1.0
+    dual = linprog(
+        cost,
+        A_ub=np.hstack([-np.eye(k), np.ones((k, 1))]),
+        b_ub=np.zeros(k),
+        A_eq=np.vstack([np.hstack([g.T, np.zeros((d, 1))]), np.hstack([np.ones(k), [0.0]])]),
+        b_eq=np.concatenate([np.zeros(d), [1.0]]),
+        bounds=[(0.0, None)] * k + [(None, None)],
+        method="highs",
+    )
+    if dual.status != 0 or rank < d:
+        raise CertificateError("full-space test: no solver produced a certificate that checks")
+    multipliers = np.asarray(dual.x[:k], dtype=np.float64)
+    e = g.T @ multipliers
+    if not float(multipliers.min()) > 0.0 or math.sqrt(float(e @ e)) > 10.0 * tol:
+        raise CertificateError("full-space test: the LP multipliers failed their check")
+    margin = float(multipliers.min()) * k
+    return FullSpaceTest(
+        True, frozen_copy(multipliers), None, margin, rank, time.perf_counter() - start
+    )

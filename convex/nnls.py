@@ -4,9 +4,8 @@
 :func:`scipy.optimize.nnls`; its answer is accepted only if it satisfies the
 KKT conditions (see :func:`kkt_violation`), because SciPy has been seen to return a wrong
 solution with a reported residual of zero on small, well-posed problems. When
-the check fails, a plain Lawson-Hanson active-set solver (Lawson and Hanson,
-*Solving Least Squares Problems*, 1974, ch. 23) written here in NumPy is run
-instead.
+the check fails, SciPy's bounded-variable least squares (BVLS, slower but
+robust on degenerate problems) is run instead.
 
 Examples
 --------
@@ -25,7 +24,7 @@ from scipy.optimize import nnls as _scipy_nnls
 from mechmanip.errors import SolverError
 from mechmanip.typing import FloatArray
 
-__all__ = ["NNLS_KKT_RTOL", "kkt_violation", "lawson_hanson", "nnls_checked"]
+__all__ = ["NNLS_KKT_RTOL", "kkt_violation", "nnls_checked", "reference_nnls"]
 
 #: Relative tolerance of the KKT check of an NNLS solution.
 NNLS_KKT_RTOL: float = 1e-9
@@ -52,50 +51,26 @@ def kkt_violation(a: FloatArray, b: FloatArray, x: FloatArray) -> float:
     return max(negative_x, negative_g / scale, stationarity / scale)
 
 
-def lawson_hanson(a: FloatArray, b: FloatArray, *, max_iter: int | None = None) -> FloatArray:
-    """Lawson-Hanson active-set NNLS (reference implementation, small problems).
+def reference_nnls(a: FloatArray, b: FloatArray) -> FloatArray:
+    """NNLS by bounded-variable least squares (:func:`scipy.optimize.lsq_linear`, BVLS).
 
-    Raises
-    ------
-    SolverError
-        If the iteration bound (default ``3 n + 10``) is reached.
+    Slower than :func:`scipy.optimize.nnls` but robust on degenerate problems;
+    used as the fallback when the fast answer fails its KKT check.
 
     Examples
     --------
     >>> import numpy as np
-    >>> lawson_hanson(np.array([[1.0, 1.0]]), np.array([2.0])).sum()
-    np.float64(2.0)
+    >>> round(float(reference_nnls(np.array([[1.0, 1.0]]), np.array([2.0])).sum()), 12)
+    2.0
     """
-    m, n = a.shape
-    limit = 3 * n + 10 if max_iter is None else int(max_iter)
-    eps = np.finfo(float).eps
-    tol = 10.0 * eps * max(m, n) * max(1.0, float(np.abs(a).sum(axis=0).max()))
-    x = np.zeros(n)
-    passive = np.zeros(n, dtype=bool)
-    w = a.T @ (b - a @ x)
-    iterations = 0
-    while (~passive).any() and float(np.where(passive, -np.inf, w).max()) > tol:
-        iterations += 1
-        if iterations > limit:
-            raise SolverError(f"Lawson-Hanson NNLS did not converge in {limit} iterations")
-        passive[int(np.argmax(np.where(passive, -np.inf, w)))] = True
-        while True:
-            s = np.zeros(n)
-            s[passive] = np.linalg.lstsq(a[:, passive], b, rcond=None)[0]
-            if float(s[passive].min()) > 0.0:
-                break
-            mask = passive & (s <= 0.0)
-            alpha = float(np.min(x[mask] / (x[mask] - s[mask])))
-            x = x + alpha * (s - x)
-            passive &= x > tol
-            x[~passive] = 0.0
-        x = s
-        w = a.T @ (b - a @ x)
-    return x
+    from scipy.optimize import lsq_linear
+
+    result = lsq_linear(a, b, bounds=(0.0, np.inf), method="bvls", tol=1e-14, max_iter=1000)
+    return np.maximum(np.asarray(result.x, dtype=np.float64), 0.0)
 
 
 def nnls_checked(a: FloatArray, b: FloatArray, *, rtol: float = NNLS_KKT_RTOL) -> FloatArray:
-    """NNLS by SciPy, verified by its KKT conditions, with the Lawson-Hanson fallback.
+    """NNLS by SciPy, verified by its KKT conditions, with the BVLS fallback.
 
     Raises
     ------
@@ -114,7 +89,7 @@ def nnls_checked(a: FloatArray, b: FloatArray, *, rtol: float = NNLS_KKT_RTOL) -
         x = None
     if x is not None and kkt_violation(a, b, x) <= rtol:
         return np.asarray(x, dtype=np.float64)
-    x = lawson_hanson(a, b)
+    x = reference_nnls(a, b)
     violation = kkt_violation(a, b, x)
     if violation > rtol:
         raise SolverError(f"NNLS failed: KKT violation {violation:.3g} > {rtol:g}")

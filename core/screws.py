@@ -61,6 +61,7 @@ __all__ = [
     "line_through",
     "lines_intersect",
     "poinsot_reduction",
+    "power_covector",
     "reciprocal_product",
     "reciprocal_twists",
     "screw_axis",
@@ -482,6 +483,29 @@ class PlanarWrench:
     def to_spatial(self) -> Wrench:
         """The spatial wrench ``(fx, fy, 0, 0, 0, n)``."""
         return Wrench([self.fx, self.fy, 0.0], [0.0, 0.0, self.moment])
+
+
+def power_covector(twist: ArrayLike | Twist | PlanarTwist) -> FloatArray:
+    """The vector ``u`` with ``w . u`` = power of any wrench ``w`` on ``twist`` (eq. 5.22).
+
+    Planar twists pair with planar wrenches by the plain dot product, so ``u``
+    is the twist itself. A spatial twist ``(omega, v0)`` has power
+    ``f . v0 + n0 . omega`` with the wrench ``(f, n0)``, so ``u = (v0, omega)``.
+    The map is its own inverse: it also turns such a ``u`` back into a twist.
+
+    Examples
+    --------
+    >>> power_covector([1, 2, 3, 4, 5, 6])
+    array([4., 5., 6., 1., 2., 3.])
+    >>> power_covector([1, 2, 3])
+    array([1., 2., 3.])
+    """
+    from mechmanip.validation import as_vector_of_size
+
+    v = as_vector_of_size(np.asarray(twist, dtype=np.float64), (3, 6), name="twist")
+    if v.shape[0] == 3:
+        return v
+    return np.concatenate((v[3:], v[:3]))
 
 
 # ----------------------------------------------------------------------------

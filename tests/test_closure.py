@@ -10,6 +10,7 @@ from scipy.spatial import ConvexHull, QhullError
 from mechmanip import Contact, ValidationError, wrench_matrix
 from mechmanip.convex.closure import force_closure, force_closure_planar_batch, form_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
+from mechmanip.screws import power_covector
 
 
 def _qhull_closure(w: np.ndarray) -> tuple[bool, float]:
@@ -42,7 +43,7 @@ def _check_certificate(result, w: np.ndarray) -> None:
     else:
         t = result.escape_twist
         assert t is not None and np.linalg.norm(t) == pytest.approx(1.0)
-        assert np.min(w.T @ t) >= -1e-8
+        assert np.min(w.T @ power_covector(t)) >= -1e-8
 
 
 def test_square_with_four_fingers_is_closure_and_pinwheel_is_not() -> None:
@@ -127,7 +128,7 @@ def test_spatial_pyramids_sandwich_the_exact_cone(rng) -> None:
             y = exact.multipliers
             assert np.linalg.norm(exact.wrenches @ y) < 1e-6
         else:
-            t = exact.escape_twist
+            t = power_covector(exact.escape_twist)
             for i, c in enumerate(contacts):
                 u = c.friction_cone().basis.T @ t
                 assert u[0] >= np.linalg.norm(u[1:]) - 1e-6, i

@@ -1,0 +1,286 @@
+"""Static equilibrium with frictional contacts (Mason 2001, section 6.5).
+
+Can the contacts balance a given load? With pyramid (or exact planar)
+friction cones the question is whether ``-load`` lies in ``pos(W)``; with
+exact second-order cones it is a conic feasibility problem solved by
+Clarabel. Either way the answer carries its proof:
+
+* **equilibrium**: non-negative generator multipliers ``k`` (or cone forces)
+  with ``W k + load = 0``, summed into one force per contact;
+* **no equilibrium**: a twist ``t`` on which every wrench any contact can
+  apply does non-negative power (``W^T t >= 0``) while the load does positive
+  power (``load . t > 0``): the contacts cannot keep the load from moving the
+  body along ``t`` (Farkas's lemma).
+
+Examples
+--------
+A block resting on two supports holds its weight:
+
+>>> from mechmanip import Contact
+>>> from mechmanip.convex.equilibrium import equilibrium
+>>> supports = [Contact([-1, 0], [0, 1], mu=0.3), Contact([1, 0], [0, 1], mu=0.3)]
+>>> result = equilibrium(supports, [0.0, -2.0, 0.0])
+>>> result.holds, result.contact_forces.sum(axis=0).round(12) + 0.0
+(True, array([0., 2.]))
+
+The forces are one balancing choice: two frictional supports can also squeeze
+each other, so the individual forces are not unique (section 6.5, example 2).
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from mechmanip._values import ArrayValue
+from mechmanip.contact import Contact, validate_contacts, wrench_matrix
+from mechmanip.convex.cones import CERTIFICATE_ATOL
+from mechmanip.convex.nnls import nnls_checked
+from mechmanip.errors import CertificateError, SolverError, ValidationError
+from mechmanip.screws import power_covector
+from mechmanip.typing import ArrayLike, FloatArray, IntArray
+from mechmanip.validation import as_vector, frozen_copy
+
+__all__ = ["EquilibriumResult", "EquilibriumStatus", "equilibrium"]
+
+
+class EquilibriumStatus(enum.Enum):
+    """Outcome of an equilibrium test."""
+
+    EQUILIBRIUM = "equilibrium"
+    NO_EQUILIBRIUM = "no_equilibrium"
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class EquilibriumResult(ArrayValue):
+    """An equilibrium decision with its proof.
+
+    Attributes
+    ----------
+    status : EquilibriumStatus
+    load : numpy.ndarray
+        The applied wrench that was to be balanced.
+    multipliers : numpy.ndarray or None
+        Equilibrium: the non-negative generator multipliers (pyramid) or the
+        stacked cone forces (exact), with ``wrenches @ multipliers = -load``.
+    contact_forces : numpy.ndarray or None, shape (n, 2) or (n, 3)
+        Equilibrium: the force each contact applies to the body.
+    contact_wrenches : numpy.ndarray or None, shape (n, d)
+        Equilibrium: each contact's wrench (includes soft-finger torsion).
+    twist : numpy.ndarray or None
+        No equilibrium: a unit twist ``t`` (``(vx, vy, omega)`` planar,
+        ``(omega, v0)`` spatial) with ``wrenches^T u >= 0`` and ``load . u > 0``
+        for ``u = power_covector(t)``: every contact does non-negative power on
+        the motion, the load positive power.
+    residual : float
+        ``|wrenches @ multipliers + load|`` of the best non-negative combination.
+    wrenches : numpy.ndarray, shape (d, K)
+    owner : numpy.ndarray of int, shape (K,)
+    solver : str
+    seconds : float
+
+    Examples
+    --------
+    >>> from mechmanip import Contact
+    >>> r = equilibrium([Contact([0, 0], [0, 1])], [0.0, 1.0, 0.0])   # a load pulling away
+    >>> r.holds, r.twist
+    (False, array([0., 1., 0.]))
+    """
+
+    status: EquilibriumStatus
+    load: FloatArray
+    multipliers: FloatArray | None
+    contact_forces: FloatArray | None
+    contact_wrenches: FloatArray | None
+    twist: FloatArray | None
+    residual: float
+    wrenches: FloatArray
+    owner: IntArray
+    solver: str
+    seconds: float
+
+    @property
+    def holds(self) -> bool:
+        """Whether the contacts can balance the load."""
+        return self.status is EquilibriumStatus.EQUILIBRIUM
+
+
+def _per_contact(
+    w: FloatArray, owner: IntArray, k: FloatArray, n: int, dim: int
+) -> tuple[FloatArray, FloatArray]:
+    wrenches = np.zeros((n, w.shape[0]))
+    np.add.at(wrenches, owner, (w * k).T)
+    return wrenches[:, :dim].copy(), wrenches
+
+
+def _check_infeasible(w: FloatArray, load: FloatArray, t: FloatArray, tol: float) -> FloatArray:
+    t = t / float(np.linalg.norm(t)) + 0.0
+    if float((w.T @ t).min()) < -tol or float(load @ t) <= 0.0:
+        raise CertificateError(
+            "equilibrium: the infeasibility twist failed its check "
+            f"(min W^T t = {float((w.T @ t).min()):.3g}, load . t = {float(load @ t):.3g})"
+        )
+    return t
+
+
+def _equilibrium_pyramid(
+    items: list[Contact],
+    load: FloatArray,
+    *,
+    edges: int,
+    inscribed: bool,
+    atol: float,
+    start: float,
+) -> EquilibriumResult:
+    w, owner = wrench_matrix(items, edges=edges, inscribed=inscribed)
+    scale = max(float(np.abs(w).max()), float(np.abs(load).max()), 1e-300)
+    tol = atol * scale * max(1.0, float(w.shape[1]))
+    k = nnls_checked(w, -load)
+    r = w @ k + load
+    res = math.sqrt(float(r @ r))
+    if res <= tol:
+        forces, wrenches = _per_contact(w, owner, k, len(items), items[0].dim)
+        return EquilibriumResult(
+            EquilibriumStatus.EQUILIBRIUM, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
+            frozen_copy(wrenches), None, res, frozen_copy(w), owner, "nnls",
+            time.perf_counter() - start,
+        )  # fmt: skip
+    t = _check_infeasible(w, load, r, tol)
+    return EquilibriumResult(
+        EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
+        frozen_copy(power_covector(t)), res,
+        frozen_copy(w), owner, "nnls", time.perf_counter() - start,
+    )  # fmt: skip
+
+
+def _equilibrium_cone(
+    items: list[Contact], load: FloatArray, *, atol: float, start: float
+) -> EquilibriumResult:
+    import clarabel
+    from scipy import sparse
+
+    blocks = [np.array(c.friction_cone().basis) for c in items]
+    b_all = np.hstack(blocks)
+    d, n = b_all.shape
+    sizes = [b.shape[1] for b in blocks]
+    owner = np.repeat(np.arange(len(items), dtype=np.int64), sizes)
+    a = sparse.vstack([sparse.csc_matrix(b_all), -sparse.identity(n, format="csc")]).tocsc()
+    rhs = np.concatenate([-load, np.zeros(n)])
+    cones: list[object] = [clarabel.ZeroConeT(d)]
+    cones += [
+        clarabel.NonnegativeConeT(1) if m == 1 else clarabel.SecondOrderConeT(m) for m in sizes
+    ]
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    sol = clarabel.DefaultSolver(
+        sparse.csc_matrix((n, n)), np.zeros(n), a, rhs, cones, settings
+    ).solve()
+    status = str(sol.status)
+    scale = max(float(np.abs(b_all).max()), float(np.abs(load).max()), 1e-300)
+    tol = 1e3 * atol * scale
+    if status in ("Solved", "AlmostSolved"):
+        y = np.asarray(sol.x, dtype=np.float64)
+        # project each block onto its cone (interior-point answers sit a hair outside)
+        offset = 0
+        for m in sizes:
+            block = y[offset : offset + m]
+            if m == 1:
+                block[0] = max(block[0], 0.0)
+            else:
+                block[0] = max(block[0], float(np.linalg.norm(block[1:])))
+            offset += m
+        r = b_all @ y + load
+        res = math.sqrt(float(r @ r))
+        if res > tol * 10:
+            raise CertificateError(
+                f"equilibrium (exact cones): residual {res:.3g} after projection"
+            )
+        forces, wrenches = _per_contact(b_all, owner, y, len(items), items[0].dim)
+        return EquilibriumResult(
+            EquilibriumStatus.EQUILIBRIUM, frozen_copy(load), frozen_copy(y), frozen_copy(forces),
+            frozen_copy(wrenches), None, res, frozen_copy(b_all), owner, "clarabel",
+            time.perf_counter() - start,
+        )  # fmt: skip
+    if status in ("PrimalInfeasible", "AlmostPrimalInfeasible"):
+        t = np.asarray(sol.z, dtype=np.float64)[:d]
+        t = t / float(np.linalg.norm(t)) + 0.0
+        for i, b in enumerate(blocks):
+            u = b.T @ t
+            gap = float(u[0] - (np.linalg.norm(u[1:]) if u.size > 1 else 0.0))
+            if gap < -tol:
+                raise CertificateError(
+                    f"equilibrium (exact cones): twist check failed at contact {i}"
+                )
+        if float(load @ t) <= 0.0:
+            raise CertificateError("equilibrium (exact cones): the load does no work on the twist")
+        return EquilibriumResult(
+            EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
+            frozen_copy(power_covector(t)),
+            math.nan, frozen_copy(b_all), owner, "clarabel", time.perf_counter() - start,
+        )  # fmt: skip
+    raise SolverError(f"Clarabel failed on the equilibrium problem: status {status}")
+
+
+def equilibrium(
+    contacts: Sequence[Contact],
+    load: ArrayLike,
+    *,
+    friction: str = "pyramid",
+    edges: int = 8,
+    inscribed: bool = True,
+    atol: float = CERTIFICATE_ATOL,
+) -> EquilibriumResult:
+    """Can the contacts balance ``load``? Returns the forces, or a twist that proves not (6.5).
+
+    Parameters
+    ----------
+    contacts : sequence of Contact
+        All planar or all spatial.
+    load : array_like, shape (3,) or (6,), or PlanarWrench / Wrench
+        The applied wrench (e.g. gravity) that the contact wrenches must cancel.
+    friction : {"pyramid", "cone"}
+        Linearised friction cones (exact in the plane) or exact second-order cones.
+    edges, inscribed
+        Pyramid settings for spatial Coulomb contacts.
+    atol : float
+        Tolerance of the balance residual, relative to the data scale.
+
+    Returns
+    -------
+    EquilibriumResult
+
+    Raises
+    ------
+    ValidationError
+        Bad contacts, a load of the wrong dimension, unknown ``friction``.
+    CertificateError, SolverError
+        If a solver's answer fails its re-check.
+
+    Examples
+    --------
+    The block on an incline of slope ``alpha`` stays iff ``tan(alpha) <= mu``
+    (eq. 6.9): gravity in the incline's frame is ``(-sin a, -cos a)``.
+
+    >>> import math
+    >>> from mechmanip import Contact
+    >>> feet = [Contact([-1, 0], [0, 1], mu=0.5), Contact([1, 0], [0, 1], mu=0.5)]
+    >>> def weight(a): return [-math.sin(a), -math.cos(a), 0.1 * math.sin(a)]
+    >>> [equilibrium(feet, weight(math.atan(m))).holds for m in (0.49, 0.51)]
+    [True, False]
+    """
+    start = time.perf_counter()
+    items = validate_contacts(contacts)
+    d = 3 if items[0].dim == 2 else 6
+    w0 = as_vector(np.asarray(load, dtype=np.float64), d, name="load")
+    if friction == "pyramid":
+        return _equilibrium_pyramid(
+            items, w0, edges=edges, inscribed=inscribed, atol=atol, start=start
+        )
+    if friction == "cone":
+        return _equilibrium_cone(items, w0, atol=atol, start=start)
+    raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")

@@ -1,0 +1,183 @@
+"""Static equilibrium (section 6.5): book examples, an independent LP reference, certificates."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+
+from mechmanip import Contact, ValidationError, wrench_matrix
+from mechmanip.convex.closure import force_closure, form_closure
+from mechmanip.convex.equilibrium import equilibrium
+from mechmanip.screws import power_covector
+
+
+def _check(result, contacts=None) -> None:
+    w, load = result.wrenches, result.load
+    if result.holds:
+        assert np.all(result.multipliers >= -1e-12) or result.solver == "clarabel"
+        assert np.linalg.norm(w @ result.multipliers + load) < 1e-7
+        assert np.allclose(result.contact_wrenches.sum(axis=0), -load, atol=1e-7)
+        return
+    u = power_covector(result.twist)
+    assert load @ u > 0
+    if result.solver == "nnls":
+        assert np.min(w.T @ u) >= -1e-8
+    else:  # exact cones: B_i^T u lies in each second-order cone
+        offset = 0
+        for i in np.unique(result.owner):
+            b = w[:, result.owner == i]
+            v = b.T @ u
+            assert v[0] >= np.linalg.norm(v[1:]) - 1e-7
+            offset += b.shape[1]
+
+
+def pipe_clamp(distance: float, mu: float = 0.25) -> tuple[list[Contact], np.ndarray]:
+    """Figure 6.5: pipe of diameter 2 along x, sliding element of length 2 touching the pipe's
+    top at x = 0 and its bottom at x = 2; a force along -x applied on the face at height
+    ``distance`` above the pipe centre."""
+    contacts = [Contact([0.0, 1.0], [0.0, 1.0], mu=mu), Contact([2.0, -1.0], [0.0, -1.0], mu=mu)]
+    load = np.array([-1.0, 0.0, distance])  # force (-1, 0) on the line y = distance
+    return contacts, load
+
+
+def test_pipe_clamp_jams_only_from_distance_four() -> None:
+    for d, expected in [(1.0, False), (3.0, False), (3.95, False), (4.05, True), (6.0, True)]:
+        contacts, load = pipe_clamp(d)
+        for friction in ("pyramid", "cone"):
+            result = equilibrium(contacts, load, friction=friction)
+            assert result.holds is expected, (d, friction)
+            _check(result)
+    # the critical distance scales as 2 / (2 mu) + ... : with mu = 0.5 it is 2
+    contacts, load = pipe_clamp(2.05, mu=0.5)
+    assert equilibrium(contacts, load).holds
+    contacts, load = pipe_clamp(1.95, mu=0.5)
+    assert not equilibrium(contacts, load).holds
+
+
+@pytest.mark.parametrize("mu", [0.0, 0.2, 0.7, 1.5])
+def test_block_on_incline_stays_iff_tan_alpha_at_most_mu(mu: float) -> None:
+    """Eq. 6.9: at rest iff tan(alpha) <= mu (low centre of mass, so it cannot tip)."""
+    feet = [Contact([-1, 0], [0, 1], mu=mu), Contact([1, 0], [0, 1], mu=mu)]
+    for alpha in np.linspace(0.0, 1.4, 29):
+        if abs(math.tan(alpha) - mu) < 1e-6:
+            continue
+        weight = np.array([-math.sin(alpha), -math.cos(alpha), 0.1 * math.sin(alpha)])
+        result = equilibrium(feet, weight)
+        assert result.holds == (math.tan(alpha) <= mu), alpha
+        _check(result)
+        if not result.holds:  # the certificate is a slide down the slope
+            assert result.twist[0] < 0
+
+
+def test_beam_in_the_chasm_is_force_closure_and_can_hold_its_weight() -> None:
+    """Figure 6.9: with friction the wedged beam is in force closure; without, it falls."""
+    walls = [Contact([-1, 0], [1, 0], mu=0.3), Contact([1, 0], [-1, 0], mu=0.3)]
+    gravity = np.array([0.0, -1.0, 0.0])
+    assert force_closure(walls).holds
+    held = equilibrium(walls, gravity)
+    assert held.holds
+    _check(held)
+    # zero contact forces are also consistent with rigid-body mechanics without a load:
+    assert equilibrium(walls, np.zeros(3)).multipliers.sum() == 0.0
+    smooth = [Contact([-1, 0], [1, 0]), Contact([1, 0], [-1, 0])]
+    assert not force_closure(smooth).holds
+    fall = equilibrium(smooth, gravity)
+    assert not fall.holds and fall.twist[1] < 0
+
+
+def _triangle_grasp(mu: float) -> list[Contact]:
+    """Figure 6.10: one finger on each edge of a triangle, pushing inward."""
+    vertices = np.array([[0.0, 0.0], [4.0, 0.0], [1.0, 3.0]])
+    fractions = [0.3, 0.55, 0.6]
+    contacts = []
+    for i, s in enumerate(fractions):
+        a, b = vertices[i], vertices[(i + 1) % 3]
+        edge = b - a
+        inward = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)
+        contacts.append(Contact(a + s * edge, inward, mu=mu))
+    return contacts
+
+
+def test_triangle_needs_friction_for_closure() -> None:
+    assert not form_closure(_triangle_grasp(0.0)).holds
+    lo, hi = 0.0, 2.0
+    assert force_closure(_triangle_grasp(hi)).holds
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if force_closure(_triangle_grasp(mid)).holds else (mid, hi)
+    mu_min = hi
+    assert 0.0 < mu_min < 1.0
+    for mu, expected in [(mu_min * 0.95, False), (mu_min * 1.05, True)]:
+        for friction in ("pyramid", "cone"):
+            assert force_closure(_triangle_grasp(mu), friction=friction).holds is expected
+
+
+def test_random_equilibria_agree_with_linprog(rng) -> None:
+    decided = 0
+    for _ in range(300):
+        dim = int(rng.choice([2, 3]))
+        n = int(rng.integers(1, 5))
+        contacts = [
+            Contact.from_direction(p, -p + rng.normal(0, 0.5, dim), mu=float(rng.uniform(0, 1)))
+            for p in rng.normal(size=(n, dim))
+        ]
+        load = rng.normal(size=3 if dim == 2 else 6)
+        result = equilibrium(contacts, load, edges=6)
+        _check(result)
+        w, _ = wrench_matrix(contacts, edges=6)
+        # reference: minimise the L1 residual of W k + load over k >= 0
+        k = w.shape[1]
+        d = w.shape[0]
+        c = np.concatenate([np.zeros(k), np.ones(2 * d)])
+        a_eq = np.hstack([w, np.eye(d), -np.eye(d)])
+        lp = linprog(c, A_eq=a_eq, b_eq=-load, bounds=(0, None))
+        if abs(lp.fun) < 1e-9 or lp.fun > 1e-6:
+            assert result.holds == (lp.fun < 1e-9)
+            decided += 1
+    assert decided > 250
+
+
+def test_pyramid_and_cone_agree_in_the_plane(rng) -> None:
+    """In the plane the two-edge friction cone is exact, so both formulations agree."""
+    for _ in range(150):
+        contacts = [
+            Contact.from_direction(p, -p + rng.normal(0, 0.5, 2), mu=float(rng.uniform(0, 1)))
+            for p in rng.normal(size=(int(rng.integers(1, 4)), 2))
+        ]
+        load = rng.normal(size=3)
+        a = equilibrium(contacts, load)
+        b = equilibrium(contacts, load, friction="cone")
+        if a.holds != b.holds:
+            assert a.residual < 1e-6  # only at the boundary
+        _check(a)
+        _check(b)
+
+
+def test_box_on_a_plane_resists_pushes_up_to_mu_times_weight() -> None:
+    corners = [(x, y, 0.0) for x in (-1.0, 1.0) for y in (-1.0, 1.0)]
+    box = [Contact(p, [0.0, 0.0, 1.0], mu=0.5) for p in corners]
+    for push, expected in [(0.4, True), (0.6, False)]:
+        # weight 1 at the centre (0, 0, 0.5) plus a horizontal push along x at the same point
+        force = np.array([push, 0.0, -1.0])
+        load = np.concatenate([force, np.cross([0.0, 0.0, 0.5], force)])
+        for friction in ("pyramid", "cone"):
+            result = equilibrium(box, load, friction=friction, edges=16, inscribed=False)
+            assert result.holds is expected, (push, friction)
+            _check(result)
+            if not expected:
+                assert result.twist[3] > 0.5  # the escape slides the box along +x
+
+
+def test_equilibrium_rejects_bad_input() -> None:
+    c = [Contact([0, 0], [0, 1])]
+    with pytest.raises(ValidationError, match=r"shape \(3,\)"):
+        equilibrium(c, [0.0, 1.0])
+    with pytest.raises(ValidationError, match="finite"):
+        equilibrium(c, [0.0, np.nan, 0.0])
+    with pytest.raises(ValidationError, match="'pyramid' or 'cone'"):
+        equilibrium(c, [0.0, -1.0, 0.0], friction="exact")
+    with pytest.raises(ValidationError, match="empty"):
+        equilibrium([], [0.0, -1.0, 0.0])
