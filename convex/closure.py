@@ -50,7 +50,7 @@ import numpy as np
 from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
 from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
-from mechmanip.errors import CertificateError, SolverError, ValidationError
+from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.screws import power_covector
 from mechmanip.tolerances import RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
@@ -205,51 +205,39 @@ def _check_cone_escape(blocks: list[FloatArray], t: FloatArray, atol: float) -> 
 def _clarabel_cone_closure(
     contacts: list[Contact], *, torque_scale: float, atol: float, rtol: float, start: float
 ) -> ClosureResult:
-    import clarabel
-    from scipy import sparse
+    from mechmanip.convex.socp import project_onto_cone_sum
 
     blocks = _cone_blocks(contacts, torque_scale)
     b_all = np.hstack(blocks)
-    d, n = b_all.shape
+    d, _ = b_all.shape
     owner = np.concatenate([np.full(b.shape[1], i, dtype=np.int64) for i, b in enumerate(blocks)])
     sv = np.linalg.svd(b_all, compute_uv=False)
     rank = int(np.sum(sv > rtol * float(sv[0])))
+
+    def result(
+        status: ClosureStatus, margin: float, k: FloatArray | None, t: FloatArray | None
+    ) -> ClosureResult:
+        twist = None if t is None else frozen_copy(power_covector(t))
+        multipliers = None if k is None else frozen_copy(k)
+        return ClosureResult(
+            status, margin, frozen_copy(b_all), owner, multipliers, twist, rank, "clarabel",
+            time.perf_counter() - start,
+        )  # fmt: skip
+
     if rank < d:
         _, _, vt = np.linalg.svd(b_all.T)
         t = _check_cone_escape(blocks, vt[-1] if vt.shape[0] == d else np.eye(d)[0], atol)
         # a null twist has zero power against every contact: t and -t both escape
-        return ClosureResult(
-            ClosureStatus.NOT_CLOSURE, -1.0, frozen_copy(b_all), owner, None,
-            frozen_copy(power_covector(t)),
-            rank, "clarabel", time.perf_counter() - start,
-        )  # fmt: skip
-    c = b_all[:, np.cumsum([0] + [b.shape[1] for b in blocks[:-1]])].sum(axis=1)
-    a = sparse.vstack([sparse.csc_matrix(b_all), -sparse.identity(n, format="csc")]).tocsc()
-    rhs = np.concatenate([-c, np.zeros(n)])
-    cones: list[object] = [clarabel.ZeroConeT(d)]
-    for b in blocks:
-        m = b.shape[1]
-        cones.append(clarabel.NonnegativeConeT(1) if m == 1 else clarabel.SecondOrderConeT(m))
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    solver = clarabel.DefaultSolver(sparse.csc_matrix((n, n)), np.zeros(n), a, rhs, cones, settings)
-    sol = solver.solve()
-    status = str(sol.status)
-    if status in ("Solved", "AlmostSolved"):
-        k, depth = _check_cone_closure(blocks, np.asarray(sol.x), atol)
-        return ClosureResult(
-            ClosureStatus.CLOSURE, depth, frozen_copy(b_all), owner, frozen_copy(k), None,
-            rank, "clarabel", time.perf_counter() - start,
-        )  # fmt: skip
-    if status in ("PrimalInfeasible", "AlmostPrimalInfeasible"):
-        z = np.asarray(sol.z)[:d]
-        t = _check_cone_escape(blocks, z, atol)
-        margin = -float(np.linalg.norm(z)) / max(1.0, float(np.linalg.norm(np.asarray(sol.z))))
-        return ClosureResult(
-            ClosureStatus.NOT_CLOSURE, min(margin, -1e-300), frozen_copy(b_all), owner, None,
-            frozen_copy(power_covector(t)), rank, "clarabel", time.perf_counter() - start,
-        )  # fmt: skip
-    raise SolverError(f"Clarabel failed on the exact-cone closure problem: status {status}")
+        return result(ClosureStatus.NOT_CLOSURE, -1.0, None, t)
+    axes = np.column_stack([b[:, 0] for b in blocks]).sum(axis=1)
+    proj = project_onto_cone_sum(blocks, -axes)
+    scale = max(float(np.abs(b_all).max()), 1e-300)
+    if proj.distance <= 1e3 * atol * scale * len(blocks):
+        k, depth = _check_cone_closure(blocks, np.array(proj.forces), atol)
+        return result(ClosureStatus.CLOSURE, depth, k, None)
+    t = _check_cone_escape(blocks, np.array(proj.separating), atol)
+    margin = -proj.distance / max(float(np.linalg.norm(axes)), 1e-300)
+    return result(ClosureStatus.NOT_CLOSURE, margin, None, t)
 
 
 def force_closure(
@@ -313,6 +301,12 @@ def force_closure(
             start=start,
         )  # fmt: skip
     if friction == "cone":
+        if items[0].dim == 2:
+            # planar friction cones have two edges: the pyramid is the exact cone
+            return _pyramid_closure(
+                items, edges=4, inscribed=True, torque_scale=scale, atol=atol, rtol=rtol,
+                start=start,
+            )  # fmt: skip
         return _clarabel_cone_closure(items, torque_scale=scale, atol=atol, rtol=rtol, start=start)
     raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
 

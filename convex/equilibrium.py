@@ -140,9 +140,15 @@ def _equilibrium_pyramid(
     w, owner = wrench_matrix(items, edges=edges, inscribed=inscribed)
     scale = max(float(np.abs(w).max()), float(np.abs(load).max()), 1e-300)
     tol = atol * scale * max(1.0, float(w.shape[1]))
-    k = nnls_checked(w, -load)
+    try:
+        k = nnls_checked(w, -load)
+    except SolverError:
+        return _equilibrium_lp(items, load, w, owner, tol=tol, start=start)
     r = w @ k + load
     res = math.sqrt(float(r @ r))
+    if res > tol and (float((w.T @ r).min()) < -tol * res or float(load @ r) <= 0.0):
+        # a residual too small to give a clean certificate: decide by LP
+        return _equilibrium_lp(items, load, w, owner, tol=tol, start=start)
     if res <= tol:
         forces, wrenches = _per_contact(w, owner, k, len(items), items[0].dim)
         return EquilibriumResult(
@@ -158,72 +164,88 @@ def _equilibrium_pyramid(
     )  # fmt: skip
 
 
+def _equilibrium_lp(
+    items: list[Contact],
+    load: FloatArray,
+    w: FloatArray,
+    owner: IntArray,
+    *,
+    tol: float,
+    start: float,
+) -> EquilibriumResult:
+    """Decide ``-load in pos(W)`` by LP (HiGHS) near the boundary where NNLS is ambiguous.
+
+    The escape LP ``max load . u : W^T u >= 0, |u|_inf <= 1`` is solved: its optimum is 0 exactly
+    when equilibrium holds (Farkas), and then the forces come from
+    ``min |W k + load|_1, k >= 0``.
+    """
+    from scipy.optimize import linprog
+
+    d, m = w.shape
+    escape = linprog(-load, A_ub=-w.T, b_ub=np.zeros(m), bounds=[(-1.0, 1.0)] * d, method="highs")
+    if escape.status != 0:
+        raise SolverError(f"equilibrium: HiGHS failed on the escape LP ({escape.message})")
+    u = np.asarray(escape.x, dtype=np.float64)
+    if -float(escape.fun) > tol and np.any(u):
+        t = _check_infeasible(w, load, u, tol * math.sqrt(d))
+        return EquilibriumResult(
+            EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
+            frozen_copy(power_covector(t)), math.nan, frozen_copy(w), owner, "highs",
+            time.perf_counter() - start,
+        )  # fmt: skip
+    cost = np.concatenate([np.zeros(m), np.ones(2 * d)])
+    balance = linprog(
+        cost, A_eq=np.hstack([w, np.eye(d), -np.eye(d)]), b_eq=-load, bounds=(0.0, None),
+        method="highs",
+    )  # fmt: skip
+    if balance.status != 0:
+        raise SolverError(f"equilibrium: HiGHS failed on the balance LP ({balance.message})")
+    k = np.asarray(balance.x[:m], dtype=np.float64)
+    r = w @ k + load
+    res = math.sqrt(float(r @ r))
+    if res > 10.0 * tol:
+        raise CertificateError(f"equilibrium: the LP forces leave a residual of {res:.3g}")
+    forces, wrenches = _per_contact(w, owner, k, len(items), items[0].dim)
+    return EquilibriumResult(
+        EquilibriumStatus.EQUILIBRIUM, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
+        frozen_copy(wrenches), None, res, frozen_copy(w), owner, "highs",
+        time.perf_counter() - start,
+    )  # fmt: skip
+
+
 def _equilibrium_cone(
     items: list[Contact], load: FloatArray, *, atol: float, start: float
 ) -> EquilibriumResult:
-    import clarabel
-    from scipy import sparse
+    from mechmanip.convex.socp import project_onto_cone_sum
 
     blocks = [np.array(c.friction_cone().basis) for c in items]
     b_all = np.hstack(blocks)
-    d, n = b_all.shape
     sizes = [b.shape[1] for b in blocks]
     owner = np.repeat(np.arange(len(items), dtype=np.int64), sizes)
-    a = sparse.vstack([sparse.csc_matrix(b_all), -sparse.identity(n, format="csc")]).tocsc()
-    rhs = np.concatenate([-load, np.zeros(n)])
-    cones: list[object] = [clarabel.ZeroConeT(d)]
-    cones += [
-        clarabel.NonnegativeConeT(1) if m == 1 else clarabel.SecondOrderConeT(m) for m in sizes
-    ]
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    sol = clarabel.DefaultSolver(
-        sparse.csc_matrix((n, n)), np.zeros(n), a, rhs, cones, settings
-    ).solve()
-    status = str(sol.status)
+    proj = project_onto_cone_sum(blocks, -load)
     scale = max(float(np.abs(b_all).max()), float(np.abs(load).max()), 1e-300)
-    tol = 1e3 * atol * scale
-    if status in ("Solved", "AlmostSolved"):
-        y = np.asarray(sol.x, dtype=np.float64)
-        # project each block onto its cone (interior-point answers sit a hair outside)
-        offset = 0
-        for m in sizes:
-            block = y[offset : offset + m]
-            if m == 1:
-                block[0] = max(block[0], 0.0)
-            else:
-                block[0] = max(block[0], float(np.linalg.norm(block[1:])))
-            offset += m
-        r = b_all @ y + load
-        res = math.sqrt(float(r @ r))
-        if res > tol * 10:
-            raise CertificateError(
-                f"equilibrium (exact cones): residual {res:.3g} after projection"
-            )
+    tol = 1e3 * atol * scale * len(blocks)
+    if proj.distance <= tol:
+        y = np.array(proj.forces)
         forces, wrenches = _per_contact(b_all, owner, y, len(items), items[0].dim)
         return EquilibriumResult(
             EquilibriumStatus.EQUILIBRIUM, frozen_copy(load), frozen_copy(y), frozen_copy(forces),
-            frozen_copy(wrenches), None, res, frozen_copy(b_all), owner, "clarabel",
+            frozen_copy(wrenches), None, proj.distance, frozen_copy(b_all), owner, "clarabel",
             time.perf_counter() - start,
         )  # fmt: skip
-    if status in ("PrimalInfeasible", "AlmostPrimalInfeasible"):
-        t = np.asarray(sol.z, dtype=np.float64)[:d]
-        t = t / float(np.linalg.norm(t)) + 0.0
-        for i, b in enumerate(blocks):
-            u = b.T @ t
-            gap = float(u[0] - (np.linalg.norm(u[1:]) if u.size > 1 else 0.0))
-            if gap < -tol:
-                raise CertificateError(
-                    f"equilibrium (exact cones): twist check failed at contact {i}"
-                )
-        if float(load @ t) <= 0.0:
-            raise CertificateError("equilibrium (exact cones): the load does no work on the twist")
-        return EquilibriumResult(
-            EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
-            frozen_copy(power_covector(t)),
-            math.nan, frozen_copy(b_all), owner, "clarabel", time.perf_counter() - start,
-        )  # fmt: skip
-    raise SolverError(f"Clarabel failed on the equilibrium problem: status {status}")
+    t = np.array(proj.separating)
+    for i, b in enumerate(blocks):
+        u = b.T @ t
+        gap = float(u[0] - (np.linalg.norm(u[1:]) if u.size > 1 else 0.0))
+        if gap < -tol:
+            raise CertificateError(f"equilibrium (exact cones): twist check failed at contact {i}")
+    if float(load @ t) <= 0.0:
+        raise CertificateError("equilibrium (exact cones): the load does no work on the twist")
+    return EquilibriumResult(
+        EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
+        frozen_copy(power_covector(t + 0.0)), proj.distance, frozen_copy(b_all), owner,
+        "clarabel", time.perf_counter() - start,
+    )  # fmt: skip
 
 
 def equilibrium(
@@ -282,5 +304,8 @@ def equilibrium(
             items, w0, edges=edges, inscribed=inscribed, atol=atol, start=start
         )
     if friction == "cone":
+        if items[0].dim == 2:
+            # planar friction cones have two edges: the pyramid is the exact cone
+            return _equilibrium_pyramid(items, w0, edges=4, inscribed=True, atol=atol, start=start)
         return _equilibrium_cone(items, w0, atol=atol, start=start)
     raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")

@@ -16,21 +16,24 @@ from mechmanip.screws import power_covector
 
 def _check(result, contacts=None) -> None:
     w, load = result.wrenches, result.load
+    size = max(np.abs(w).max(), np.abs(load).max())
     if result.holds:
+        accuracy = (1e-6 if result.solver == "clarabel" else 1e-8) * size
         assert np.all(result.multipliers >= -1e-12) or result.solver == "clarabel"
-        assert np.linalg.norm(w @ result.multipliers + load) < 1e-7
-        assert np.allclose(result.contact_wrenches.sum(axis=0), -load, atol=1e-7)
+        assert np.linalg.norm(w @ result.multipliers + load) < accuracy
+        assert np.allclose(result.contact_wrenches.sum(axis=0), -load, atol=accuracy)
         return
     u = power_covector(result.twist)
     assert load @ u > 0
-    if result.solver == "nnls":
-        assert np.min(w.T @ u) >= -1e-8
+    scale = 1e-8 * max(np.abs(w).max(), np.abs(load).max()) * w.shape[1]
+    if result.solver in ("nnls", "highs"):
+        assert np.min(w.T @ u) >= -scale
     else:  # exact cones: B_i^T u lies in each second-order cone
         offset = 0
         for i in np.unique(result.owner):
             b = w[:, result.owner == i]
             v = b.T @ u
-            assert v[0] >= np.linalg.norm(v[1:]) - 1e-7
+            assert v[0] >= np.linalg.norm(v[1:]) - 1e-7 * scale
             offset += b.shape[1]
 
 
@@ -181,3 +184,21 @@ def test_equilibrium_rejects_bad_input() -> None:
         equilibrium(c, [0.0, -1.0, 0.0], friction="exact")
     with pytest.raises(ValidationError, match="empty"):
         equilibrium([], [0.0, -1.0, 0.0])
+
+
+def test_decisions_at_the_boundary_never_raise_and_certificates_check() -> None:
+    """Within 1e-6 of the book's critical values the answer may go either way, but it is
+    always a decision whose proof checks (the LP and projection fallbacks are exercised)."""
+    for d in np.linspace(4.0 - 1e-6, 4.0 + 1e-6, 41):
+        contacts, load = pipe_clamp(float(d))
+        for friction in ("pyramid", "cone"):
+            _check(equilibrium(contacts, load, friction=friction))
+    corners = [(x, y, 0.0) for x in (-1.0, 1.0) for y in (-1.0, 1.0)]
+    box = [Contact(p, [0.0, 0.0, 1.0], mu=0.5) for p in corners]
+    for push in np.linspace(0.5 - 1e-6, 0.5 + 1e-6, 21):
+        force = np.array([push, 0.0, -1.0])
+        load = np.concatenate([force, np.cross([0.0, 0.0, 0.5], force)])
+        _check(equilibrium(box, load, friction="cone"))
+    for mu in np.linspace(0.1083335 - 1e-6, 0.1083335 + 1e-6, 41):
+        result = force_closure(_triangle_grasp(float(mu)))
+        assert result.holds or result.escape_twist is not None
