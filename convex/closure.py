@@ -249,6 +249,7 @@ def force_closure(
     torque_scale: float = 1.0,
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
+    backend: str = "direct",
 ) -> ClosureResult:
     """Decide force closure of planar or spatial contacts (def. 7.1), with a certificate.
 
@@ -268,6 +269,10 @@ def force_closure(
         margin, never the decision).
     atol, rtol : float
         Certificate tolerance (relative to the data scale) and rank tolerance.
+    backend : {"direct", "cvxpy"}
+        ``"direct"`` (NNLS, Clarabel called directly) or the cvxpy model of
+        :func:`mechmanip.convex.modeling.closure_problem` (slower; same decisions
+        away from margins below about ``1e-7``).
 
     Returns
     -------
@@ -295,6 +300,14 @@ def force_closure(
     start = time.perf_counter()
     items = validate_contacts(contacts)
     scale = as_positive(torque_scale, name="torque_scale")
+    if backend == "cvxpy":
+        from mechmanip.convex.modeling import solve_closure_cvxpy
+
+        return solve_closure_cvxpy(
+            items, friction=friction, edges=edges, inscribed=inscribed, torque_scale=scale
+        )
+    if backend != "direct":
+        raise ValidationError(f"Expected backend to be 'direct' or 'cvxpy', got {backend!r}")
     if friction == "pyramid":
         return _pyramid_closure(
             items, edges=edges, inscribed=inscribed, torque_scale=scale, atol=atol, rtol=rtol,

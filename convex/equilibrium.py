@@ -256,6 +256,7 @@ def equilibrium(
     edges: int = 8,
     inscribed: bool = True,
     atol: float = CERTIFICATE_ATOL,
+    backend: str = "direct",
 ) -> EquilibriumResult:
     """Can the contacts balance ``load``? Returns the forces, or a twist that proves not (6.5).
 
@@ -271,6 +272,9 @@ def equilibrium(
         Pyramid settings for spatial Coulomb contacts.
     atol : float
         Tolerance of the balance residual, relative to the data scale.
+    backend : {"direct", "cvxpy"}
+        NNLS / Clarabel called directly, or the cvxpy model of
+        :func:`mechmanip.convex.modeling.equilibrium_problem`.
 
     Returns
     -------
@@ -299,6 +303,14 @@ def equilibrium(
     items = validate_contacts(contacts)
     d = 3 if items[0].dim == 2 else 6
     w0 = as_vector(np.asarray(load, dtype=np.float64), d, name="load")
+    if backend == "cvxpy":
+        from mechmanip.convex.modeling import solve_equilibrium_cvxpy
+
+        return solve_equilibrium_cvxpy(
+            items, w0, friction=friction, edges=edges, inscribed=inscribed
+        )
+    if backend != "direct":
+        raise ValidationError(f"Expected backend to be 'direct' or 'cvxpy', got {backend!r}")
     if friction == "pyramid":
         return _equilibrium_pyramid(
             items, w0, edges=edges, inscribed=inscribed, atol=atol, start=start
