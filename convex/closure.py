@@ -60,6 +60,7 @@ __all__ = [
     "ClosureResult",
     "ClosureStatus",
     "force_closure",
+    "force_closure_batch",
     "force_closure_planar_batch",
     "form_closure",
 ]
@@ -356,6 +357,52 @@ def form_closure(
 # ----------------------------------------------------------------------------
 
 
+#: Grasps per block in the batched planar test (keeps the (block, pairs, K) arrays in cache).
+_BATCH_CHUNK = 512
+
+
+def _any_last(flags: np.ndarray) -> np.ndarray:
+    """``flags.any(axis=-1)`` for a C-contiguous bool array whose last axis is a multiple of 8."""
+    words = np.ascontiguousarray(flags).view(np.uint64)
+    return np.asarray(words.any(axis=-1) if words.shape[-1] > 1 else words[..., 0] != 0)
+
+
+def _planar_chunk(
+    w: FloatArray, ii: IntArray, jj: IntArray, atol: float
+) -> tuple[np.ndarray, FloatArray]:
+    """Exact planar closure of a block of grasps by the pair test (see the caller)."""
+    a, b = w[:, ii, :], w[:, jj, :]
+    t = np.empty_like(a)  # normals of the planes through the origin and two generators
+    t[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    t[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    t[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    tnorm = np.sqrt(np.einsum("bpd,bpd->bp", t, t))
+    scale = np.sqrt(np.max(np.einsum("bkd,bkd->bk", w, w), axis=1))  # (B,)
+    valid = tnorm > atol * (scale * scale)[:, None]
+    # powers against the generators padded with zeros to a multiple of 8, so that each
+    # row of 8 booleans can be tested at once as one 64-bit word (zero columns are
+    # neither negative nor positive)
+    padded = np.zeros((w.shape[0], -(-w.shape[1] // 8) * 8, 3))
+    padded[:, : w.shape[1]] = w
+    powers = np.matmul(t, padded.transpose(0, 2, 1))  # (B, P, K8)
+    tol = (atol * scale)[:, None, None] * tnorm[..., None]
+    negative = _any_last(powers < -tol)
+    positive = _any_last(powers > tol)
+    separating = valid & ~(negative & positive)
+    any_sep = separating.any(axis=1)
+    rank_short = ~valid.any(axis=1)  # every pair degenerate: generators on one line
+    holds = ~(any_sep | rank_short)
+    escape = np.zeros((w.shape[0], 3))
+    idx = np.nonzero(any_sep)[0]
+    if idx.size:
+        first = np.argmax(separating[idx], axis=1)
+        sign = np.where(negative[idx, first], -1.0, 1.0)
+        escape[idx] = (sign / tnorm[idx, first])[:, None] * t[idx, first]
+    for k in np.nonzero(rank_short & ~any_sep)[0]:
+        escape[k] = np.linalg.svd(w[k])[2][-1]
+    return holds, escape
+
+
 def force_closure_planar_batch(
     points: ArrayLike,
     normals: ArrayLike,
@@ -415,35 +462,101 @@ def force_closure_planar_batch(
     w = np.empty((bsz, 2 * n, 3))
     w[..., :2] = dirs
     w[..., 2] = pts[..., 0] * dirs[..., 1] - pts[..., 1] * dirs[..., 0]
-    k = 2 * n
-    ii, jj = np.triu_indices(k, 1)
-    t = np.cross(w[:, ii, :], w[:, jj, :])  # (B, P, 3)
-    tnorm = np.linalg.norm(t, axis=2)
-    scale = np.max(np.linalg.norm(w, axis=2), axis=1)  # (B,)
-    valid = tnorm > atol * scale[:, None] ** 2
-    t_unit = np.where(valid[..., None], t / np.where(valid, tnorm, 1.0)[..., None], 0.0)
-    powers = np.einsum("bpd,bkd->bpk", t_unit, w)  # (B, P, K)
-    tol = (atol * scale)[:, None, None]
-    nonneg = np.all(powers >= -tol, axis=2) & valid
-    nonpos = np.all(powers <= tol, axis=2) & valid
-    separating = nonneg | nonpos
-    any_sep = np.any(separating, axis=1)
-    # rank < 3 (all pairs degenerate or all generators coplanar with the origin)
-    rank_short = ~np.any(valid, axis=1)
-    holds = ~(any_sep | rank_short)
+    holds = np.empty(bsz, dtype=bool)
     escape = np.zeros((bsz, 3))
-    idx = np.nonzero(any_sep)[0]
-    if idx.size:
-        first = np.argmax(separating[idx], axis=1)
-        sign = np.where(nonneg[idx, first], 1.0, -1.0)
-        escape[idx] = sign[:, None] * t_unit[idx, first]
-    for b in np.nonzero(rank_short & ~any_sep)[0]:
-        _, _, vt = np.linalg.svd(w[b])
-        escape[b] = vt[-1]
+    ii, jj = np.triu_indices(2 * n, 1)
+    for lo in range(0, bsz, _BATCH_CHUNK):
+        chunk = slice(lo, min(lo + _BATCH_CHUNK, bsz))
+        holds[chunk], escape[chunk] = _planar_chunk(w[chunk], ii, jj, atol)
     check = np.einsum("bd,bkd->bk", escape, w)
+    scale = np.sqrt(np.max(np.einsum("bkd,bkd->bk", w, w), axis=1))
     bad = (~holds) & np.any(check < -1e3 * atol * scale[:, None], axis=1)
     if np.any(bad):
         raise CertificateError(
             f"planar batch closure: escape twist check failed for {int(bad.sum())} grasps"
         )
+    return holds, escape
+
+
+def _spatial_generators(
+    p: FloatArray, nrm: FloatArray, mu: FloatArray, edges: int, inscribed: bool
+) -> FloatArray:
+    """Pyramid generators of ``B`` spatial grasps at once, shape ``(B, n * edges, 6)``."""
+    bsz, n, _ = p.shape
+    axis = np.zeros_like(nrm)
+    np.put_along_axis(axis, np.argmin(np.abs(nrm), axis=2)[..., None], 1.0, axis=2)
+    t1 = np.cross(axis, nrm)
+    t1 /= np.linalg.norm(t1, axis=2, keepdims=True)
+    t2 = np.cross(nrm, t1)
+    a = 2.0 * np.pi * np.arange(edges) / edges
+    scale = 1.0 if inscribed else 1.0 / np.cos(np.pi / edges)
+    tang = np.cos(a)[:, None] * t1[:, :, None, :] + np.sin(a)[:, None] * t2[:, :, None, :]
+    f = nrm[:, :, None, :] + (scale * mu)[:, :, None, None] * tang  # (B, n, edges, 3)
+    moments = np.cross(np.broadcast_to(p[:, :, None, :], f.shape), f)
+    return np.concatenate((f, moments), axis=3).reshape(bsz, n * edges, 6)
+
+
+def force_closure_batch(
+    points: ArrayLike,
+    normals: ArrayLike,
+    mu: ArrayLike | float = 0.0,
+    *,
+    edges: int = 8,
+    inscribed: bool = True,
+    atol: float = CERTIFICATE_ATOL,
+    rtol: float = RANK_RTOL,
+) -> tuple[np.ndarray, FloatArray]:
+    """Force closure of many grasps of ``n`` Coulomb (or frictionless) contacts at once.
+
+    Planar grasps use the exact vectorised pair test of
+    :func:`force_closure_planar_batch`. Spatial grasps build every pyramid at
+    once and decide each grasp by one NNLS solve with its certificate checked
+    (the fallbacks of :func:`force_closure` take over for a grasp whose fast
+    certificate fails).
+
+    Parameters
+    ----------
+    points, normals : array_like, shape (B, n, 2) or (B, n, 3)
+        Contact points and unit inward normals.
+    mu : float or array_like, shape (B, n)
+    edges, inscribed
+        Pyramid settings (spatial).
+
+    Returns
+    -------
+    holds : numpy.ndarray of bool, shape (B,)
+    escape : numpy.ndarray, shape (B, 3) or (B, 6)
+        Unit escape twists (zero rows where closure holds), in twist coordinates.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> corners = np.array([[[1, 1, 1], [-1, -1, 1], [1, -1, -1], [-1, 1, -1]]], dtype=float)
+    >>> holds, _ = force_closure_batch(corners, -corners / np.sqrt(3), 0.5)
+    >>> holds
+    array([ True])
+    """
+    p = np.asarray(points, dtype=np.float64)
+    if p.ndim == 3 and p.shape[2] == 2:
+        return force_closure_planar_batch(points, normals, mu, atol=atol)
+    p = as_finite_array(points, name="points", shape=(None, None, 3))
+    nrm = as_finite_array(normals, name="normals", shape=p.shape)
+    bsz, n, _ = p.shape
+    if n == 0:
+        raise ValidationError("Expected at least one contact per grasp, got n = 0")
+    if np.any(np.abs(np.linalg.norm(nrm, axis=2) - 1.0) > 1e-9):
+        raise ValidationError("Expected unit normals, got some normals with |n| != 1")
+    m = np.broadcast_to(np.asarray(mu, dtype=np.float64), (bsz, n))
+    if not np.all(np.isfinite(m)) or np.any(m < 0.0):
+        raise ValidationError("Expected friction coefficients that are finite and >= 0")
+    if isinstance(edges, bool) or int(edges) != edges or edges < 3:
+        raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+    g_all = _spatial_generators(p, nrm, m, int(edges), inscribed)
+    holds = np.empty(bsz, dtype=bool)
+    escape = np.zeros((bsz, 6))
+    for b in range(bsz):
+        test = _full_space(g_all[b], atol=atol, rtol=rtol, start=0.0)
+        holds[b] = test.holds
+        if test.escape is not None:
+            escape[b] = power_covector(test.escape)
     return holds, escape

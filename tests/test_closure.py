@@ -198,3 +198,34 @@ def test_cone_membership_certificates(rng) -> None:
             assert np.all(g @ s <= 1e-9) and s @ v > 0
     assert cone_is_full_space(np.vstack([np.eye(3), -np.ones((1, 3))])).holds
     assert not cone_is_full_space(np.eye(3)).holds
+
+
+def test_spatial_batch_agrees_with_single_calls(rng) -> None:
+    from mechmanip.convex.closure import force_closure_batch
+
+    b, n = 300, 4
+    p = rng.normal(size=(b, n, 3))
+    d = -p + rng.normal(0, 0.3, (b, n, 3))
+    d /= np.linalg.norm(d, axis=2, keepdims=True)
+    mu = rng.uniform(0, 0.8, (b, n))
+    holds, escape = force_closure_batch(p, d, mu, edges=6)
+    for k in range(b):
+        contacts = [Contact(p[k, i], d[k, i], mu=float(mu[k, i])) for i in range(n)]
+        single = force_closure(contacts, edges=6)
+        assert holds[k] == single.holds
+        if not holds[k]:
+            w = single.wrenches
+            assert np.min(w.T @ power_covector(escape[k])) >= -1e-8
+    assert 0.1 < holds.mean() < 0.9
+
+
+def test_planar_batch_handles_degenerate_grasps() -> None:
+    # all contacts at one point with parallel normals: generators on one line
+    p = np.zeros((1, 3, 2))
+    n = np.tile([0.0, 1.0], (1, 3, 1))
+    holds, escape = force_closure_planar_batch(p, n, 0.0)
+    assert not holds[0] and np.linalg.norm(escape[0]) == pytest.approx(1.0)
+    with pytest.raises(ValidationError, match="unit normals"):
+        force_closure_planar_batch(p, 2 * n, 0.0)
+    with pytest.raises(ValidationError, match="friction"):
+        force_closure_planar_batch(p, n, -1.0)
