@@ -11,6 +11,8 @@ from scipy.optimize import linprog
 from mechmanip import Contact, ValidationError, wrench_matrix
 from mechmanip.convex.closure import force_closure, form_closure
 from mechmanip.convex.equilibrium import equilibrium
+from mechmanip.convex.examples import block_on_incline, pipe_clamp
+from mechmanip.convex.examples import triangle_grasp as _triangle_grasp
 from mechmanip.screws import power_covector
 
 
@@ -37,15 +39,6 @@ def _check(result, contacts=None) -> None:
             offset += b.shape[1]
 
 
-def pipe_clamp(distance: float, mu: float = 0.25) -> tuple[list[Contact], np.ndarray]:
-    """Figure 6.5: pipe of diameter 2 along x, sliding element of length 2 touching the pipe's
-    top at x = 0 and its bottom at x = 2; a force along -x applied on the face at height
-    ``distance`` above the pipe centre."""
-    contacts = [Contact([0.0, 1.0], [0.0, 1.0], mu=mu), Contact([2.0, -1.0], [0.0, -1.0], mu=mu)]
-    load = np.array([-1.0, 0.0, distance])  # force (-1, 0) on the line y = distance
-    return contacts, load
-
-
 def test_pipe_clamp_jams_only_from_distance_four() -> None:
     for d, expected in [(1.0, False), (3.0, False), (3.95, False), (4.05, True), (6.0, True)]:
         contacts, load = pipe_clamp(d)
@@ -53,7 +46,7 @@ def test_pipe_clamp_jams_only_from_distance_four() -> None:
             result = equilibrium(contacts, load, friction=friction)
             assert result.holds is expected, (d, friction)
             _check(result)
-    # the critical distance scales as 2 / (2 mu) + ... : with mu = 0.5 it is 2
+    # in general the critical distance is 1 / mu: with mu = 0.5 it is 2
     contacts, load = pipe_clamp(2.05, mu=0.5)
     assert equilibrium(contacts, load).holds
     contacts, load = pipe_clamp(1.95, mu=0.5)
@@ -63,11 +56,10 @@ def test_pipe_clamp_jams_only_from_distance_four() -> None:
 @pytest.mark.parametrize("mu", [0.0, 0.2, 0.7, 1.5])
 def test_block_on_incline_stays_iff_tan_alpha_at_most_mu(mu: float) -> None:
     """Eq. 6.9: at rest iff tan(alpha) <= mu (low centre of mass, so it cannot tip)."""
-    feet = [Contact([-1, 0], [0, 1], mu=mu), Contact([1, 0], [0, 1], mu=mu)]
     for alpha in np.linspace(0.0, 1.4, 29):
         if abs(math.tan(alpha) - mu) < 1e-6:
             continue
-        weight = np.array([-math.sin(alpha), -math.cos(alpha), 0.1 * math.sin(alpha)])
+        feet, weight = block_on_incline(float(alpha), mu)
         result = equilibrium(feet, weight)
         assert result.holds == (math.tan(alpha) <= mu), alpha
         _check(result)
@@ -89,19 +81,6 @@ def test_beam_in_the_chasm_is_force_closure_and_can_hold_its_weight() -> None:
     assert not force_closure(smooth).holds
     fall = equilibrium(smooth, gravity)
     assert not fall.holds and fall.twist[1] < 0
-
-
-def _triangle_grasp(mu: float) -> list[Contact]:
-    """Figure 6.10: one finger on each edge of a triangle, pushing inward."""
-    vertices = np.array([[0.0, 0.0], [4.0, 0.0], [1.0, 3.0]])
-    fractions = [0.3, 0.55, 0.6]
-    contacts = []
-    for i, s in enumerate(fractions):
-        a, b = vertices[i], vertices[(i + 1) % 3]
-        edge = b - a
-        inward = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)
-        contacts.append(Contact(a + s * edge, inward, mu=mu))
-    return contacts
 
 
 def test_triangle_needs_friction_for_closure() -> None:
