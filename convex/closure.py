@@ -48,7 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.contact import Contact, validate_contacts, wrench_matrix
+from mechmanip.contact import Contact, _check_edges, _wrench_matrix, validate_contacts
 from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
 from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.screws import power_covector
@@ -145,17 +145,23 @@ def _pyramid_closure(
     rtol: float,
     start: float,
 ) -> ClosureResult:
-    w, owner = wrench_matrix(contacts, edges=edges, inscribed=inscribed)
-    w = _scaled(w, torque_scale)
+    _check_edges(edges)
+    w, owner = _wrench_matrix(contacts, int(edges), bool(inscribed))
+    if torque_scale != 1.0:
+        w = _scaled(w, torque_scale)
     test = _full_space(w.T, atol=atol, rtol=rtol, start=start)
     status = ClosureStatus.CLOSURE if test.holds else ClosureStatus.NOT_CLOSURE
+    w.setflags(write=False)  # freshly built here: freeze in place instead of copying
+    escape = test.escape
+    if escape is not None and escape.shape[0] == 6:
+        escape = frozen_copy(power_covector(escape))
     return ClosureResult(
         status,
         test.margin,
-        frozen_copy(w),
+        w,
         owner,
         test.multipliers,
-        None if test.escape is None else frozen_copy(power_covector(test.escape)),
+        escape,
         test.rank,
         "nnls",
         time.perf_counter() - start,

@@ -425,7 +425,7 @@ def validate_contacts(contacts: Sequence[Contact]) -> list[Contact]:
     for i, c in enumerate(items):
         if not isinstance(c, Contact):
             raise ValidationError(f"Expected contacts[{i}] to be a Contact, got {type(c).__name__}")
-    if len({c.dim for c in items}) != 1:
+    if len({c.point.shape[0] for c in items}) != 1:
         raise ValidationError("Expected all contacts to be planar or all spatial, got a mixture")
     return items
 
@@ -457,8 +457,14 @@ def wrench_matrix(
     """
     items = validate_contacts(contacts)
     _check_edges(edges)
-    edges, inscribed = int(edges), bool(inscribed)
-    key = (edges, inscribed) if items[0].dim == 3 else (0, True)
+    return _wrench_matrix(items, int(edges), bool(inscribed))
+
+
+def _wrench_matrix(
+    items: list[Contact], edges: int, inscribed: bool
+) -> tuple[FloatArray, IntArray]:
+    """:func:`wrench_matrix` for an already validated contact list (the hot path)."""
+    key = (edges, inscribed) if items[0].point.shape[0] == 3 else (0, True)
     if any(key not in c._cache for c in items) and all(
         c.model is not ContactModel.SOFT_FINGER for c in items
     ):
@@ -467,7 +473,7 @@ def wrench_matrix(
             c._cache.setdefault(key, frozen_copy(w[:, owner == i].T))
         return w, owner
     blocks = [c._cached_generators(edges, inscribed) for c in items]
-    owner = np.concatenate([np.full(b.shape[0], i, dtype=np.int64) for i, b in enumerate(blocks)])
+    owner = np.repeat(np.arange(len(blocks), dtype=np.int64), [b.shape[0] for b in blocks])
     return np.vstack(blocks).T.copy(), owner
 
 
