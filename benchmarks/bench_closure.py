@@ -16,7 +16,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, QhullError
 
 from mechmanip import Contact, wrench_matrix
-from mechmanip.convex.closure import force_closure, force_closure_planar_batch
+from mechmanip.convex.closure import force_closure, force_closure_batch
 
 
 def planar_grasp(rng: np.random.Generator, n: int = 4) -> list[Contact]:
@@ -89,35 +89,37 @@ def main() -> None:
         print(f"\n{label}: one grasp")
         for name, t in times.items():
             print(f"  {name:16s} {t * 1e6:10.1f} us   ratio to mechmanip {t / base:8.2f}")
-    # batches
+    # batches: fresh grasps as arrays
     n = args.grasps
     grasps = [planar_grasp(rng) for _ in range(n)]
     pts = np.array([[c.point for c in g] for g in grasps])
     nrm = np.array([[c.normal for c in g] for g in grasps])
     start = time.perf_counter()
-    force_closure_planar_batch(pts, nrm, 0.3)
+    force_closure_batch(pts, nrm, 0.3)
     t_batch = time.perf_counter() - start
+    sample = grasps[: max(1, n // 10)]
     start = time.perf_counter()
-    for g in grasps[: n // 10]:
+    for g in sample:
         by_qhull(wrench_matrix(g)[0])
-    t_qhull = (time.perf_counter() - start) * 10
+    t_qhull = (time.perf_counter() - start) * n / len(sample)
     print(
         f"\nplanar batch of {n}: mechmanip {n / t_batch:,.0f} grasps/s; "
         f"qhull loop {n / t_qhull:,.0f} grasps/s; ratio {t_qhull / t_batch:.1f}"
     )
-    sgrasps = [spatial_grasp(rng) for _ in range(n // 10)]
+    sgrasps = [spatial_grasp(rng) for _ in range(n)]
+    spts = np.array([[c.point for c in g] for g in sgrasps])
+    snrm = np.array([[c.normal for c in g] for g in sgrasps])
     start = time.perf_counter()
-    for g in sgrasps:
-        force_closure(g)
+    force_closure_batch(spts, snrm, 0.5, edges=8)
     t_s = time.perf_counter() - start
+    ssample = sgrasps[: max(1, n // 50)]
     start = time.perf_counter()
-    for g in sgrasps[: len(sgrasps) // 5]:
+    for g in ssample:
         by_qhull(wrench_matrix(g)[0])
-    t_sq = (time.perf_counter() - start) * 5
-    m = len(sgrasps)
+    t_sq = (time.perf_counter() - start) * n / len(ssample)
     print(
-        f"spatial loop of {m}: mechmanip {m / t_s:,.0f} grasps/s; "
-        f"qhull loop {m / t_sq:,.0f} grasps/s; ratio {t_sq / t_s:.1f}"
+        f"spatial batch of {n}: mechmanip {n / t_s:,.0f} grasps/s; "
+        f"qhull loop {n / t_sq:,.0f} grasps/s; ratio {t_sq / t_s:.1f}"
     )
 
 
