@@ -108,7 +108,7 @@ def six_fingers_on_cube() -> TourResult:
         ok = ok and axis.contains(a) and axis.contains(b)
         shown = np.round(t, 9) + 0.0
         detail = (
-            f"k({', '.join(f'{x:g}' for x in shown)}), pitch {abs(h):.1g}, "
+            f"k({', '.join(f'{x:g}' for x in shown)}), pitch {round(abs(h), 12):g}, "
             "axis through (0,0,1) and (1,1,0)"
         )
     return TourResult(
