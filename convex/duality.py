@@ -48,18 +48,34 @@ canonical: Gram-Schmidt of the projections of ``e_1, ..., e_d`` taken in order
 of decreasing residual and returned in coordinate order, each with a positive
 pivot entry; a subspace spanned by coordinate axes gets those axes.
 
-Methods: generators are scaled to unit length and repeated rays are merged.
-The generators in ``L`` are those ``g`` with ``-g`` in ``pos(G)`` (one checked
-non-negative least-squares problem each); the rest, projected on ``W``, are
-strictly positive on a direction ``c`` found by a linear programme (HiGHS,
-``max s`` s.t. ``G c >= s``, ``|c|_inf <= 1``). In ``W``, ``m = 2`` is solved
-exactly by sorting angles about ``c``; ``m >= 3`` scales each generator onto
-the hyperplane ``c . x = 1`` and takes the convex hull (Qhull) of those points
-and the origin: the hull facets through the origin are the cone's facets, and
-each normal is recomputed as the null vector of the generators it supports.
-Every result is re-checked in NumPy (every generator on the non-negative side
-of every facet, every facet supported by ``m - 1`` independent generators);
-a failed check raises :class:`~mechmanip.errors.CertificateError`.
+Method and tolerance
+--------------------
+Generators are scaled to unit length; all decisions then use one absolute
+tolerance ``atol`` (default :data:`~mechmanip.convex.cones.CERTIFICATE_ATOL`):
+rows shorter than ``atol`` times the longest are dropped, rays closer than
+``atol`` are merged, singular values ``<= atol`` count as zero, and a
+generator is on a facet when ``n . g <= atol``.
+
+1. *Lineality* (Gordan's alternative). A linear programme (HiGHS dual
+   simplex) maximises ``s`` subject to ``G c >= s``, ``|c|_inf <= 1``. If
+   ``s > atol`` the cone is pointed and ``c`` is strictly inside its dual.
+   Otherwise its dual solution is a convex combination ``lambda`` of the
+   generators that (nearly) vanishes; each ``g_j`` with ``|G^T lambda| <=
+   atol lambda_j`` has ``-g_j`` within ``atol`` of the cone and joins ``L``
+   (if none does, the cone is degenerate at the scale of ``atol`` and the
+   generators with at least half the largest weight join). The others are
+   projected on ``L^⊥`` and the step repeats.
+2. *Pointed part*, in ``W``: ``m = 1`` is a ray; ``m = 2`` is solved exactly
+   by sorting angles about ``c``; ``m >= 3`` scales each generator onto the
+   hyperplane ``c . x = 1`` and takes the convex hull (Qhull) of those points
+   and the origin. The hull facets through the origin are the cone's facets;
+   each normal is recomputed as the null vector of the generators it
+   supports.
+3. *Re-check* in NumPy: unit normals orthogonal to ``L``, every generator on
+   the non-negative side of every normal within ``(d + 1) atol``, every facet
+   touching ``m - 1`` generators and at least ``m`` facets. A failed check
+   raises :class:`~mechmanip.errors.CertificateError`; this happens only for
+   cones degenerate at the scale of ``atol``.
 
 Examples
 --------
@@ -84,13 +100,12 @@ import numpy as np
 from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, validate_contacts
 from mechmanip.convex.cones import CERTIFICATE_ATOL
-from mechmanip.convex.nnls import nnls_checked
 from mechmanip.errors import CertificateError, ShapeError, SolverError, ValidationError
-from mechmanip.tolerances import RANK_RTOL
-from mechmanip.typing import ArrayLike, BoolArray, FloatArray
+from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_positive, frozen_copy
 
 __all__ = [
+    "HIGHS_TOLERANCE",
     "ConeEdges",
     "ConeFaces",
     "TwistCone",
@@ -99,6 +114,11 @@ __all__ = [
     "supplementary_cone",
     "twist_cone",
 ]
+
+
+#: Primal and dual feasibility tolerance handed to HiGHS (its smallest accepted
+#: value; its default, 1e-7, is coarser than the decisions made here).
+HIGHS_TOLERANCE: float = 1e-10
 
 
 # ----------------------------------------------------------------------------
@@ -260,7 +280,8 @@ class TwistCone(ArrayValue):
     planar : bool
         Planar (3-d twist space) or spatial (6-d).
     wrenches : numpy.ndarray, shape (n, 3) or (n, 6)
-        The unit normal wrench of each contact, in contact order.
+        The normal wrench of each contact, in contact order: a unit force along
+        the normal, i.e. the contact screw ``(n, p x n)`` (eq. 3.150, 5.33).
     generators : numpy.ndarray, shape (p, 3) or (p, 6)
         Twists with ``T = pos(generators)``: first ``edge_count`` extreme
         rays, then a pair ``b, -b`` per basis twist of the lineality space (as
@@ -329,12 +350,12 @@ class TwistCone(ArrayValue):
 # ----------------------------------------------------------------------------
 
 
-def _orthonormal_rows(a: FloatArray, d: int, rtol: float) -> FloatArray:
-    """Orthonormal rows spanning the row space of ``a`` (singular values > rtol * max(1, s_max))."""
+def _orthonormal_rows(a: FloatArray, d: int, atol: float) -> FloatArray:
+    """Orthonormal rows spanning the row space of ``a`` (singular values > atol)."""
     if a.shape[0] == 0:
         return np.zeros((0, d))
     _, sv, vt = np.linalg.svd(a, full_matrices=False)
-    rank = int(np.sum(sv > rtol * max(1.0, float(sv[0]))))
+    rank = int(np.sum(sv > atol))
     return np.asarray(vt[:rank], dtype=np.float64)
 
 
@@ -376,20 +397,36 @@ def _pairs(basis: FloatArray) -> FloatArray:
     return out
 
 
-def _unit_unique_rows(g: FloatArray, atol: float) -> FloatArray:
-    """Non-zero rows scaled to unit length, each ray once (rays within ``atol`` merged)."""
+def _unit_rows(g: FloatArray, atol: float) -> FloatArray:
+    """The rows longer than ``atol`` times the longest, scaled to unit length."""
     norms = np.linalg.norm(g, axis=1)
     if g.shape[0] == 0 or float(norms.max()) == 0.0:
         return np.zeros((0, g.shape[1]))
     keep = norms > atol * float(norms.max())
-    u = g[keep] / norms[keep, None]
+    return np.asarray(g[keep] / norms[keep, None], dtype=np.float64)
+
+
+def _unique_rays(u: FloatArray, atol: float) -> FloatArray:
+    """Unit rows, each ray once (rows within ``atol`` of an earlier one dropped)."""
     dist = np.linalg.norm(u[:, None, :] - u[None, :, :], axis=2)
     repeated = np.array([bool(np.any(dist[i, :i] <= atol)) for i in range(u.shape[0])])
-    return np.asarray(u[~repeated], dtype=np.float64)
+    return np.asarray(u[~repeated], dtype=np.float64).reshape(-1, u.shape[1])
 
 
-def _interior_direction(h: FloatArray) -> tuple[FloatArray, float]:
-    """``c`` maximising ``min(h c)`` subject to ``|c|_inf <= 1`` (HiGHS), and that minimum."""
+@dataclass(frozen=True, slots=True)
+class _Interior:
+    c: FloatArray  # maximiser of min(h c) over |c|_inf <= 1
+    margin: float  # min(h c), re-computed
+    weights: FloatArray  # dual: convex weights minimising |h^T lambda|_1
+
+
+def _interior_direction(h: FloatArray) -> _Interior:
+    """``max_{|c|_inf <= 1} min(h c)`` by HiGHS dual simplex, with its dual weights.
+
+    By LP duality the optimum equals ``min |h^T lambda|_1`` over convex weights
+    ``lambda`` (Gordan's alternative): positive when ``pos(h)`` is pointed, and
+    otherwise ``lambda`` is a vanishing combination of the generators.
+    """
     from scipy.optimize import linprog
 
     k, m = h.shape
@@ -401,22 +438,20 @@ def _interior_direction(h: FloatArray) -> tuple[FloatArray, float]:
         A_ub=a_ub,
         b_ub=np.zeros(k),
         bounds=[(-1.0, 1.0)] * m + [(None, None)],
-        method="highs",
+        method="highs-ds",
+        options={
+            "primal_feasibility_tolerance": HIGHS_TOLERANCE,
+            "dual_feasibility_tolerance": HIGHS_TOLERANCE,
+        },
     )
     if res.status != 0 or res.x is None:
         raise SolverError(f"cone interior direction: HiGHS failed ({res.message})")
     c = np.asarray(res.x[:m], dtype=np.float64)
-    return c, float(np.min(h @ c))  # re-checked margin, not the solver's
-
-
-def _in_lineality(u: FloatArray, atol: float) -> BoolArray:
-    """Mask of the unit generators ``g`` with ``-g`` in ``pos(u)`` (residual <= atol)."""
-    a = u.T
-    mask = np.zeros(u.shape[0], dtype=bool)
-    for i in range(u.shape[0]):
-        x = nnls_checked(a, -u[i])
-        mask[i] = float(np.linalg.norm(a @ x + u[i])) <= atol
-    return mask
+    weights = np.maximum(-np.asarray(res.ineqlin.marginals, dtype=np.float64), 0.0)
+    total = float(weights.sum())
+    if total <= 0.0:
+        raise SolverError("cone interior direction: HiGHS returned no dual weights")
+    return _Interior(c, float(np.min(h @ c)), weights / total)
 
 
 def _facets_2d(h: FloatArray, c: FloatArray) -> FloatArray:
@@ -427,7 +462,7 @@ def _facets_2d(h: FloatArray, c: FloatArray) -> FloatArray:
     return np.array([[hi[1], -hi[0]], [-lo[1], lo[0]]])
 
 
-def _facets_qhull(h: FloatArray, c: FloatArray, atol: float, rtol: float) -> FloatArray:
+def _facets_qhull(h: FloatArray, c: FloatArray, atol: float) -> FloatArray:
     """Facet normals of a full-dimensional pointed cone in ``R^m`` (``m >= 3``) by Qhull."""
     from scipy.spatial import ConvexHull, QhullError
 
@@ -438,23 +473,24 @@ def _facets_qhull(h: FloatArray, c: FloatArray, atol: float, rtol: float) -> Flo
     except (QhullError, ValueError) as exc:
         raise SolverError(f"cone faces: Qhull failed ({str(exc).splitlines()[0]})") from None
     eq = np.asarray(hull.equations, dtype=np.float64)
-    # every point lies on c . x = 1: a hull facet either contains the origin
-    # (offset 0) or lies on that hyperplane (offset -1/|c|)
+    # every point but the origin lies on c . x = 1: a hull facet either contains
+    # the origin (offset 0) or lies on that hyperplane (offset -1/|c|)
     through_origin = np.abs(eq[:, -1]) < 0.5 / float(np.linalg.norm(c))
-    candidates = -eq[through_origin, :-1]
     out: dict[bytes, FloatArray] = {}
-    for n in candidates:
+    for n in -eq[through_origin, :-1]:
         support = (h @ n) <= atol
         key = np.packbits(support).tobytes()
         if key in out:
             continue
-        hs = h[support]
         normal = n / float(np.linalg.norm(n))
+        hs = h[support]
         if hs.shape[0] >= m - 1:
-            _, sv, vt = np.linalg.svd(hs, full_matrices=True)
-            if sv.size >= m - 1 and float(sv[m - 2]) > rtol * max(1.0, float(sv[0])):
-                refined = np.asarray(vt[m - 1], dtype=np.float64)
-                normal = refined if float(refined @ n) > 0.0 else -refined
+            # the null vector of the supporting generators, if it is no worse
+            _, _, vt = np.linalg.svd(hs, full_matrices=True)
+            refined = np.asarray(vt[m - 1], dtype=np.float64)
+            refined = refined if float(refined @ normal) > 0.0 else -refined
+            if float(np.min(h @ refined)) >= min(0.0, float(np.min(h @ normal))):
+                normal = refined
         out[key] = normal
     return np.array(list(out.values())).reshape(len(out), m)
 
@@ -479,10 +515,6 @@ def _as_rows(value: ArrayLike, name: str) -> FloatArray:
     return g
 
 
-def _check_tolerances(atol: float, rtol: float) -> tuple[float, float]:
-    return as_positive(atol, name="atol"), as_positive(rtol, name="rtol")
-
-
 def _sorted_rows(rows: FloatArray, atol: float) -> FloatArray:
     """Rows in decreasing lexicographic order, entries within ``atol`` counting as equal."""
     if rows.shape[0] <= 1:
@@ -491,82 +523,111 @@ def _sorted_rows(rows: FloatArray, atol: float) -> FloatArray:
     return np.asarray(rows[order], dtype=np.float64) + 0.0
 
 
-def _faces(g: FloatArray, atol: float, rtol: float) -> _FaceData:
-    d = int(g.shape[1])
-    u = _unit_unique_rows(g, atol)
-    if u.shape[0] == 0:  # pos of nothing is the origin
-        return _FaceData(np.zeros((0, d)), np.zeros((0, d)), np.zeros((0, d)), np.eye(d))
-    c_full, margin = _interior_direction(u)
-    pointed = margin > atol
-    in_l: BoolArray = np.zeros(u.shape[0], dtype=bool) if pointed else _in_lineality(u, atol)
-    lin = _orthonormal_rows(u[in_l], d, rtol)
-    rest = u[~in_l]
-    proj = rest - (rest @ lin.T) @ lin
-    w = _orthonormal_rows(proj, d, rtol)
-    m = int(w.shape[0])
-    w = np.eye(d) if m == d else _canonical(w, d)
+def _pointed_coordinates(
+    proj: FloatArray, lin: FloatArray, atol: float
+) -> tuple[FloatArray, FloatArray]:
+    """Canonical orthonormal basis ``W`` of the span of ``proj`` (rows orthogonal to ``L``)
+    and the unit coordinates of the rows in it (rows shorter than ``atol`` dropped)."""
+    d = int(proj.shape[1])
+    w = _orthonormal_rows(proj, d, atol)
+    if lin.shape[0] and w.shape[0]:  # thin directions of W are computed to ~eps / atol
+        w = np.linalg.qr((w - (w @ lin.T) @ lin).T)[0].T
+    w = np.eye(d) if w.shape[0] == d else _canonical(w, d)
     h = proj @ w.T
-    h_norm = np.linalg.norm(h, axis=1)
-    h = h[h_norm > atol] / h_norm[h_norm > atol, None]
-    if m == 0:
-        facets_w = np.zeros((0, 0))
-    elif m == 1:
-        if not (np.all(h[:, 0] > 0.0) or np.all(h[:, 0] < 0.0)):
-            raise CertificateError(
-                "cone faces: generators outside the lineality space span a line "
-                "(the cone is degenerate at the scale of atol; try a larger atol)"
-            )
+    length = np.linalg.norm(h, axis=1)
+    keep = length > atol
+    return w, np.asarray(h[keep] / length[keep, None], dtype=np.float64)
+
+
+def _split_lineality(
+    u: FloatArray, atol: float
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Split unit generators into the lineality space ``L`` and a pointed remainder.
+
+    Returns the orthonormal basis of ``L``, the canonical basis of ``W`` (the
+    span of the remainder projected on ``L^⊥``), the unit coordinates ``h`` of
+    the remainder in ``W`` and a direction ``c`` (in ``W``) with ``h c > 0``.
+    Repeatedly: a linear programme either shows the remainder pointed (margin
+    ``> atol``) or gives convex weights ``lambda`` with ``h^T lambda`` nearly 0;
+    every ``h_j`` with ``|h^T lambda| <= atol lambda_j`` (so ``-h_j`` is within
+    ``atol`` of the cone) joins ``L``, and the rest is projected again. If no
+    generator is certified so (a cone degenerate at the scale of ``atol``), those
+    with at least half the largest weight join.
+    """
+    d = int(u.shape[1])
+    in_l = np.zeros(u.shape[0], dtype=bool)
+    while True:
+        lin = _orthonormal_rows(u[in_l], d, atol)
+        proj = u - (u @ lin.T) @ lin
+        in_l |= np.linalg.norm(proj, axis=1) <= atol
+        if np.all(in_l):
+            return lin, np.zeros((0, d)), np.zeros((0, 0)), np.zeros(0)
+        rest = np.flatnonzero(~in_l)
+        w, h = _pointed_coordinates(proj[rest], lin, atol)
+        if h.shape[0] < rest.size:  # rows that vanish in W lie in L within atol
+            length = np.linalg.norm(proj[rest] @ w.T, axis=1)
+            in_l[rest[length <= atol]] = True
+            continue
+        lp = _interior_direction(h)
+        if lp.margin > atol:
+            return lin, w, h, lp.c
+        vanishing = float(np.linalg.norm(h.T @ lp.weights))
+        joins = (lp.weights > 0.0) & (vanishing <= atol * lp.weights)
+        if not np.any(joins):
+            # degenerate at the scale of atol: neither certified pointed nor certified
+            # to hold a line; the generators of largest weight join L
+            joins = lp.weights >= 0.5 * float(lp.weights.max())
+        in_l[rest[joins]] = True
+
+
+def _faces(g: FloatArray, atol: float) -> _FaceData:
+    d = int(g.shape[1])
+    units = _unit_rows(g, atol)
+    if units.shape[0] == 0:  # pos of nothing is the origin
+        return _FaceData(np.zeros((0, d)), np.zeros((0, d)), np.zeros((0, d)), np.eye(d))
+    lin, w, h, c = _split_lineality(_unique_rays(units, atol), atol)
+    m = int(w.shape[0])
+    facets_w = np.zeros((0, m))
+    if m == 1:
         facets_w = np.sign(h[:1, :1])
-    else:
-        c = w @ c_full if pointed else _interior_direction(h)[0]
-        margin_w = float(np.min(h @ c))
-        if not margin_w > 0.0:
-            raise CertificateError(
-                "cone faces: the pointed part has no interior direction "
-                f"(min g . c = {margin_w:.3g}; the cone is degenerate at the scale of atol)"
-            )
-        facets_w = _facets_2d(h, c) if m == 2 else _facets_qhull(h, c, atol, rtol)
+    elif m == 2:
+        facets_w = _facets_2d(h, c)
+    elif m >= 3:
+        facets_w = _facets_qhull(h, c, atol)
     facets = _sorted_rows(facets_w @ w, atol) if m > 0 else np.zeros((0, d))
     span = _canonical(np.vstack((lin, w)), d)
     data = _FaceData(facets, _canonical(lin, d), span, _complement(span, d))
-    _check_faces(u, h, facets_w, data, m, atol, rtol)
+    _check_faces(units, h, facets_w, data, m, atol)
     return data
 
 
 def _check_faces(
-    u: FloatArray,
-    h: FloatArray,
-    facets_w: FloatArray,
-    data: _FaceData,
-    m: int,
-    atol: float,
-    rtol: float,
+    units: FloatArray, h: FloatArray, facets_w: FloatArray, data: _FaceData, m: int, atol: float
 ) -> None:
-    """Re-check face normals: unit, orthogonal to L, non-negative on every generator,
-    each supported by m - 1 independent generators, and at least m of them."""
-    f = data.facets
-    if f.shape[0] == 0:
-        if m > 0:
-            raise CertificateError(f"cone faces: no facets found for a {m}-d pointed part")
-        return
-    if m >= 2 and f.shape[0] < m:
-        raise CertificateError(f"cone faces: {f.shape[0]} facets for a {m}-d pointed cone")
-    worst_unit = float(np.max(np.abs(np.linalg.norm(f, axis=1) - 1.0)))
-    worst_side = float(np.min(u @ f.T))
-    worst_lin = float(np.max(np.abs(data.lineality @ f.T))) if data.lineality.size else 0.0
-    if worst_unit > atol or worst_side < -atol or worst_lin > atol:
-        raise CertificateError(
-            "cone faces: face check failed "
-            f"(| |n| - 1 | = {worst_unit:.3g}, min g . n = {worst_side:.3g}, "
-            f"|L n| = {worst_lin:.3g})"
-        )
-    for n in facets_w:
-        support = h[h @ n <= atol]
-        rank = int(np.linalg.matrix_rank(support, tol=rtol)) if support.size else 0
-        if rank != m - 1:
+    """Re-check the faces: unit normals orthogonal to ``L``, every generator on the
+    non-negative side of every face (within ``(d + 1) atol``), each facet touching
+    at least ``m - 1`` generators, and at least ``m`` facets when ``m >= 2``."""
+    d = int(units.shape[1])
+    tol = (d + 1) * atol
+    normals = np.vstack((data.facets, _pairs(data.complement)))
+    if normals.shape[0]:
+        worst_unit = float(np.max(np.abs(np.linalg.norm(normals, axis=1) - 1.0)))
+        worst_side = float(np.min(units @ normals.T))
+        worst_lin = float(np.max(np.abs(data.lineality @ normals.T), initial=0.0))
+        if worst_unit > tol or worst_side < -tol or worst_lin > tol:
             raise CertificateError(
-                f"cone faces: a facet is supported by {rank} independent generators, "
-                f"expected {m - 1}"
+                "cone faces: face check failed "
+                f"(| |n| - 1 | = {worst_unit:.3g}, min g . n = {worst_side:.3g}, "
+                f"|L n| = {worst_lin:.3g})"
+            )
+    count = int(facets_w.shape[0])
+    if (m == 1 and count != 1) or (m >= 2 and count < m):
+        raise CertificateError(f"cone faces: {count} facets for a {m}-d pointed cone")
+    for n in facets_w:
+        touching = int(np.sum(h @ n <= atol))
+        if touching < m - 1:
+            raise CertificateError(
+                f"cone faces: a facet touches {touching} generators, expected >= {m - 1}"
             )
 
 
@@ -582,9 +643,7 @@ def _edges_result(data: _FaceData, d: int) -> ConeEdges:
     return ConeEdges(edges, int(data.facets.shape[0]), data.complement, span)
 
 
-def cone_faces(
-    generators: ArrayLike, *, atol: float = CERTIFICATE_ATOL, rtol: float = RANK_RTOL
-) -> ConeFaces:
+def cone_faces(generators: ArrayLike, *, atol: float = CERTIFICATE_ATOL) -> ConeFaces:
     """Inward face normals ``N`` with ``pos(G) = ∩ half(n_j) = {x : N x >= 0}`` (eq. 5.29-5.30).
 
     Handles repeated and redundant generators, ``k < d``, lower-dimensional
@@ -598,12 +657,9 @@ def cone_faces(
         Rows are the generators; ``k = 0`` (shape ``(0, d)``) is ``pos({}) = {0}``.
         Zero rows are ignored; only directions matter.
     atol : float
-        Tolerance on unit-scaled generators: rays closer than ``atol`` are
-        merged, ``g`` is in the lineality space when ``-g`` is in the cone
-        within ``atol``, a generator is on a facet when ``n . g <= atol``, and
-        every returned normal satisfies ``n . g >= -atol``.
-    rtol : float
-        Relative singular-value threshold for ranks and spans.
+        The one tolerance of every decision, on generators scaled to unit
+        length (see the module notes): default
+        :data:`~mechmanip.convex.cones.CERTIFICATE_ATOL`.
 
     Returns
     -------
@@ -642,13 +698,11 @@ def cone_faces(
     True
     """
     g = _as_rows(generators, "generators")
-    atol, rtol = _check_tolerances(atol, rtol)
-    return _faces_result(_faces(g, atol, rtol))
+    atol = as_positive(atol, name="atol")
+    return _faces_result(_faces(g, atol))
 
 
-def cone_edges(
-    normals: ArrayLike, *, atol: float = CERTIFICATE_ATOL, rtol: float = RANK_RTOL
-) -> ConeEdges:
+def cone_edges(normals: ArrayLike, *, atol: float = CERTIFICATE_ATOL) -> ConeEdges:
     """Irredundant edges of the cone ``{x : N x >= 0} = ∩ half(n_j)`` given its face normals.
 
     By duality ``∩ half(n_j) = supp(pos(N))`` (def. 5.3), whose generators are
@@ -662,7 +716,7 @@ def cone_edges(
     normals : array_like, shape (q, d)
         Rows are inward face normals (redundant and repeated ones allowed);
         ``q = 0`` gives ``R^d``.
-    atol, rtol : float
+    atol : float
         As in :func:`cone_faces`.
 
     Returns
@@ -693,13 +747,11 @@ def cone_edges(
            [ 0., -1.]])
     """
     n = _as_rows(normals, "normals")
-    atol, rtol = _check_tolerances(atol, rtol)
-    return _edges_result(_faces(n, atol, rtol), int(n.shape[1]))
+    atol = as_positive(atol, name="atol")
+    return _edges_result(_faces(n, atol), int(n.shape[1]))
 
 
-def supplementary_cone(
-    generators: ArrayLike, *, atol: float = CERTIFICATE_ATOL, rtol: float = RANK_RTOL
-) -> ConeEdges:
+def supplementary_cone(generators: ArrayLike, *, atol: float = CERTIFICATE_ATOL) -> ConeEdges:
     """Generators of the supplementary cone ``supp(pos(G)) = ∩ half(g_i)`` (def. 5.3).
 
     ``supp(pos(G))`` is the positive span of the face normals of ``pos(G)``
@@ -712,7 +764,7 @@ def supplementary_cone(
     ----------
     generators : array_like, shape (k, d)
         Rows generate ``V = pos(G)``; ``k = 0`` is ``V = {0}``.
-    atol, rtol : float
+    atol : float
         As in :func:`cone_faces`.
 
     Returns
@@ -742,8 +794,8 @@ def supplementary_cone(
     True
     """
     g = _as_rows(generators, "generators")
-    atol, rtol = _check_tolerances(atol, rtol)
-    return _edges_result(_faces(g, atol, rtol), int(g.shape[1]))
+    atol = as_positive(atol, name="atol")
+    return _edges_result(_faces(g, atol), int(g.shape[1]))
 
 
 # ----------------------------------------------------------------------------
@@ -763,12 +815,11 @@ def twist_cone(
     *,
     planar: bool | None = None,
     atol: float = CERTIFICATE_ATOL,
-    rtol: float = RANK_RTOL,
 ) -> TwistCone:
     """The cone of first-order feasible twists for unilateral contacts (section 5.4, eq. 5.39).
 
-    ``T = ∩ half(w_i) = {t : w_i * t >= 0}``, where ``w_i`` is the unit normal
-    wrench (the contact screw) of contact ``i`` and ``*`` the power pairing:
+    ``T = ∩ half(w_i) = {t : w_i * t >= 0}``, where ``w_i`` is the normal wrench
+    (the contact screw) of contact ``i`` and ``*`` the power pairing:
     planar twists ``(vx, vy, omega)`` with planar wrenches ``(fx, fy, n)`` by
     the dot product; spatial twists ``(omega, v0)`` with wrenches ``(f, n0)``
     as ``f . v0 + n0 . omega`` (eq. 5.22). ``T`` is the supplementary cone of
@@ -783,9 +834,9 @@ def twist_cone(
     planar : bool, optional
         Twist space for an empty contact list; if given with contacts it must
         agree with them.
-    atol, rtol : float
+    atol : float
         As in :func:`cone_faces`, applied to the unit-scaled covectors of the
-        contact wrenches.
+        contact wrenches (in the units of the contact points).
 
     Returns
     -------
@@ -837,11 +888,11 @@ def twist_cone(
         )
     else:
         is_planar = bool(planar)
-    atol, rtol = _check_tolerances(atol, rtol)
+    atol = as_positive(atol, name="atol")
     d = 3 if is_planar else 6
     wrenches = np.array([c.normal_wrench() for c in items], dtype=np.float64).reshape(-1, d)
-    cone = _edges_result(_faces(_covectors(wrenches, is_planar), atol, rtol), d)
-    faces = _faces_result(_faces(cone.edges, atol, rtol))
+    cone = _edges_result(_faces(_covectors(wrenches, is_planar), atol), d)
+    faces = _faces_result(_faces(cone.edges, atol))
     return TwistCone(
         is_planar,
         wrenches,
