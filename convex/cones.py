@@ -169,19 +169,48 @@ def cone_contains(
     """
     g = generator_matrix(generators)
     target = as_vector(v, g.shape[1], name="v")
-    x = nnls_checked(g.T, target)
+    scale = max(_scale(g), float(np.linalg.norm(target)))
+    try:
+        x = nnls_checked(g.T, target)
+    except SolverError:
+        return _contains_lp(g, target, atol * scale)
     r = g.T @ x - target
     res = float(np.linalg.norm(r))
-    scale = max(_scale(g), float(np.linalg.norm(target)))
     if res <= atol * scale:
         return ConeMembership(True, frozen_copy(x), None, res)
     s = -r / res + 0.0
     if np.any(g @ s > atol * scale) or float(s @ target) <= 0.0:
-        raise CertificateError(
-            "cone membership: the separating direction failed its check "
-            f"(max g.s = {float(np.max(g @ s)):.3g}, s.v = {float(s @ target):.3g})"
-        )
+        return _contains_lp(g, target, atol * scale)
     return ConeMembership(False, frozen_copy(x), frozen_copy(s), res)
+
+
+def _contains_lp(g: FloatArray, target: FloatArray, tol: float) -> ConeMembership:
+    """Membership by LP (HiGHS) when NNLS gives no checkable answer: the separation LP
+    ``max s . v : G s <= 0, |s|_inf <= 1`` has optimum 0 exactly when ``v`` is in the cone."""
+    from scipy.optimize import linprog
+
+    k, d = g.shape
+    sep = linprog(-target, A_ub=g, b_ub=np.zeros(k), bounds=[(-1.0, 1.0)] * d, method="highs")
+    if sep.status != 0:
+        raise SolverError(f"cone membership: HiGHS failed on the separation LP ({sep.message})")
+    s = np.asarray(sep.x, dtype=np.float64)
+    if -float(sep.fun) > tol and np.any(s):
+        s = s / float(np.linalg.norm(s)) + 0.0
+        if float((g @ s).max()) > tol * math.sqrt(d) or float(s @ target) <= 0.0:
+            raise CertificateError("cone membership: the separating direction failed its check")
+        return ConeMembership(False, np.zeros(k), frozen_copy(s), math.nan)
+    cost = np.concatenate([np.zeros(k), np.ones(2 * d)])
+    fit = linprog(
+        cost, A_eq=np.hstack([g.T, np.eye(d), -np.eye(d)]), b_eq=target, bounds=(0.0, None),
+        method="highs",
+    )  # fmt: skip
+    if fit.status != 0:
+        raise SolverError(f"cone membership: HiGHS failed on the fitting LP ({fit.message})")
+    x = np.asarray(fit.x[:k], dtype=np.float64)
+    res = float(np.linalg.norm(g.T @ x - target))
+    if res > 10.0 * tol:
+        raise CertificateError(f"cone membership: the LP multipliers leave a residual {res:.3g}")
+    return ConeMembership(True, frozen_copy(x), None, res)
 
 
 def cone_is_full_space(

@@ -34,7 +34,10 @@ def kkt_violation(a: FloatArray, b: FloatArray, x: FloatArray) -> float:
     """Largest KKT violation of ``x`` for ``min |A x - b|, x >= 0``, relative to the data.
 
     With gradient ``g = A^T (A x - b)`` the conditions are ``x >= 0``,
-    ``g >= 0`` and ``g_i = 0`` where ``x_i > 0``.
+    ``g >= 0`` and ``g_i = 0`` where ``x_i > 0``. The gradient is compared with
+    ``max|A| (max|A| sum|x| + max|b|)``, the size of the terms it is computed
+    from, so that ill-conditioned problems with large multipliers are judged
+    at the precision they can be solved to.
 
     Examples
     --------
@@ -43,7 +46,9 @@ def kkt_violation(a: FloatArray, b: FloatArray, x: FloatArray) -> float:
     0.0
     """
     g = a.T @ (a @ x - b)
-    scale = max(1.0, float(np.abs(a).max()) * max(float(np.abs(b).max()), 1.0))
+    a_max = float(np.abs(a).max()) if a.size else 0.0
+    b_max = float(np.abs(b).max()) if b.size else 0.0
+    scale = max(1e-300, a_max * (a_max * float(np.abs(x).sum()) + b_max))
     negative_x = float(max(0.0, -float(x.min()))) if x.size else 0.0
     negative_g = float(max(0.0, -float(g.min()))) if g.size else 0.0
     active = x > 0.0
