@@ -37,7 +37,7 @@ from mechmanip.validation import as_vector
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["plot_centrodes", "plot_four_bar", "plot_oriented_points"]
+__all__ = ["plot_centrodes", "plot_four_bar", "plot_oriented_points", "plot_wrench_cone"]
 
 PLUS = "+"
 MINUS = "\N{MINUS SIGN}"
@@ -358,4 +358,84 @@ def plot_four_bar(
                 transform=ax.transAxes,
             )
     ax.set_aspect("equal")
+    return ax
+
+
+def plot_wrench_cone(
+    wrenches: ArrayLike,
+    ax: Any = None,
+    *,
+    color: str = "C0",
+    hull: bool = True,
+    labels: Iterable[str] | None = None,
+) -> Any:
+    """Draw planar wrench-cone generators ``(fx, fy, n)`` as rays in 3-D wrench space.
+
+    Each generator is drawn as a segment from the origin (scaled to unit
+    length); with ``hull=True`` the convex hull of the unit generators and the
+    origin is shaded, which is the picture of figure 5.8: the cone is all of
+    wrench space exactly when the origin is inside the hull of the generators.
+
+    Parameters
+    ----------
+    wrenches : array_like, shape (k, 3)
+        Generator rows (e.g. ``Contact.wrench_generators()`` stacked).
+    ax : mpl_toolkits.mplot3d.Axes3D, optional
+        3-D axes; a new figure is made when None.
+    color : str
+    hull : bool
+        Shade the convex hull of the unit generators (needs 4 affinely
+        independent points; skipped otherwise).
+    labels : iterable of str, optional
+        One label per generator.
+
+    Returns
+    -------
+    Axes3D
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> ax = plot_wrench_cone([[0, 1, -1], [1, 0, 1], [0, -1, -1], [-1, 0, 1]])
+    >>> len(ax.lines) >= 4
+    True
+    """
+    from mechmanip.validation import as_finite_array
+
+    w = as_finite_array(wrenches, name="wrenches", shape=(None, 3))
+    if w.shape[0] == 0:
+        raise ValidationError("Expected at least one wrench, got none")
+    norms = np.linalg.norm(w, axis=1)
+    if np.any(norms == 0.0):
+        raise ValidationError("Expected non-zero wrench generators, got a zero row")
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(5, 5))
+        ax = fig.add_subplot(projection="3d")
+    unit = w / norms[:, None]
+    names = list(labels) if labels is not None else [""] * w.shape[0]
+    if len(names) != w.shape[0]:
+        raise ValidationError(f"Expected {w.shape[0]} labels, got {len(names)}")
+    for u, name in zip(unit, names, strict=True):
+        ax.plot([0, u[0]], [0, u[1]], [0, u[2]], color=color, lw=2)
+        if name:
+            ax.text(u[0], u[1], u[2], name)
+    ax.scatter([0], [0], [0], color="k", s=20)
+    if hull and w.shape[0] >= 4:
+        from scipy.spatial import ConvexHull, QhullError
+
+        try:
+            h = ConvexHull(unit)
+        except QhullError:
+            h = None
+        if h is not None:
+            from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+            faces = [unit[s] for s in h.simplices]
+            ax.add_collection3d(Poly3DCollection(faces, alpha=0.15, facecolor=color))
+    ax.set_xlabel("fx")
+    ax.set_ylabel("fy")
+    ax.set_zlabel("n")
     return ax

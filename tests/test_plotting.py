@@ -164,3 +164,18 @@ def test_plot_four_bar_without_centre_and_at_infinity() -> None:
 def test_plot_four_bar_cannot_assemble() -> None:
     with pytest.raises(ValidationError, match="cannot be assembled"):
         plot_four_bar([0, 0], [5, 0], 1.0, 1.0, 1.0, 0.0)
+
+
+def test_plot_wrench_cone_draws_rays_and_hull() -> None:
+    from mechmanip.plotting import plot_wrench_cone
+
+    square = [[0, 1, -1], [1, 0, 1], [0, -1, -1], [-1, 0, 1]]
+    ax = plot_wrench_cone(square, labels=["a", "b", "c", "d"])
+    assert len(ax.lines) == 4 and len(ax.texts) == 4
+    assert len(ax.collections) == 2  # the origin marker and the hull
+    ax = plot_wrench_cone(square[:3], hull=True)  # too few points for a hull: no shading
+    assert len(ax.collections) == 1
+    with pytest.raises(ValidationError, match="non-zero"):
+        plot_wrench_cone([[0, 0, 0]])
+    with pytest.raises(ValidationError, match="labels"):
+        plot_wrench_cone(square, labels=["a"])
