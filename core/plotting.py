@@ -372,9 +372,9 @@ def plot_wrench_cone(
     """Draw planar wrench-cone generators ``(fx, fy, n)`` as rays in 3-D wrench space.
 
     Each generator is drawn as a segment from the origin (scaled to unit
-    length); with ``hull=True`` the convex hull of the unit generators and the
-    origin is shaded, which is the picture of figure 5.8: the cone is all of
-    wrench space exactly when the origin is inside the hull of the generators.
+    length); with ``hull=True`` the convex hull of the unit generators is
+    shaded, which is the picture of figure 5.8: the cone is all of wrench space
+    exactly when the origin is inside that hull.
 
     Parameters
     ----------
