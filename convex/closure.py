@@ -52,7 +52,7 @@ from mechmanip.contact import Contact, _check_edges, _wrench_matrix, validate_co
 from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
 from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.screws import power_covector
-from mechmanip.tolerances import RANK_RTOL
+from mechmanip.tolerances import INTERIOR_POINT_ATOL, RANK_RTOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_finite_array, as_positive, frozen_copy
 
@@ -120,6 +120,9 @@ class ClosureResult(ArrayValue):
     rank: int
     solver: str
     seconds: float
+
+    def __post_init__(self) -> None:
+        self._freeze_arrays()
 
     @property
     def holds(self) -> bool:
@@ -190,7 +193,7 @@ def _check_cone_closure(
     k = np.concatenate(forces)
     k = k / float(np.sum(np.concatenate([f[:1] for f in forces])))
     resid = float(np.linalg.norm(np.hstack(blocks) @ k))
-    if not depth > 0.0 or resid > 1e3 * atol * max(1.0, float(np.abs(np.hstack(blocks)).max())):
+    if not depth > 0.0 or resid > atol * max(1.0, float(np.abs(np.hstack(blocks)).max())):
         raise CertificateError(
             f"exact-cone closure: force check failed (min depth {depth:.3g}, |B y| = {resid:.3g})"
         )
@@ -202,7 +205,7 @@ def _check_cone_escape(blocks: list[FloatArray], t: FloatArray, atol: float) -> 
     for i, b in enumerate(blocks):
         u = b.T @ t
         gap = float(u[0] - np.linalg.norm(u[1:])) if u.size > 1 else float(u[0])
-        if gap < -1e3 * atol * max(1.0, float(np.abs(b).max())):
+        if gap < -atol * max(1.0, float(np.abs(b).max())):
             raise CertificateError(
                 f"exact-cone closure: escape twist check failed at contact {i} (gap {gap:.3g})"
             )
@@ -239,7 +242,7 @@ def _clarabel_cone_closure(
     axes = np.column_stack([b[:, 0] for b in blocks]).sum(axis=1)
     proj = project_onto_cone_sum(blocks, -axes)
     scale = max(float(np.abs(b_all).max()), 1e-300)
-    if proj.distance <= 1e3 * atol * scale * len(blocks):
+    if proj.distance <= atol * scale * len(blocks):
         k, depth = _check_cone_closure(blocks, np.array(proj.forces), atol)
         return result(ClosureStatus.CLOSURE, depth, k, None)
     t = _check_cone_escape(blocks, np.array(proj.separating), atol)
@@ -256,6 +259,7 @@ def force_closure(
     torque_scale: float = 1.0,
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
+    cone_atol: float = INTERIOR_POINT_ATOL,
     backend: str = "direct",
 ) -> ClosureResult:
     """Decide force closure of planar or spatial contacts (def. 7.1), with a certificate.
@@ -276,6 +280,9 @@ def force_closure(
         margin, never the decision).
     atol, rtol : float
         Certificate tolerance (relative to the data scale) and rank tolerance.
+    cone_atol : float
+        Tolerance of the exact-cone (Clarabel) certificates, relative to the
+        data scale (:data:`mechmanip.tolerances.INTERIOR_POINT_ATOL`).
     backend : {"direct", "cvxpy"}
         ``"direct"`` (NNLS, Clarabel called directly) or the cvxpy model of
         :func:`mechmanip.convex.modeling.closure_problem` (slower; same decisions
@@ -327,7 +334,9 @@ def force_closure(
                 items, edges=4, inscribed=True, torque_scale=scale, atol=atol, rtol=rtol,
                 start=start,
             )  # fmt: skip
-        return _clarabel_cone_closure(items, torque_scale=scale, atol=atol, rtol=rtol, start=start)
+        return _clarabel_cone_closure(
+            items, torque_scale=scale, atol=cone_atol, rtol=rtol, start=start
+        )
     raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
 
 
@@ -415,6 +424,7 @@ def force_closure_planar_batch(
     mu: ArrayLike | float = 0.0,
     *,
     atol: float = CERTIFICATE_ATOL,
+    unit_atol: float = UNIT_ATOL,
 ) -> tuple[np.ndarray, FloatArray]:
     """Force closure of many planar grasps at once, exactly, without a solver.
 
@@ -434,6 +444,8 @@ def force_closure_planar_batch(
         Friction coefficients (0 for frictionless).
     atol : float
         Relative tolerance on the sign tests.
+    unit_atol : float
+        Accepted deviation of ``|n|`` from 1.
 
     Returns
     -------
@@ -457,7 +469,7 @@ def force_closure_planar_batch(
     if n == 0:
         raise ValidationError("Expected at least one contact per grasp, got n = 0")
     lengths = np.linalg.norm(nrm, axis=2)
-    if np.any(np.abs(lengths - 1.0) > 1e-9):
+    if np.any(np.abs(lengths - 1.0) > unit_atol):
         raise ValidationError("Expected unit normals, got some normals with |n| != 1")
     m = np.broadcast_to(np.asarray(mu, dtype=np.float64), (bsz, n))
     if not np.all(np.isfinite(m)) or np.any(m < 0.0):
@@ -476,7 +488,7 @@ def force_closure_planar_batch(
         holds[chunk], escape[chunk] = _planar_chunk(w[chunk], ii, jj, atol)
     check = np.einsum("bd,bkd->bk", escape, w)
     scale = np.sqrt(np.max(np.einsum("bkd,bkd->bk", w, w), axis=1))
-    bad = (~holds) & np.any(check < -1e3 * atol * scale[:, None], axis=1)
+    bad = (~holds) & np.any(check < -10.0 * atol * scale[:, None], axis=1)
     if np.any(bad):
         raise CertificateError(
             f"planar batch closure: escape twist check failed for {int(bad.sum())} grasps"
@@ -511,6 +523,7 @@ def force_closure_batch(
     inscribed: bool = True,
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
+    unit_atol: float = UNIT_ATOL,
 ) -> tuple[np.ndarray, FloatArray]:
     """Force closure of many grasps of ``n`` Coulomb (or frictionless) contacts at once.
 
@@ -527,6 +540,8 @@ def force_closure_batch(
     mu : float or array_like, shape (B, n)
     edges, inscribed
         Pyramid settings (spatial).
+    atol, rtol, unit_atol : float
+        Certificate, rank and unit-normal tolerances.
 
     Returns
     -------
@@ -544,13 +559,13 @@ def force_closure_batch(
     """
     p = np.asarray(points, dtype=np.float64)
     if p.ndim == 3 and p.shape[2] == 2:
-        return force_closure_planar_batch(points, normals, mu, atol=atol)
+        return force_closure_planar_batch(points, normals, mu, atol=atol, unit_atol=unit_atol)
     p = as_finite_array(points, name="points", shape=(None, None, 3))
     nrm = as_finite_array(normals, name="normals", shape=p.shape)
     bsz, n, _ = p.shape
     if n == 0:
         raise ValidationError("Expected at least one contact per grasp, got n = 0")
-    if np.any(np.abs(np.linalg.norm(nrm, axis=2) - 1.0) > 1e-9):
+    if np.any(np.abs(np.linalg.norm(nrm, axis=2) - 1.0) > unit_atol):
         raise ValidationError("Expected unit normals, got some normals with |n| != 1")
     m = np.broadcast_to(np.asarray(mu, dtype=np.float64), (bsz, n))
     if not np.all(np.isfinite(m)) or np.any(m < 0.0):

@@ -43,6 +43,7 @@ from mechmanip.convex.cones import CERTIFICATE_ATOL
 from mechmanip.convex.nnls import nnls_checked
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.screws import power_covector
+from mechmanip.tolerances import INTERIOR_POINT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_vector, frozen_copy
 
@@ -103,6 +104,9 @@ class EquilibriumResult(ArrayValue):
     owner: IntArray
     solver: str
     seconds: float
+
+    def __post_init__(self) -> None:
+        self._freeze_arrays()
 
     @property
     def holds(self) -> bool:
@@ -214,7 +218,7 @@ def _equilibrium_lp(
 
 
 def _equilibrium_cone(
-    items: list[Contact], load: FloatArray, *, atol: float, start: float
+    items: list[Contact], load: FloatArray, *, cone_atol: float, start: float
 ) -> EquilibriumResult:
     from mechmanip.convex.socp import project_onto_cone_sum
 
@@ -224,7 +228,7 @@ def _equilibrium_cone(
     owner = np.repeat(np.arange(len(items), dtype=np.int64), sizes)
     proj = project_onto_cone_sum(blocks, -load)
     scale = max(float(np.abs(b_all).max()), float(np.abs(load).max()), 1e-300)
-    tol = 1e3 * atol * scale * len(blocks)
+    tol = cone_atol * scale * len(blocks)
     if proj.distance <= tol:
         y = np.array(proj.forces)
         forces, wrenches = _per_contact(b_all, owner, y, len(items), items[0].dim)
@@ -256,6 +260,7 @@ def equilibrium(
     edges: int = 8,
     inscribed: bool = True,
     atol: float = CERTIFICATE_ATOL,
+    cone_atol: float = INTERIOR_POINT_ATOL,
     backend: str = "direct",
 ) -> EquilibriumResult:
     """Can the contacts balance ``load``? Returns the forces, or a twist that proves not (6.5).
@@ -272,6 +277,9 @@ def equilibrium(
         Pyramid settings for spatial Coulomb contacts.
     atol : float
         Tolerance of the balance residual, relative to the data scale.
+    cone_atol : float
+        Tolerance of the exact-cone (Clarabel) answers, relative to the data
+        scale (:data:`mechmanip.tolerances.INTERIOR_POINT_ATOL`).
     backend : {"direct", "cvxpy"}
         NNLS / Clarabel called directly, or the cvxpy model of
         :func:`mechmanip.convex.modeling.equilibrium_problem`.
@@ -319,5 +327,5 @@ def equilibrium(
         if items[0].dim == 2:
             # planar friction cones have two edges: the pyramid is the exact cone
             return _equilibrium_pyramid(items, w0, edges=4, inscribed=True, atol=atol, start=start)
-        return _equilibrium_cone(items, w0, atol=atol, start=start)
+        return _equilibrium_cone(items, w0, cone_atol=cone_atol, start=start)
     raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")

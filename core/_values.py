@@ -34,6 +34,12 @@ class ArrayValue:
 
     __slots__ = ()
 
+    def _freeze_arrays(self) -> None:
+        """Make every array field read-only in place (for results built from fresh arrays)."""
+        for value in self._fields():
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)
+
     def _fields(self) -> tuple[Any, ...]:
         return tuple(
             getattr(self, f.name)

@@ -12,6 +12,11 @@ of these constants; no other bare thresholds appear inside algorithms.
 ``RANK_RTOL``
     Relative singular-value threshold for numerical rank and null spaces.
     Default ``1e-10``.
+``INTERIOR_POINT_ATOL``
+    Accuracy, relative to the data scale, accepted from interior-point conic
+    solvers (Clarabel) when their answers are re-checked: such solvers meet
+    their stopping tolerances (about ``1e-10`` here) in scaled variables, so
+    certificates are checked at ``1e-6``. Default ``1e-6``.
 
 Examples
 --------
@@ -22,8 +27,9 @@ Examples
 
 from __future__ import annotations
 
-__all__ = ["GEOMETRY_ATOL", "RANK_RTOL", "UNIT_ATOL"]
+__all__ = ["GEOMETRY_ATOL", "INTERIOR_POINT_ATOL", "RANK_RTOL", "UNIT_ATOL"]
 
 UNIT_ATOL: float = 1e-9
 GEOMETRY_ATOL: float = 1e-12
 RANK_RTOL: float = 1e-10
+INTERIOR_POINT_ATOL: float = 1e-6

@@ -229,3 +229,11 @@ def test_planar_batch_handles_degenerate_grasps() -> None:
         force_closure_planar_batch(p, 2 * n, 0.0)
     with pytest.raises(ValidationError, match="friction"):
         force_closure_planar_batch(p, n, -1.0)
+
+
+def test_results_are_read_only() -> None:
+    result = force_closure([Contact([0, 0], [0, 1]), Contact([1, 0], [0, 1])])
+    for array in (result.wrenches, result.owner, result.escape_twist):
+        assert not array.flags.writeable
+    with pytest.raises(ValueError, match="read-only"):
+        result.owner[0] = 5
