@@ -30,9 +30,11 @@ __all__ = [
     "EXAMPLES",
     "beam_in_the_chasm",
     "block_on_the_incline",
+    "grasp_synthesis_on_a_polygon",
     "minimum_frictionless_fingers",
     "pipe_clamp_distance",
     "square_and_pinwheel",
+    "square_grasp_quality",
     "triangle_with_friction",
 ]
 
@@ -183,6 +185,59 @@ def block_on_the_incline() -> TourResult:
     )
 
 
+def square_grasp_quality() -> TourResult:
+    """Ferrari-Canny epsilon of the square of figure 5.8: ``1/sqrt(5)`` in L1.
+
+    The nearest facet of the generators' tetrahedron, e.g. through
+    ``(0, 1, -1)``, ``(1, 0, 1)`` and ``(0, -1, -1)``, lies ``1/sqrt(5)`` from the
+    origin.
+
+    Examples
+    --------
+    >>> square_grasp_quality().agrees
+    True
+    """
+    from mechmanip.convex.quality import ferrari_canny
+
+    eps = ferrari_canny(square_fingers(), norm="L1").epsilon
+    return TourResult(
+        "grasp quality of the square's four fingers",
+        "section 7.1 (Ferrari-Canny epsilon, L1), figure 5.8",
+        f"epsilon = {eps:.9f}",
+        f"1/sqrt(5) = {1 / math.sqrt(5):.9f} (by hand: the tetrahedron's nearest facet)",
+        abs(eps - 1 / math.sqrt(5)) < 1e-9,
+    )
+
+
+def grasp_synthesis_on_a_polygon() -> TourResult:
+    """The GRASP procedure leaves at most 2d = 6 fingers; any polygon admits closure.
+
+    Examples
+    --------
+    >>> grasp_synthesis_on_a_polygon().agrees
+    True
+    """
+    from mechmanip.convex.synthesis import (
+        closure_exists_on_polygon,
+        grasp_synthesis,
+        polygon_boundary_contacts,
+    )
+
+    hexagon = [[math.cos(t), math.sin(t)] for t in np.linspace(0, 2 * math.pi, 7)[:-1]]
+    candidates = polygon_boundary_contacts(hexagon, per_edge=5)
+    grasp = grasp_synthesis(candidates)
+    exists = closure_exists_on_polygon([[0, 0], [4, 0], [1, 3]])
+    ok = grasp.holds and grasp.count <= 6 and exists.grasp is not None
+    return TourResult(
+        "GRASP: redundant fingers deleted from dense candidates",
+        "section 7.1, theorems 7.2-7.3 (Steinitz: at most 2d fingers)",
+        f"hexagon: {len(candidates)} candidates -> {grasp.count} fingers in closure; "
+        f"triangle: closure exists with {len(exists.grasp or [])} frictionless fingers",
+        "at most 6 fingers in the plane; every polygon admits frictionless closure",
+        ok,
+    )
+
+
 EXAMPLES: list[TourExample] = [
     square_and_pinwheel,
     minimum_frictionless_fingers,
@@ -190,4 +245,6 @@ EXAMPLES: list[TourExample] = [
     pipe_clamp_distance,
     beam_in_the_chasm,
     triangle_with_friction,
+    square_grasp_quality,
+    grasp_synthesis_on_a_polygon,
 ]
