@@ -122,7 +122,9 @@ class ClosureResult(ArrayValue):
     seconds: float
 
     def __post_init__(self) -> None:
-        self._freeze_arrays()
+        for array in (self.wrenches, self.owner, self.multipliers, self.escape_twist):
+            if array is not None:
+                array.setflags(write=False)
 
     @property
     def holds(self) -> bool:

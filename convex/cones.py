@@ -252,6 +252,22 @@ def cone_is_full_space(
     return _full_space(g, atol=atol, rtol=rtol, start=start)
 
 
+def _rank(g: FloatArray, rtol: float) -> int:
+    """Numerical rank of ``g`` (rows are generators) at relative tolerance ``rtol``.
+
+    Fast path: ``det(G^T G) / trace(G^T G)^d`` bounds ``(s_min / s_max)^2`` from
+    below, so a value above ``max(rtol^2, 1e-12)`` proves full rank without an
+    SVD (the margin over ``rtol^2`` absorbs the rounding of the determinant).
+    """
+    d = g.shape[1]
+    gram = g.T @ g
+    trace = float(np.trace(gram))
+    if trace > 0.0 and float(np.linalg.det(gram)) > max(rtol * rtol, 1e-12) * trace**d:
+        return d
+    sv = np.linalg.svd(g, compute_uv=False)
+    return int(np.count_nonzero(sv > rtol * float(sv[0]))) if sv[0] > 0.0 else 0
+
+
 def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> FullSpaceTest:
     """Theorem 5.5 by one NNLS solve; both certificates are checked before returning.
 
@@ -273,16 +289,14 @@ def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> Ful
             if float((g @ t).min()) >= -tol:
                 c_norm = math.sqrt(float(c @ c))
                 margin = -res / c_norm if c_norm > 0.0 else -1.0
-                sv = np.linalg.svd(g, compute_uv=False)
-                rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
                 return FullSpaceTest(
-                    False, None, frozen_copy(t), margin, rank, time.perf_counter() - start
+                    False, None, frozen_copy(t), margin, _rank(g, rtol), time.perf_counter() - start
                 )
             continue  # not a KKT point: retry with the reference solver
-        sv = np.linalg.svd(g, compute_uv=False)
-        rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
+        rank = _rank(g, rtol)
         if rank < d:
             # a twist reciprocal to every generator: both it and its negative escape
+            sv = np.linalg.svd(g, compute_uv=False)
             vt = np.linalg.svd(g, full_matrices=True)[2]
             t = vt[-1] / float(np.linalg.norm(vt[-1]))
             if float(np.max(np.abs(g @ t))) > 2.0 * rtol * float(sv[0]) + atol * scale:
