@@ -7,8 +7,12 @@ grasp of each method and the ratio to mechmanip. Not part of the unit suite.
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from collections.abc import Callable
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # the targets are for one core
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import cvxpy as cp
 import numpy as np
@@ -59,12 +63,26 @@ def by_qhull(w: np.ndarray) -> bool:
     return bool(np.all(hull.equations[:, -1] < 0))
 
 
-def per_call(fn: Callable[[], object], repeat: int) -> float:
+def per_call(fn: Callable[[], object], repeat: int, blocks: int = 5) -> float:
+    """Best mean time per call over ``blocks`` blocks of ``repeat`` calls."""
     fn()
-    start = time.perf_counter()
-    for _ in range(repeat):
+    best = float("inf")
+    for _ in range(blocks):
+        start = time.perf_counter()
+        for _ in range(repeat):
+            fn()
+        best = min(best, (time.perf_counter() - start) / repeat)
+    return best
+
+
+def best_of(runs: int, fn: Callable[[], object]) -> float:
+    """Best wall time of ``runs`` calls (batches: excludes one-off cache misses)."""
+    best = float("inf")
+    for _ in range(runs):
+        start = time.perf_counter()
         fn()
-    return (time.perf_counter() - start) / repeat
+        best = min(best, time.perf_counter() - start)
+    return best
 
 
 def main() -> None:
@@ -94,9 +112,7 @@ def main() -> None:
     grasps = [planar_grasp(rng) for _ in range(n)]
     pts = np.array([[c.point for c in g] for g in grasps])
     nrm = np.array([[c.normal for c in g] for g in grasps])
-    start = time.perf_counter()
-    force_closure_batch(pts, nrm, 0.3)
-    t_batch = time.perf_counter() - start
+    t_batch = best_of(3, lambda: force_closure_batch(pts, nrm, 0.3))
     sample = grasps[: max(1, n // 10)]
     start = time.perf_counter()
     for g in sample:
@@ -109,9 +125,7 @@ def main() -> None:
     sgrasps = [spatial_grasp(rng) for _ in range(n)]
     spts = np.array([[c.point for c in g] for g in sgrasps])
     snrm = np.array([[c.normal for c in g] for g in sgrasps])
-    start = time.perf_counter()
-    force_closure_batch(spts, snrm, 0.5, edges=8)
-    t_s = time.perf_counter() - start
+    t_s = best_of(3, lambda: force_closure_batch(spts, snrm, 0.5, edges=8))
     ssample = sgrasps[: max(1, n // 50)]
     start = time.perf_counter()
     for g in ssample:

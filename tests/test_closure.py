@@ -137,7 +137,7 @@ def test_spatial_pyramids_sandwich_the_exact_cone(rng) -> None:
 
 def test_spatial_decision_agrees_with_linprog(rng) -> None:
     """Independent LP: max s with W k = 0, k >= s, sum k = 1; closure iff s > 0 and rank 6."""
-    for _ in range(60):
+    for _ in range(400):
         pts = rng.normal(size=(4, 3))
         contacts = [Contact.from_direction(p, -p + rng.normal(0, 0.4, 3), mu=0.6) for p in pts]
         result = force_closure(contacts, edges=6)
@@ -237,3 +237,33 @@ def test_results_are_read_only() -> None:
         assert not array.flags.writeable
     with pytest.raises(ValueError, match="read-only"):
         result.owner[0] = 5
+
+
+def test_soft_fingers_close_where_hard_fingers_cannot() -> None:
+    """Two opposed hard fingers leave the rotation about their common line free; soft
+    fingers resist it by torsional friction."""
+    hard = [Contact([1, 0, 0], [-1, 0, 0], mu=0.5), Contact([-1, 0, 0], [1, 0, 0], mu=0.5)]
+    soft = [
+        Contact([1, 0, 0], [-1, 0, 0], mu=0.5, model="soft_finger", torsion=0.1),
+        Contact([-1, 0, 0], [1, 0, 0], mu=0.5, model="soft_finger", torsion=0.1),
+    ]
+    for friction in ("pyramid", "cone"):
+        h = force_closure(hard, friction=friction)
+        assert not h.holds
+        twist = h.escape_twist / np.linalg.norm(h.escape_twist)
+        assert abs(abs(twist[0]) - 1.0) < 1e-6  # the escape is the rotation about the x axis
+        assert force_closure(soft, friction=friction).holds
+
+
+def test_margin_is_invariant_under_rigid_motion_with_the_reference_point(rng) -> None:
+    """Moving a planar grasp rigidly (moments about a point moving with it) is an orthogonal
+    map of wrench space, which leaves the NNLS certificate and so the margin unchanged."""
+    for _ in range(100):
+        contacts = _random_planar_grasp(rng, 4)
+        base = force_closure(contacts)
+        th = rng.uniform(-np.pi, np.pi)
+        rot = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+        moved = [Contact(rot @ c.point, rot @ c.normal, mu=c.mu) for c in contacts]
+        again = force_closure(moved)
+        assert again.holds == base.holds
+        assert again.margin == pytest.approx(base.margin, abs=1e-9)
