@@ -265,7 +265,10 @@ def _rank(g: FloatArray, rtol: float) -> int:
     if trace > 0.0 and float(np.linalg.det(gram)) > max(rtol * rtol, 1e-12) * trace**d:
         return d
     sv = np.linalg.svd(g, compute_uv=False)
-    return int(np.count_nonzero(sv > rtol * float(sv[0]))) if sv[0] > 0.0 else 0
+    largest = float(sv[0])
+    if largest <= 0.0:
+        return 0
+    return int(np.count_nonzero(sv > rtol * largest))
 
 
 def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> FullSpaceTest:
