@@ -259,7 +259,7 @@ def _rank(g: FloatArray, rtol: float) -> int:
     below, so a value above ``max(rtol^2, 1e-12)`` proves full rank without an
     SVD (the margin over ``rtol^2`` absorbs the rounding of the determinant).
     """
-    d = g.shape[1]
+    d = int(g.shape[1])
     gram = g.T @ g
     trace = float(np.trace(gram))
     if trace > 0.0 and float(np.linalg.det(gram)) > max(rtol * rtol, 1e-12) * trace**d:
