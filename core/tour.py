@@ -62,7 +62,7 @@ TourExample = Callable[[], TourResult]
 #: Modules holding ``EXAMPLES`` lists, in chapter order. Missing modules are skipped.
 TOUR_MODULES: tuple[str, ...] = (
     "mechmanip.tour",
-    "mechmanip.planar_tour",
+    "mechmanip.planning.tour",
     "mechmanip.symbolic.tour",
     "mechmanip.convex.tour",
     "mechmanip.lcp.tour",
