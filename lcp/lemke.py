@@ -257,9 +257,9 @@ def _solve_qp_clarabel(m: FloatArray, q: FloatArray, atol: float, start: float) 
         raise ValidationError("Expected a positive-semidefinite M for method='qp'")
     settings = clarabel.DefaultSettings()
     settings.verbose = False
-    settings.tol_feas = 1e-12
-    settings.tol_gap_abs = 1e-12
-    settings.tol_gap_rel = 1e-12
+    settings.tol_feas = 1e-10
+    settings.tol_gap_abs = 1e-10
+    settings.tol_gap_rel = 1e-10
     solver = clarabel.DefaultSolver(
         sparse.triu(sparse.csc_matrix(sym)).tocsc(), q, -sparse.identity(n, format="csc"),
         np.zeros(n), [clarabel.NonnegativeConeT(n)], settings,
@@ -281,17 +281,19 @@ def _solve_casadi(
     import casadi as ca
 
     n = q.shape[0]
-    z = ca.SX.sym("z", n)
-    mz = ca.DM(m) @ z + ca.DM(q)
     if method == "casadi-qp":
-        sym = 0.5 * (m + m.T)
         if float(np.abs(m - m.T).max()) > 1e-12 * max(1.0, float(np.abs(m).max())):
             raise ValidationError("Expected a symmetric M for method='casadi-qp'")
-        qp = {"x": z, "f": 0.5 * ca.dot(z, ca.DM(sym) @ z) + ca.dot(ca.DM(q), z)}
-        solver = ca.qpsol("lcp", "daqp", qp, {"error_on_fail": False})
-        sol = solver(lbx=0)
+        # the low-level conic interface: numeric data, no symbolic graph to build
+        h = ca.DM(0.5 * (m + m.T))
+        a = ca.DM(0, n)
+        solver = ca.conic("lcp", "daqp", {"h": h.sparsity(), "a": a.sparsity()},
+                          {"error_on_fail": False})  # fmt: skip
+        sol = solver(h=h, g=ca.DM(q), a=a, lbx=ca.DM.zeros(n), ubx=ca.DM.inf(n))
         stats = solver.stats()
     else:
+        z = ca.SX.sym("z", n)
+        mz = ca.DM(m) @ z + ca.DM(q)
         nlp = {"x": z, "f": ca.dot(z, mz), "g": mz}
         opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.tol": 1e-12,
                 "error_on_fail": False}  # fmt: skip
