@@ -44,25 +44,48 @@ def peers(m: np.ndarray, q: np.ndarray) -> dict[str, Callable[[], object]]:
         out["lemkelcp"] = lambda: lemkelcp_solve(m, q, 10_000)
     except ImportError:
         print("  (lemkelcp not installed: pip install -e '.[bench]')")
-    try:
-        import siconos.numerics as sn
-
-        def siconos_lemke() -> object:
-            problem = sn.LCP(m, q)
-            z, w = np.zeros(q.shape[0]), np.zeros(q.shape[0])
-            options = sn.SolverOptions(sn.SICONOS_LCP_LEMKE)
-            return sn.linearComplementarity_driver(problem, z, w, options)
-
-        out["siconos lemke"] = siconos_lemke
-    except ImportError:
-        print("  (Siconos not installed: apt install python3-siconos)")
     return out
+
+
+# Debian's python3-siconos is built for the system Python and its NumPy 1.x, so it is
+# timed in a subprocess of that interpreter on the same seeded problems.
+_SICONOS_SCRIPT = """
+import sys, time, numpy as np, siconos.numerics as sn
+rng = np.random.default_rng(0)
+for n in map(int, sys.argv[1:]):
+    a = rng.normal(size=(n, n)); m = a @ a.T / n + np.eye(n); q = rng.normal(size=n)
+    def run():
+        z, w = np.zeros(n), np.zeros(n)
+        sn.linearComplementarity_driver(sn.LCP(m, q), z, w, sn.SolverOptions(sn.SICONOS_LCP_LEMKE))
+    run(); repeat = max(3, 2000 // n); best = 1e9
+    for _ in range(3):
+        t = time.perf_counter()
+        for _ in range(repeat): run()
+        best = min(best, (time.perf_counter() - t) / repeat)
+    print(n, best)
+"""
+
+
+def siconos_times(sizes: list[int], python: str = "/usr/bin/python3") -> dict[int, float]:
+    """Siconos Lemke seconds per solve by size, or {} when it is not installed."""
+    import subprocess
+
+    try:
+        done = subprocess.run(
+            [python, "-c", _SICONOS_SCRIPT, *map(str, sizes)],
+            capture_output=True, text=True, timeout=600, check=True,
+        )  # fmt: skip
+    except (OSError, subprocess.SubprocessError):
+        print("(Siconos not available: apt install python3-siconos)")
+        return {}
+    return {int(a): float(b) for a, b in (line.split() for line in done.stdout.splitlines())}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--sizes", type=int, nargs="+", default=[10, 50, 200])
     args = parser.parse_args()
+    siconos = siconos_times(args.sizes)
     rng = np.random.default_rng(0)
     for n in args.sizes:
         a = rng.normal(size=(n, n))
@@ -77,6 +100,8 @@ def main() -> None:
                 times[name] = timed(fn, repeat if "casadi" not in name else max(3, repeat // 5))
             except Exception as exc:  # a broken peer is reported, not fatal
                 print(f"  {name:16s} failed: {type(exc).__name__}: {exc}")
+        if n in siconos:
+            times["siconos lemke"] = siconos[n]
         base = times["mechmanip lemke"]
         for name, t in times.items():
             print(f"  {name:16s} {t * 1e6:11.1f} us   ratio to mechmanip {t / base:8.2f}")
