@@ -1,0 +1,716 @@
+"""Multi-contact rigid-body time stepping: Stewart-Trinkle LCP and Anitescu relaxations.
+
+Bodies are planar (pose ``(x, y, theta)``, velocity ``(vx, vy, omega)`` of the
+centre of mass) or spatial (position, rotation matrix, centre-of-mass velocity
+and world angular velocity). Each body carries contact points fixed in its
+frame and a radius (0 for polygon/box corners; a disc or sphere is one point
+with a radius). Contacts are against fixed half-spaces ``n . x >= c``; the
+gap of a point ``p`` is ``n . p - c - radius``.
+
+Each step of length ``h`` is posed, on the contacts whose gap is below
+``activation``, as
+
+``"stewart-trinkle"``
+    the LCP in normal impulses ``c_n``, pyramid friction impulses ``beta`` and
+    sliding speeds ``lambda`` (Stewart and Trinkle 1996), solved by
+    :func:`mechmanip.lcp.lemke.lemke`;
+``"anitescu-qp"``
+    Anitescu's convex relaxation with pyramid friction:
+    ``min 1/2 v^T M v - v^T M v*`` subject to ``(J_n + mu D_j) v + phi/h >= 0``
+    for every pyramid edge ``j``, solved by Clarabel;
+``"anitescu-socp"``
+    the same with exact cones, ``||mu J_t v|| <= J_n v + phi/h``.
+
+Known artefacts, which the tests state: Anitescu's relaxation makes a sliding
+contact separate at normal speed ``mu |u_t|`` (it "lifts off while sliding",
+by ``h mu |u_t|`` per step); pyramids make friction anisotropic (the friction
+force points along a pyramid edge, not against the sliding direction). Newton
+restitution with coefficient ``e`` replaces the gap term of an impacting
+contact by ``e u_n^-``.
+
+Examples
+--------
+A block released at rest on a slope steeper than its friction angle slides
+with acceleration ``g (sin a - mu cos a)``:
+
+>>> import numpy as np
+>>> from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+>>> a, mu = 0.5, 0.3
+>>> block = Body.planar_box(0.2, 0.1, mass=1.0)
+>>> slope = HalfSpace([-np.sin(a), np.cos(a)], 0.0, mu=mu)
+>>> sim = Simulator([block], [slope], h=0.01, gravity=[0.0, -9.81])
+>>> sim.place(0, [0.0, 0.05 / np.cos(a) + 1e-9, a])
+>>> run = sim.run(0.5)
+>>> speed = np.hypot(*run.velocities[-1, 0, :2])
+>>> round(float(speed / 0.5 / (9.81 * (np.sin(a) - mu * np.cos(a)))), 3)
+1.0
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from mechmanip._values import ArrayValue
+from mechmanip.errors import SolverError, ValidationError
+from mechmanip.lcp.lemke import LCPStatus, lemke
+from mechmanip.rotation import rotation_from_axis_angle
+from mechmanip.typing import ArrayLike, FloatArray
+from mechmanip.validation import (
+    as_finite_array,
+    as_friction,
+    as_positive,
+    as_unit_vector,
+    as_vector,
+    frozen_copy,
+)
+
+__all__ = [
+    "Body",
+    "HalfSpace",
+    "Method",
+    "Simulator",
+    "StepResult",
+    "Trajectory",
+]
+
+
+class Method(enum.Enum):
+    """Time-stepping formulation."""
+
+    STEWART_TRINKLE = "stewart-trinkle"
+    ANITESCU_QP = "anitescu-qp"
+    ANITESCU_SOCP = "anitescu-socp"
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Body(ArrayValue):
+    """A rigid body's inertia and contact geometry (planar or spatial).
+
+    Attributes
+    ----------
+    mass : float
+    inertia : numpy.ndarray
+        ``(1, 1)`` planar moment about the centre of mass, or the ``(3, 3)``
+        body-frame inertia matrix.
+    points : numpy.ndarray, shape (k, 2) or (k, 3)
+        Contact candidate points in the body frame (centre of mass at the origin).
+    radius : float
+        Offset of the contact surface beyond each point (discs, spheres).
+
+    Examples
+    --------
+    >>> Body.planar_box(2.0, 1.0, mass=3.0).points.shape
+    (4, 2)
+    """
+
+    mass: float
+    inertia: FloatArray
+    points: FloatArray
+    radius: float = 0.0
+
+    def __post_init__(self) -> None:
+        m = as_positive(self.mass, name="mass")
+        pts = as_finite_array(self.points, name="points", shape=(None, None))
+        if pts.shape[1] not in (2, 3) or pts.shape[0] == 0:
+            raise ValidationError(f"Expected points of shape (k, 2) or (k, 3), got {pts.shape}")
+        dim = pts.shape[1]
+        inertia = as_finite_array(
+            np.atleast_2d(np.asarray(self.inertia, dtype=np.float64)), name="inertia"
+        )
+        expected = (1, 1) if dim == 2 else (3, 3)
+        if inertia.shape != expected:
+            raise ValidationError(f"Expected inertia of shape {expected}, got {inertia.shape}")
+        asym = float(np.abs(inertia - inertia.T).max())
+        if dim == 3 and asym > 1e-12 * float(np.abs(inertia).max()):
+            raise ValidationError("Expected a symmetric inertia matrix")
+        if float(np.linalg.eigvalsh(0.5 * (inertia + inertia.T)).min()) <= 0.0:
+            raise ValidationError("Expected a positive-definite inertia")
+        object.__setattr__(self, "mass", m)
+        object.__setattr__(self, "inertia", frozen_copy(inertia))
+        object.__setattr__(self, "points", frozen_copy(pts))
+        object.__setattr__(self, "radius", as_positive(self.radius, name="radius", allow_zero=True))
+
+    @property
+    def dim(self) -> int:
+        """2 (planar) or 3 (spatial)."""
+        return int(self.points.shape[1])
+
+    @classmethod
+    def planar_box(
+        cls, width: float, height: float, mass: float = 1.0, *, _unused: None = None
+    ) -> Body:
+        """A uniform ``width x height`` rectangle with its four corners as contact points.
+
+        Examples
+        --------
+        >>> float(Body.planar_box(1.0, 1.0, mass=6.0).inertia[0, 0])
+        1.0
+        """
+        w = as_positive(width, name="width") / 2
+        hh = as_positive(height, name="height") / 2
+        m = as_positive(mass, name="mass")
+        corners = np.array([[-w, -hh], [w, -hh], [w, hh], [-w, hh]])
+        return cls(m, np.array([[m * (4 * w * w + 4 * hh * hh) / 12]]), corners)
+
+    @classmethod
+    def disc(cls, radius: float, mass: float = 1.0) -> Body:
+        """A uniform disc: one contact point at the centre with the disc's radius.
+
+        Examples
+        --------
+        >>> Body.disc(0.5, mass=2.0).radius
+        0.5
+        """
+        r = as_positive(radius, name="radius")
+        m = as_positive(mass, name="mass")
+        return cls(m, np.array([[0.5 * m * r * r]]), np.zeros((1, 2)), r)
+
+    @classmethod
+    def box(cls, size: ArrayLike, mass: float = 1.0) -> Body:
+        """A uniform box with side lengths ``size`` and its eight corners as contact points.
+
+        Examples
+        --------
+        >>> Body.box([1.0, 1.0, 1.0], mass=6.0).inertia.diagonal()
+        array([1., 1., 1.])
+        """
+        a, b, c = (as_positive(s, name="size") for s in as_vector(size, 3, name="size"))
+        m = as_positive(mass, name="mass")
+        corners = np.array(
+            [[x, y, z] for x in (-a / 2, a / 2) for y in (-b / 2, b / 2) for z in (-c / 2, c / 2)]
+        )
+        inertia = np.diag(
+            [m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12]
+        )
+        return cls(m, inertia, corners)
+
+    @classmethod
+    def sphere(cls, radius: float, mass: float = 1.0) -> Body:
+        """A uniform ball: one contact point at the centre with the ball's radius.
+
+        Examples
+        --------
+        >>> Body.sphere(1.0, mass=5.0).inertia.diagonal()
+        array([2., 2., 2.])
+        """
+        r = as_positive(radius, name="radius")
+        m = as_positive(mass, name="mass")
+        return cls(m, 0.4 * m * r * r * np.eye(3), np.zeros((1, 3)), r)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class HalfSpace(ArrayValue):
+    """Fixed geometry ``{x : n . x >= offset}`` with friction ``mu`` and restitution.
+
+    Examples
+    --------
+    >>> HalfSpace([0.0, 1.0], 0.0, mu=0.5).normal
+    array([0., 1.])
+    """
+
+    normal: FloatArray
+    offset: float = 0.0
+    mu: float = 0.0
+    restitution: float = 0.0
+
+    def __post_init__(self) -> None:
+        n = np.asarray(self.normal, dtype=np.float64)
+        object.__setattr__(
+            self,
+            "normal",
+            frozen_copy(as_unit_vector(n, n.shape[0] if n.ndim == 1 else 3, name="normal")),
+        )
+        if self.normal.shape[0] not in (2, 3):
+            raise ValidationError("Expected a planar (2,) or spatial (3,) half-space normal")
+        off = float(self.offset)
+        if not math.isfinite(off):
+            raise ValidationError(f"Expected a finite offset, got {self.offset!r}")
+        object.__setattr__(self, "offset", off)
+        object.__setattr__(self, "mu", as_friction(self.mu))
+        e = float(self.restitution)
+        if not 0.0 <= e <= 1.0:
+            raise ValidationError(f"Expected restitution in [0, 1], got {self.restitution!r}")
+        object.__setattr__(self, "restitution", e)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class StepResult(ArrayValue):
+    """What one step found: active contacts, impulses, modes and the solver's status.
+
+    Attributes
+    ----------
+    contacts : numpy.ndarray of int, shape (c, 3)
+        Rows ``(body, point, half-space)`` of the active contacts.
+    normal_impulses : numpy.ndarray, shape (c,)
+    friction_impulses : numpy.ndarray, shape (c, d - 1)
+        Tangential impulse of each contact in its tangent basis.
+    modes : str
+        Per contact ``s`` (separating, no impulse), ``f`` (fixed) or ``l``/``r``
+        (sliding), from the post-step contact velocity.
+    solver_status : str
+
+    Examples
+    --------
+    >>> none = np.zeros((0, 3), dtype=np.int64)
+    >>> StepResult(none, np.zeros(0), np.zeros((0, 1)), "", "none").modes
+    ''
+    """
+
+    contacts: np.ndarray
+    normal_impulses: FloatArray
+    friction_impulses: FloatArray
+    modes: str
+    solver_status: str
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Trajectory(ArrayValue):
+    """Recorded simulation.
+
+    Attributes
+    ----------
+    times : numpy.ndarray, shape (T,)
+    poses : numpy.ndarray, shape (T, bodies, 3) planar or (T, bodies, 12) spatial
+        (spatial rows: position then the row-major rotation matrix).
+    velocities : numpy.ndarray, shape (T, bodies, 3) or (T, bodies, 6)
+        Planar ``(vx, vy, omega)``; spatial ``(v, omega)`` (world frame).
+    energy : numpy.ndarray, shape (T,)
+        Kinetic plus gravitational potential energy.
+    penetration : numpy.ndarray, shape (T,)
+        Largest penetration depth (``max(0, -gap)``) at each time.
+    steps : list of StepResult
+
+    Examples
+    --------
+    >>> sim = Simulator([Body.disc(1.0)], [], h=0.1, gravity=[0.0, -1.0])
+    >>> sim.run(0.3).times.shape
+    (4,)
+    """
+
+    times: FloatArray
+    poses: FloatArray
+    velocities: FloatArray
+    energy: FloatArray
+    penetration: FloatArray
+    steps: list[StepResult] = field(default_factory=list)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class _ActiveContact:
+    """One active contact of a step: Jacobian rows and the directions behind them."""
+
+    key: tuple[int, int, int]
+    jn: FloatArray  # normal row
+    jt: FloatArray  # rows of the tangent basis
+    basis: FloatArray  # the tangent basis (d - 1, d)
+    jd: FloatArray  # rows of the pyramid directions
+    dirs: FloatArray  # the pyramid directions (k, d)
+    mu: float
+    target: float  # phi / h, or e u_n- at an impact
+
+
+def _tangents(n: FloatArray, edges: int) -> FloatArray:
+    if n.shape[0] == 2:
+        t = np.array([-n[1], n[0]])
+        return np.vstack((t, -t)) if edges else t[None, :]
+    axis = np.zeros(3)
+    axis[int(np.argmin(np.abs(n)))] = 1.0
+    t1 = np.cross(axis, n)
+    t1 /= float(np.linalg.norm(t1))
+    t2 = np.cross(n, t1)
+    if edges == 0:
+        return np.vstack((t1, t2))
+    a = 2.0 * np.pi * np.arange(edges) / edges
+    return np.cos(a)[:, None] * t1 + np.sin(a)[:, None] * t2
+
+
+class Simulator:
+    """Steps bodies against fixed half-spaces and records what happens.
+
+    Parameters
+    ----------
+    bodies : sequence of Body
+        All planar or all spatial.
+    halfspaces : sequence of HalfSpace
+    h : float
+        Time step (s).
+    gravity : array_like, shape (2,) or (3,)
+    method : Method or str
+        ``"stewart-trinkle"`` (default), ``"anitescu-qp"`` or ``"anitescu-socp"``.
+    edges : int
+        Friction-pyramid edges for spatial contacts (planar pyramids have the
+        two exact edges).
+    activation : float
+        Contacts with a gap below this are included in a step.
+    impact_speed : float
+        Approach speeds above this use Newton restitution.
+
+    Examples
+    --------
+    >>> floor = HalfSpace([0.0, 1.0], 0.0)
+    >>> sim = Simulator([Body.disc(0.5)], [floor], h=0.01, gravity=[0.0, -9.81])
+    >>> sim.place(0, [0.0, 0.5, 0.0])
+    >>> run = sim.run(0.2)
+    >>> bool(abs(run.poses[-1, 0, 1] - 0.5) < 1e-6)    # the disc rests on the floor
+    True
+    """
+
+    def __init__(
+        self,
+        bodies: Sequence[Body],
+        halfspaces: Sequence[HalfSpace],
+        *,
+        h: float = 1e-3,
+        gravity: ArrayLike | None = None,
+        method: Method | str = Method.STEWART_TRINKLE,
+        edges: int = 4,
+        activation: float = 1e-3,
+        impact_speed: float = 1e-3,
+    ) -> None:
+        self.bodies = list(bodies)
+        if not self.bodies:
+            raise ValidationError("Expected at least one body")
+        dims = {b.dim for b in self.bodies} | {p.normal.shape[0] for p in halfspaces}
+        if len(dims) != 1:
+            raise ValidationError("Expected bodies and half-spaces all planar or all spatial")
+        self.dim = self.bodies[0].dim
+        self.halfspaces = list(halfspaces)
+        self.h = as_positive(h, name="h")
+        self.gravity = (
+            np.zeros(self.dim) if gravity is None else as_vector(gravity, self.dim, name="gravity")
+        )
+        try:
+            self.method = Method(method)
+        except ValueError:
+            raise ValidationError(
+                f"Expected method in {[m.value for m in Method]}, got {method!r}"
+            ) from None
+        if isinstance(edges, bool) or int(edges) != edges or edges < 3:
+            raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+        self.edges = int(edges)
+        self.activation = as_positive(activation, name="activation", allow_zero=True)
+        self.impact_speed = as_positive(impact_speed, name="impact_speed", allow_zero=True)
+        self.dof = 3 if self.dim == 2 else 6
+        nb = len(self.bodies)
+        self.position = np.zeros((nb, self.dim))
+        self.angle = np.zeros(nb)  # planar
+        self.rotation = np.tile(np.eye(3), (nb, 1, 1))  # spatial
+        self.velocity = np.zeros((nb, self.dof))
+        self.time = 0.0
+
+    # -- state -----------------------------------------------------------------
+    def place(self, index: int, pose: ArrayLike, velocity: ArrayLike | None = None) -> None:
+        """Set body ``index``'s pose and velocity.
+
+        Planar pose ``(x, y, theta)``; spatial pose ``(x, y, z, rx, ry, rz)``
+        with the rotation vector ``r`` (axis times angle).
+
+        Examples
+        --------
+        >>> sim = Simulator([Body.disc(1.0)], [])
+        >>> sim.place(0, [1.0, 2.0, 0.0], [0.0, 0.0, 1.0])
+        >>> sim.velocity[0]
+        array([0., 0., 1.])
+        """
+        if self.dim == 2:
+            p = as_vector(pose, 3, name="pose")
+            self.position[index] = p[:2]
+            self.angle[index] = p[2]
+        else:
+            p = as_vector(pose, 6, name="pose")
+            self.position[index] = p[:3]
+            angle = float(np.linalg.norm(p[3:]))
+            self.rotation[index] = (
+                np.eye(3) if angle == 0.0 else rotation_from_axis_angle(p[3:] / angle, angle)
+            )
+        self.velocity[index] = (
+            np.zeros(self.dof)
+            if velocity is None
+            else as_vector(velocity, self.dof, name="velocity")
+        )
+
+    def _world_points(self, i: int) -> FloatArray:
+        b = self.bodies[i]
+        if self.dim == 2:
+            c, s = math.cos(self.angle[i]), math.sin(self.angle[i])
+            rot = np.array([[c, -s], [s, c]])
+        else:
+            rot = self.rotation[i]
+        return np.asarray(b.points @ rot.T, dtype=np.float64)  # offsets from the centre of mass
+
+    def _mass_matrix(self) -> FloatArray:
+        blocks = []
+        for i, b in enumerate(self.bodies):
+            if self.dim == 2:
+                blocks.append(np.diag([b.mass, b.mass, float(b.inertia[0, 0])]))
+            else:
+                r = self.rotation[i]
+                m = np.zeros((6, 6))
+                m[:3, :3] = b.mass * np.eye(3)
+                m[3:, 3:] = r @ b.inertia @ r.T
+                blocks.append(m)
+        n = self.dof * len(self.bodies)
+        out = np.zeros((n, n))
+        for i, blk in enumerate(blocks):
+            out[i * self.dof : (i + 1) * self.dof, i * self.dof : (i + 1) * self.dof] = blk
+        return out
+
+    def _forces(self) -> FloatArray:
+        f = np.zeros(self.dof * len(self.bodies))
+        for i, b in enumerate(self.bodies):
+            f[i * self.dof : i * self.dof + self.dim] = b.mass * self.gravity
+            if self.dim == 3:  # gyroscopic torque -omega x (I omega) in the world frame
+                r = self.rotation[i]
+                w = self.velocity[i, 3:]
+                f[i * self.dof + 3 : i * self.dof + 6] = -np.cross(w, r @ b.inertia @ r.T @ w)
+        return f
+
+    def gaps(self) -> FloatArray:
+        """Gaps of every (body, point, half-space) triple, shape (bodies, points, half-spaces).
+
+        Examples
+        --------
+        >>> sim = Simulator([Body.disc(1.0)], [HalfSpace([0.0, 1.0], 0.0)])
+        >>> sim.place(0, [0.0, 3.0, 0.0])
+        >>> float(sim.gaps()[0, 0, 0])
+        2.0
+        """
+        k = max(b.points.shape[0] for b in self.bodies)
+        out = np.full((len(self.bodies), k, len(self.halfspaces)), np.inf)
+        for i, b in enumerate(self.bodies):
+            world = self._world_points(i) + self.position[i]
+            for j, plane in enumerate(self.halfspaces):
+                out[i, : b.points.shape[0], j] = world @ plane.normal - plane.offset - b.radius
+        return out
+
+    # -- one step ------------------------------------------------------------
+    def _jacobian_row(self, i: int, r: FloatArray, direction: FloatArray) -> FloatArray:
+        row = np.zeros(self.dof * len(self.bodies))
+        k = i * self.dof
+        row[k : k + self.dim] = direction
+        if self.dim == 2:
+            row[k + 2] = r[0] * direction[1] - r[1] * direction[0]
+        else:
+            row[k + 3 : k + 6] = np.cross(r, direction)
+        return row
+
+    def step(self) -> StepResult:
+        """Advance one time step; returns the active contacts and their impulses.
+
+        Examples
+        --------
+        >>> floor = HalfSpace([0.0, 1.0], 0.0)
+        >>> sim = Simulator([Body.disc(1.0)], [floor], h=0.01, gravity=[0, -9.81])
+        >>> sim.place(0, [0.0, 1.0, 0.0])
+        >>> r = sim.step()
+        >>> r.modes, round(float(r.normal_impulses[0]), 6)
+        ('f', 0.0981)
+        """
+        h = self.h
+        mass = self._mass_matrix()
+        minv: FloatArray = np.asarray(np.linalg.inv(mass), dtype=np.float64)
+        v = self.velocity.reshape(-1)
+        v_star = v + h * (minv @ self._forces())
+        gaps = self.gaps()
+        pyramid = 2 if self.dim == 2 else self.edges
+        contacts: list[_ActiveContact] = []
+        for i, body in enumerate(self.bodies):
+            offsets = self._world_points(i)
+            for j, plane in enumerate(self.halfspaces):
+                for p in range(body.points.shape[0]):
+                    phi = float(gaps[i, p, j])
+                    if phi > self.activation:
+                        continue
+                    n = plane.normal
+                    r = offsets[p] - body.radius * n  # contact point relative to the centre of mass
+                    jn = self._jacobian_row(i, r, n)
+                    un = float(jn @ v)
+                    target = phi / h
+                    if un < -self.impact_speed and plane.restitution > 0.0:
+                        target = plane.restitution * un  # Newton: u_n+ >= -e u_n-
+                    basis = _tangents(n, 0)
+                    dirs = _tangents(n, pyramid)
+                    contacts.append(
+                        _ActiveContact(
+                            (i, p, j),
+                            jn,
+                            np.array([self._jacobian_row(i, r, t) for t in basis]),
+                            basis,
+                            np.array([self._jacobian_row(i, r, d) for d in dirs]),
+                            dirs,
+                            plane.mu,
+                            target,
+                        )
+                    )
+        if not contacts:
+            self._integrate(v_star)
+            empty = np.zeros((0, self.dim - 1))
+            return StepResult(np.zeros((0, 3), dtype=np.int64), np.zeros(0), empty, "", "free")
+        if self.method is Method.STEWART_TRINKLE:
+            new_v, cn, ft, status = self._stewart_trinkle(minv, v_star, contacts)
+        else:
+            new_v, cn, ft, status = self._anitescu(mass, v_star, contacts)
+        modes = []
+        for c, contact in enumerate(contacts):
+            un = float(contact.jn @ new_v)
+            ut = contact.jt @ new_v
+            if cn[c] <= 1e-12 and un > 1e-9:
+                modes.append("s")
+            elif float(np.linalg.norm(ut)) <= 1e-6:
+                modes.append("f")
+            else:
+                modes.append("r" if ut[0] > 0 else "l")
+        self._integrate(new_v)
+        active = np.array([c.key for c in contacts], dtype=np.int64)
+        return StepResult(active, frozen_copy(cn), frozen_copy(ft), "".join(modes), status)
+
+    def _stewart_trinkle(
+        self, minv: FloatArray, v_star: FloatArray, contacts: list[_ActiveContact]
+    ) -> tuple[FloatArray, FloatArray, FloatArray, str]:
+        """The Stewart-Trinkle LCP in ``(c_n, beta, lambda)``, solved by Lemke."""
+        nc = len(contacts)
+        k = contacts[0].jd.shape[0]
+        jn = np.array([c.jn for c in contacts])
+        jd = np.vstack([c.jd for c in contacts])  # (nc k, dof)
+        a = np.vstack((jn, jd))
+        w = a @ minv @ a.T
+        size = nc + nc * k + nc
+        m = np.zeros((size, size))
+        m[: nc + nc * k, : nc + nc * k] = w
+        e = np.kron(np.eye(nc), np.ones((k, 1)))  # (nc k, nc)
+        m[nc : nc + nc * k, nc + nc * k :] = e
+        m[nc + nc * k :, :nc] = np.diag([c.mu for c in contacts])
+        m[nc + nc * k :, nc : nc + nc * k] = -e.T
+        bn = np.array([c.target for c in contacts])
+        q = np.concatenate((jn @ v_star + bn, jd @ v_star, np.zeros(nc)))
+        sol = lemke(m, q)
+        if sol.status is not LCPStatus.SOLVED:
+            raise SolverError(f"Stewart-Trinkle step: Lemke ended with {sol.status.value}")
+        cn = np.array(sol.z[:nc])
+        beta = np.array(sol.z[nc : nc + nc * k]).reshape(nc, k)
+        new_v = v_star + minv @ (jn.T @ cn + jd.T @ beta.reshape(-1))
+        ft = np.array([c.basis @ (c.dirs.T @ beta[i]) for i, c in enumerate(contacts)])
+        return new_v, cn, ft, "lemke"
+
+    def _anitescu(
+        self, mass: FloatArray, v_star: FloatArray, contacts: list[_ActiveContact]
+    ) -> tuple[FloatArray, FloatArray, FloatArray, str]:
+        """Anitescu's relaxation as a QP (pyramids) or SOCP (exact cones), solved by Clarabel."""
+        import clarabel
+        from scipy import sparse
+
+        nc = len(contacts)
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        cones: list[object]
+        if self.method is Method.ANITESCU_QP:
+            # (J_n + mu J_dj) v + phi/h >= 0 for every pyramid edge j
+            g = np.vstack([c.jn + c.mu * c.jd for c in contacts])
+            b = np.concatenate([np.full(c.jd.shape[0], c.target) for c in contacts])
+            cones = [clarabel.NonnegativeConeT(g.shape[0])]
+        else:
+            # (J_n v + phi/h, mu J_t v) in the second-order cone
+            g = np.vstack([np.vstack((c.jn, c.mu * c.jt)) for c in contacts])
+            b = np.concatenate(
+                [np.concatenate(([c.target], np.zeros(c.jt.shape[0]))) for c in contacts]
+            )
+            cones = [clarabel.SecondOrderConeT(1 + c.jt.shape[0]) for c in contacts]
+        solver = clarabel.DefaultSolver(
+            sparse.triu(sparse.csc_matrix(mass)).tocsc(), -mass @ v_star, sparse.csc_matrix(-g),
+            b, cones, settings,
+        )  # fmt: skip
+        sol = solver.solve()
+        if str(sol.status) not in ("Solved", "AlmostSolved"):
+            raise SolverError(f"Anitescu step: Clarabel ended with {sol.status}")
+        new_v = np.asarray(sol.x, dtype=np.float64)
+        z = np.asarray(sol.z, dtype=np.float64)  # impulses conjugate to the constraint rows
+        cn = np.zeros(nc)
+        ft = np.zeros((nc, self.dim - 1))
+        offset = 0
+        for i, c in enumerate(contacts):
+            if self.method is Method.ANITESCU_QP:
+                zc = z[offset : offset + c.jd.shape[0]]
+                cn[i] = float(zc.sum())
+                ft[i] = c.basis @ (c.mu * c.dirs.T @ zc)
+                offset += c.jd.shape[0]
+            else:
+                zc = z[offset : offset + 1 + c.jt.shape[0]]
+                cn[i] = float(zc[0])
+                ft[i] = c.mu * zc[1:]
+                offset += 1 + c.jt.shape[0]
+        return new_v, cn, ft, "clarabel"
+
+    def _integrate(self, new_v: FloatArray) -> None:
+        h = self.h
+        self.velocity = new_v.reshape(len(self.bodies), self.dof).copy()
+        for i in range(len(self.bodies)):
+            v = self.velocity[i]
+            self.position[i] = self.position[i] + h * v[: self.dim]
+            if self.dim == 2:
+                self.angle[i] += h * v[2]
+            else:
+                w = v[3:]
+                angle = float(np.linalg.norm(w)) * h
+                if angle > 0.0:
+                    self.rotation[i] = (
+                        rotation_from_axis_angle(w / np.linalg.norm(w), angle) @ self.rotation[i]
+                    )
+        self.time += h
+
+    def energy(self) -> float:
+        """Kinetic plus gravitational potential energy (zero potential at the origin).
+
+        Examples
+        --------
+        >>> sim = Simulator([Body.disc(1.0, mass=2.0)], [], gravity=[0.0, -10.0])
+        >>> sim.place(0, [0.0, 1.0, 0.0], [3.0, 0.0, 0.0])
+        >>> sim.energy()
+        29.0
+        """
+        v = self.velocity.reshape(-1)
+        kinetic = 0.5 * float(v @ self._mass_matrix() @ v)
+        potential = -sum(
+            b.mass * float(self.gravity @ self.position[i]) for i, b in enumerate(self.bodies)
+        )
+        return kinetic + potential
+
+    def _pose_rows(self) -> FloatArray:
+        if self.dim == 2:
+            return np.column_stack((self.position, self.angle))
+        return np.hstack((self.position, self.rotation.reshape(len(self.bodies), 9)))
+
+    def run(self, duration: float, *, record_steps: bool = False) -> Trajectory:
+        """Step for ``duration`` seconds and record the trajectory.
+
+        Examples
+        --------
+        >>> sim = Simulator([Body.disc(1.0)], [], h=0.5, gravity=[0.0, -2.0])
+        >>> run = sim.run(1.0)
+        >>> float(run.velocities[-1, 0, 1])
+        -2.0
+        """
+        steps_n = round(as_positive(duration, name="duration", allow_zero=True) / self.h)
+        times = [self.time]
+        poses = [self._pose_rows()]
+        vels = [self.velocity.copy()]
+        energy = [self.energy()]
+        pen = [max(0.0, -float(np.min(self.gaps()))) if self.halfspaces else 0.0]
+        steps: list[StepResult] = []
+        for _ in range(steps_n):
+            r = self.step()
+            if record_steps:
+                steps.append(r)
+            times.append(self.time)
+            poses.append(self._pose_rows())
+            vels.append(self.velocity.copy())
+            energy.append(self.energy())
+            pen.append(max(0.0, -float(np.min(self.gaps()))) if self.halfspaces else 0.0)
+        return Trajectory(
+            frozen_copy(np.array(times)), frozen_copy(np.array(poses)), frozen_copy(np.array(vels)),
+            frozen_copy(np.array(energy)), frozen_copy(np.array(pen)), steps,
+        )  # fmt: skip

@@ -1,0 +1,114 @@
+"""Time stepping against closed forms: incline, sliding to rest, bouncing, resting boxes."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mechmanip import ValidationError
+from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+
+G = 9.81
+
+
+def _incline(alpha: float, mu: float, method: str, h: float = 0.005) -> Simulator:
+    block = Body.planar_box(0.2, 0.1, mass=2.0)
+    slope = HalfSpace([-math.sin(alpha), math.cos(alpha)], 0.0, mu=mu)
+    sim = Simulator([block], [slope], h=h, gravity=[0.0, -G], method=method)
+    sim.place(0, [0.0, 0.05 / math.cos(alpha), alpha])
+    return sim
+
+
+@pytest.mark.parametrize("method", ["stewart-trinkle", "anitescu-qp", "anitescu-socp"])
+@pytest.mark.parametrize("alpha,mu", [(0.3, 0.5), (0.5, 0.3), (0.6, 0.2)])
+def test_block_on_incline(method: str, alpha: float, mu: float) -> None:
+    """At rest iff tan(alpha) <= mu, else sliding with acceleration g (sin a - mu cos a)."""
+    run = _incline(alpha, mu, method).run(0.4)
+    v = run.velocities[-1, 0]
+    along = np.array([math.cos(alpha), math.sin(alpha)])
+    if math.tan(alpha) <= mu:
+        assert np.abs(v).max() < 1e-8
+    else:
+        expected = -G * (math.sin(alpha) - mu * math.cos(alpha)) * 0.4
+        speed = float(v[:2] @ along)
+        normal = np.array([-math.sin(alpha), math.cos(alpha)])
+        if method == "stewart-trinkle":
+            assert speed == pytest.approx(expected, rel=1e-6)
+            assert abs(float(v[:2] @ normal)) < 1e-9 and abs(v[2]) < 1e-9
+        else:
+            # the documented artefact: Anitescu's relaxation lifts a sliding contact off at
+            # normal speed mu |u_t|; while airborne there is no friction, so the block hops
+            # and slides faster than Coulomb's law allows, though slower than frictionless
+            frictionless = -G * math.sin(alpha) * 0.4
+            assert frictionless < speed < expected
+            lifted = max(float(vel[0, :2] @ normal) for vel in run.velocities)
+            assert lifted > 1e-3
+    assert run.penetration.max() < 1e-9
+
+
+def test_sliding_box_stops_after_v2_over_2_mu_g() -> None:
+    mu, v0 = 0.4, 2.0
+    box = Body.planar_box(0.2, 0.1, mass=1.0)
+    sim = Simulator([box], [HalfSpace([0.0, 1.0], 0.0, mu=mu)], h=0.001, gravity=[0.0, -G])
+    sim.place(0, [0.0, 0.05, 0.0], [v0, 0.0, 0.0])
+    run = sim.run(0.8)
+    distance = run.poses[-1, 0, 0]
+    exact = v0**2 / (2 * mu * G)
+    assert distance == pytest.approx(exact, rel=5e-3)  # first-order in h
+    assert abs(run.velocities[-1, 0, 0]) < 1e-9
+    assert np.all(np.diff(run.energy) <= 1e-9)  # friction only dissipates
+
+
+def test_spatial_box_slides_along_a_pyramid_edge_and_stops() -> None:
+    mu, v0 = 0.5, 1.5
+    box = Body.box([0.2, 0.2, 0.1], mass=1.0)
+    sim = Simulator(
+        [box], [HalfSpace([0.0, 0.0, 1.0], 0.0, mu=mu)], h=0.002, gravity=[0, 0, -G], edges=4
+    )
+    sim.place(0, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0], [v0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    run = sim.run(0.6)
+    assert run.poses[-1, 0, 0] == pytest.approx(v0**2 / (2 * mu * G), rel=1e-2)
+    assert np.abs(run.velocities[-1, 0]).max() < 1e-8
+
+
+def test_ball_bounces_to_e_squared_of_its_height() -> None:
+    e, h0 = 0.7, 1.0
+    ball = Body.disc(0.1, mass=1.0)
+    floor = HalfSpace([0.0, 1.0], 0.0, restitution=e)
+    sim = Simulator([ball], [floor], h=1e-4, gravity=[0.0, -G])
+    sim.place(0, [0.0, h0 + 0.1, 0.0])
+    run = sim.run(1.2)
+    heights = run.poses[:, 0, 1] - 0.1
+    after = heights[run.times > math.sqrt(2 * h0 / G) + 0.01]
+    assert after.max() == pytest.approx(e**2 * h0, rel=2e-2)
+
+
+def test_resting_spatial_box_and_energy_accounting() -> None:
+    box = Body.box([1.0, 0.5, 0.25], mass=3.0)
+    sim = Simulator([box], [HalfSpace([0, 0, 1.0], 0.0, mu=0.5)], h=0.01, gravity=[0, 0, -G])
+    sim.place(0, [0.0, 0.0, 0.125, 0.0, 0.0, 0.0])
+    run = sim.run(0.5, record_steps=True)
+    assert np.abs(run.velocities[-1, 0]).max() < 1e-9
+    assert np.allclose(run.energy, run.energy[0])
+    total = sum(float(s.normal_impulses.sum()) for s in run.steps[1:])
+    assert total == pytest.approx(
+        3.0 * G * 0.5 - 3.0 * G * 0.01, rel=1e-6
+    )  # impulses carry the weight
+    assert set(run.steps[-1].modes) == {"f"}
+
+
+def test_simulator_rejects_bad_input() -> None:
+    with pytest.raises(ValidationError, match="at least one body"):
+        Simulator([], [])
+    with pytest.raises(ValidationError, match="planar or all spatial"):
+        Simulator([Body.disc(1.0)], [HalfSpace([0, 0, 1.0])])
+    with pytest.raises(ValidationError, match="method"):
+        Simulator([Body.disc(1.0)], [], method="euler")
+    with pytest.raises(ValidationError, match="restitution"):
+        HalfSpace([0.0, 1.0], restitution=1.5)
+    with pytest.raises(ValidationError, match="unit vector"):
+        HalfSpace([0.0, 2.0])
+    with pytest.raises(ValidationError, match="positive-definite"):
+        Body(1.0, np.zeros((1, 1)), np.zeros((1, 2)))
