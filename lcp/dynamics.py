@@ -301,17 +301,29 @@ class Trajectory(ArrayValue):
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class _ActiveContact:
-    """One active contact of a step: Jacobian rows and the directions behind them."""
+class _Contacts:
+    """The active contacts of one step, as arrays (``c`` contacts, ``N`` velocity entries)."""
 
-    key: tuple[int, int, int]
-    jn: FloatArray  # normal row
-    jt: FloatArray  # rows of the tangent basis
-    basis: FloatArray  # the tangent basis (d - 1, d)
-    jd: FloatArray  # rows of the pyramid directions
-    dirs: FloatArray  # the pyramid directions (k, d)
-    mu: float
-    target: float  # phi / h, or e u_n- at an impact
+    keys: np.ndarray  # (c, 3) body, point, half-space
+    jn: FloatArray  # (c, N) normal rows
+    jt: FloatArray  # (c, d - 1, N) rows of the tangent bases
+    basis: FloatArray  # (c, d - 1, d) the tangent bases
+    jd: FloatArray  # (c, k, N) rows of the pyramid directions
+    dirs: FloatArray  # (c, k, d) the pyramid directions
+    mu: FloatArray  # (c,)
+    target: FloatArray  # (c,) phi / h, or e u_n- at an impact
+
+
+def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """``a x b`` for 3-vectors or rows of 3-vectors (``numpy.cross`` is slow on tiny inputs)."""
+    return np.stack(
+        (
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ),
+        axis=-1,
+    )
 
 
 def _tangents(n: FloatArray, edges: int) -> FloatArray:
@@ -320,9 +332,9 @@ def _tangents(n: FloatArray, edges: int) -> FloatArray:
         return np.vstack((t, -t)) if edges else t[None, :]
     axis = np.zeros(3)
     axis[int(np.argmin(np.abs(n)))] = 1.0
-    t1 = np.cross(axis, n)
-    t1 /= float(np.linalg.norm(t1))
-    t2 = np.cross(n, t1)
+    t1 = _cross(axis, n)
+    t1 /= math.sqrt(float(t1 @ t1))
+    t2 = _cross(n, t1)
     if edges == 0:
         return np.vstack((t1, t2))
     a = 2.0 * np.pi * np.arange(edges) / edges
@@ -396,6 +408,9 @@ class Simulator:
         self.activation = as_positive(activation, name="activation", allow_zero=True)
         self.impact_speed = as_positive(impact_speed, name="impact_speed", allow_zero=True)
         self.dof = 3 if self.dim == 2 else 6
+        pyramid = 2 if self.dim == 2 else self.edges
+        self._bases = [_tangents(p.normal, 0) for p in self.halfspaces]
+        self._pyramids = [_tangents(p.normal, pyramid) for p in self.halfspaces]
         nb = len(self.bodies)
         self.position = np.zeros((nb, self.dim))
         self.angle = np.zeros(nb)  # planar
@@ -467,7 +482,7 @@ class Simulator:
             if self.dim == 3:  # gyroscopic torque -omega x (I omega) in the world frame
                 r = self.rotation[i]
                 w = self.velocity[i, 3:]
-                f[i * self.dof + 3 : i * self.dof + 6] = -np.cross(w, r @ b.inertia @ r.T @ w)
+                f[i * self.dof + 3 : i * self.dof + 6] = -_cross(w, r @ b.inertia @ r.T @ w)
         return f
 
     def gaps(self) -> FloatArray:
@@ -489,15 +504,54 @@ class Simulator:
         return out
 
     # -- one step ------------------------------------------------------------
-    def _jacobian_row(self, i: int, r: FloatArray, direction: FloatArray) -> FloatArray:
-        row = np.zeros(self.dof * len(self.bodies))
+    def _rows(self, i: int, r: FloatArray, directions: FloatArray) -> FloatArray:
+        """Jacobian rows, shape ``(c, m, N)``: the speeds of the contact points ``r`` (rows,
+        relative to body ``i``'s centre of mass) along each of the ``m`` ``directions``."""
+        c, m = r.shape[0], directions.shape[0]
         k = i * self.dof
-        row[k : k + self.dim] = direction
+        rows = np.zeros((c, m, self.dof * len(self.bodies)))
+        rows[:, :, k : k + self.dim] = directions[None, :, :]
         if self.dim == 2:
-            row[k + 2] = r[0] * direction[1] - r[1] * direction[0]
+            rows[:, :, k + 2] = (
+                r[:, None, 0] * directions[None, :, 1] - r[:, None, 1] * directions[None, :, 0]
+            )
         else:
-            row[k + 3 : k + 6] = np.cross(r, direction)
-        return row
+            rows[:, :, k + 3 : k + 6] = _cross(r[:, None, :], directions[None, :, :])
+        return rows
+
+    def _active(self, v: FloatArray) -> _Contacts | None:
+        gaps = self.gaps()
+        parts: list[tuple[np.ndarray, ...]] = []
+        for i, body in enumerate(self.bodies):
+            offsets = self._world_points(i)
+            for j, plane in enumerate(self.halfspaces):
+                idx = np.nonzero(gaps[i, : body.points.shape[0], j] <= self.activation)[0]
+                if idx.size == 0:
+                    continue
+                n = plane.normal
+                r = offsets[idx] - body.radius * n
+                jn = self._rows(i, r, n[None, :])[:, 0, :]
+                target = gaps[i, idx, j] / self.h
+                if plane.restitution > 0.0:
+                    un = jn @ v
+                    hit = un < -self.impact_speed
+                    target = np.where(hit, plane.restitution * un, target)  # u_n+ >= -e u_n-
+                c = idx.size
+                parts.append(
+                    (
+                        np.column_stack((np.full(c, i), idx, np.full(c, j))),
+                        jn,
+                        self._rows(i, r, self._bases[j]),
+                        np.broadcast_to(self._bases[j], (c, *self._bases[j].shape)),
+                        self._rows(i, r, self._pyramids[j]),
+                        np.broadcast_to(self._pyramids[j], (c, *self._pyramids[j].shape)),
+                        np.full(c, plane.mu),
+                        target,
+                    )
+                )
+        if not parts:
+            return None
+        return _Contacts(*(np.concatenate(field_parts) for field_parts in zip(*parts, strict=True)))
 
     def step(self) -> StepResult:
         """Advance one time step; returns the active contacts and their impulses.
@@ -511,43 +565,12 @@ class Simulator:
         >>> r.modes, round(float(r.normal_impulses[0]), 6)
         ('f', 0.0981)
         """
-        h = self.h
         mass = self._mass_matrix()
         minv: FloatArray = np.asarray(np.linalg.inv(mass), dtype=np.float64)
         v = self.velocity.reshape(-1)
-        v_star = v + h * (minv @ self._forces())
-        gaps = self.gaps()
-        pyramid = 2 if self.dim == 2 else self.edges
-        contacts: list[_ActiveContact] = []
-        for i, body in enumerate(self.bodies):
-            offsets = self._world_points(i)
-            for j, plane in enumerate(self.halfspaces):
-                for p in range(body.points.shape[0]):
-                    phi = float(gaps[i, p, j])
-                    if phi > self.activation:
-                        continue
-                    n = plane.normal
-                    r = offsets[p] - body.radius * n  # contact point relative to the centre of mass
-                    jn = self._jacobian_row(i, r, n)
-                    un = float(jn @ v)
-                    target = phi / h
-                    if un < -self.impact_speed and plane.restitution > 0.0:
-                        target = plane.restitution * un  # Newton: u_n+ >= -e u_n-
-                    basis = _tangents(n, 0)
-                    dirs = _tangents(n, pyramid)
-                    contacts.append(
-                        _ActiveContact(
-                            (i, p, j),
-                            jn,
-                            np.array([self._jacobian_row(i, r, t) for t in basis]),
-                            basis,
-                            np.array([self._jacobian_row(i, r, d) for d in dirs]),
-                            dirs,
-                            plane.mu,
-                            target,
-                        )
-                    )
-        if not contacts:
+        v_star = v + self.h * (minv @ self._forces())
+        contacts = self._active(v)
+        if contacts is None:
             self._integrate(v_star)
             empty = np.zeros((0, self.dim - 1))
             return StepResult(np.zeros((0, 3), dtype=np.int64), np.zeros(0), empty, "", "free")
@@ -555,28 +578,26 @@ class Simulator:
             new_v, cn, ft, status = self._stewart_trinkle(minv, v_star, contacts)
         else:
             new_v, cn, ft, status = self._anitescu(mass, v_star, contacts)
-        modes = []
-        for c, contact in enumerate(contacts):
-            un = float(contact.jn @ new_v)
-            ut = contact.jt @ new_v
-            if cn[c] <= 1e-12 and un > 1e-9:
-                modes.append("s")
-            elif float(np.linalg.norm(ut)) <= 1e-6:
-                modes.append("f")
-            else:
-                modes.append("r" if ut[0] > 0 else "l")
+        un = contacts.jn @ new_v
+        ut = np.einsum("cmn,n->cm", contacts.jt, new_v)
+        speed = np.linalg.norm(ut, axis=1)
+        modes = "".join(
+            "s" if cn[c] <= 1e-12 and un[c] > 1e-9 else "f" if speed[c] <= 1e-6
+            else ("r" if ut[c, 0] > 0 else "l")
+            for c in range(cn.shape[0])
+        )  # fmt: skip
         self._integrate(new_v)
-        active = np.array([c.key for c in contacts], dtype=np.int64)
-        return StepResult(active, frozen_copy(cn), frozen_copy(ft), "".join(modes), status)
+        return StepResult(
+            contacts.keys.astype(np.int64), frozen_copy(cn), frozen_copy(ft), modes, status
+        )
 
     def _stewart_trinkle(
-        self, minv: FloatArray, v_star: FloatArray, contacts: list[_ActiveContact]
+        self, minv: FloatArray, v_star: FloatArray, contacts: _Contacts
     ) -> tuple[FloatArray, FloatArray, FloatArray, str]:
         """The Stewart-Trinkle LCP in ``(c_n, beta, lambda)``, solved by Lemke."""
-        nc = len(contacts)
-        k = contacts[0].jd.shape[0]
-        jn = np.array([c.jn for c in contacts])
-        jd = np.vstack([c.jd for c in contacts])  # (nc k, dof)
+        nc, k = contacts.jd.shape[0], contacts.jd.shape[1]
+        jn = contacts.jn
+        jd = contacts.jd.reshape(nc * k, -1)
         a = np.vstack((jn, jd))
         w = a @ minv @ a.T
         size = nc + nc * k + nc
@@ -584,42 +605,42 @@ class Simulator:
         m[: nc + nc * k, : nc + nc * k] = w
         e = np.kron(np.eye(nc), np.ones((k, 1)))  # (nc k, nc)
         m[nc : nc + nc * k, nc + nc * k :] = e
-        m[nc + nc * k :, :nc] = np.diag([c.mu for c in contacts])
+        m[nc + nc * k :, :nc] = np.diag(contacts.mu)
         m[nc + nc * k :, nc : nc + nc * k] = -e.T
-        bn = np.array([c.target for c in contacts])
-        q = np.concatenate((jn @ v_star + bn, jd @ v_star, np.zeros(nc)))
+        q = np.concatenate((jn @ v_star + contacts.target, jd @ v_star, np.zeros(nc)))
         sol = lemke(m, q)
         if sol.status is not LCPStatus.SOLVED:
             raise SolverError(f"Stewart-Trinkle step: Lemke ended with {sol.status.value}")
         cn = np.array(sol.z[:nc])
         beta = np.array(sol.z[nc : nc + nc * k]).reshape(nc, k)
         new_v = v_star + minv @ (jn.T @ cn + jd.T @ beta.reshape(-1))
-        ft = np.array([c.basis @ (c.dirs.T @ beta[i]) for i, c in enumerate(contacts)])
+        ft = np.einsum("cmd,ckd,ck->cm", contacts.basis, contacts.dirs, beta)
         return new_v, cn, ft, "lemke"
 
     def _anitescu(
-        self, mass: FloatArray, v_star: FloatArray, contacts: list[_ActiveContact]
+        self, mass: FloatArray, v_star: FloatArray, contacts: _Contacts
     ) -> tuple[FloatArray, FloatArray, FloatArray, str]:
         """Anitescu's relaxation as a QP (pyramids) or SOCP (exact cones), solved by Clarabel."""
         import clarabel
         from scipy import sparse
 
-        nc = len(contacts)
+        nc, k = contacts.jd.shape[0], contacts.jd.shape[1]
+        mu = contacts.mu
         settings = clarabel.DefaultSettings()
         settings.verbose = False
         cones: list[object]
         if self.method is Method.ANITESCU_QP:
             # (J_n + mu J_dj) v + phi/h >= 0 for every pyramid edge j
-            g = np.vstack([c.jn + c.mu * c.jd for c in contacts])
-            b = np.concatenate([np.full(c.jd.shape[0], c.target) for c in contacts])
+            g = (contacts.jn[:, None, :] + mu[:, None, None] * contacts.jd).reshape(nc * k, -1)
+            b = np.repeat(contacts.target, k)
             cones = [clarabel.NonnegativeConeT(g.shape[0])]
         else:
             # (J_n v + phi/h, mu J_t v) in the second-order cone
-            g = np.vstack([np.vstack((c.jn, c.mu * c.jt)) for c in contacts])
-            b = np.concatenate(
-                [np.concatenate(([c.target], np.zeros(c.jt.shape[0]))) for c in contacts]
-            )
-            cones = [clarabel.SecondOrderConeT(1 + c.jt.shape[0]) for c in contacts]
+            m = contacts.jt.shape[1]
+            g = np.concatenate((contacts.jn[:, None, :], mu[:, None, None] * contacts.jt), axis=1)
+            g = g.reshape(nc * (1 + m), -1)
+            b = np.column_stack((contacts.target, np.zeros((nc, m)))).reshape(-1)
+            cones = [clarabel.SecondOrderConeT(1 + m) for _ in range(nc)]
         solver = clarabel.DefaultSolver(
             sparse.triu(sparse.csc_matrix(mass)).tocsc(), -mass @ v_star, sparse.csc_matrix(-g),
             b, cones, settings,
@@ -629,20 +650,14 @@ class Simulator:
             raise SolverError(f"Anitescu step: Clarabel ended with {sol.status}")
         new_v = np.asarray(sol.x, dtype=np.float64)
         z = np.asarray(sol.z, dtype=np.float64)  # impulses conjugate to the constraint rows
-        cn = np.zeros(nc)
-        ft = np.zeros((nc, self.dim - 1))
-        offset = 0
-        for i, c in enumerate(contacts):
-            if self.method is Method.ANITESCU_QP:
-                zc = z[offset : offset + c.jd.shape[0]]
-                cn[i] = float(zc.sum())
-                ft[i] = c.basis @ (c.mu * c.dirs.T @ zc)
-                offset += c.jd.shape[0]
-            else:
-                zc = z[offset : offset + 1 + c.jt.shape[0]]
-                cn[i] = float(zc[0])
-                ft[i] = c.mu * zc[1:]
-                offset += 1 + c.jt.shape[0]
+        if self.method is Method.ANITESCU_QP:
+            zc = z.reshape(nc, k)
+            cn = zc.sum(axis=1)
+            ft = np.einsum("cmd,ckd,ck->cm", contacts.basis, contacts.dirs, mu[:, None] * zc)
+        else:
+            zc = z.reshape(nc, -1)
+            cn = zc[:, 0].copy()
+            ft = mu[:, None] * zc[:, 1:]
         return new_v, cn, ft, "clarabel"
 
     def _integrate(self, new_v: FloatArray) -> None:
