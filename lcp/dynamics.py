@@ -316,14 +316,11 @@ class _Contacts:
 
 def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
     """``a x b`` for 3-vectors or rows of 3-vectors (``numpy.cross`` is slow on tiny inputs)."""
-    return np.stack(
-        (
-            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
-            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
-            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
-        ),
-        axis=-1,
-    )
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
 
 
 def _tangents(n: FloatArray, edges: int) -> FloatArray:
@@ -410,6 +407,7 @@ class Simulator:
         self.dof = 3 if self.dim == 2 else 6
         pyramid = 2 if self.dim == 2 else self.edges
         self._bases = [_tangents(p.normal, 0) for p in self.halfspaces]
+        self._inertia_inverse = [np.linalg.inv(b.inertia) for b in self.bodies]
         self._pyramids = [_tangents(p.normal, pyramid) for p in self.halfspaces]
         nb = len(self.bodies)
         self.position = np.zeros((nb, self.dim))
@@ -458,21 +456,22 @@ class Simulator:
             rot = self.rotation[i]
         return np.asarray(b.points @ rot.T, dtype=np.float64)  # offsets from the centre of mass
 
-    def _mass_matrix(self) -> FloatArray:
-        blocks = []
-        for i, b in enumerate(self.bodies):
-            if self.dim == 2:
-                blocks.append(np.diag([b.mass, b.mass, float(b.inertia[0, 0])]))
-            else:
-                r = self.rotation[i]
-                m = np.zeros((6, 6))
-                m[:3, :3] = b.mass * np.eye(3)
-                m[3:, 3:] = r @ b.inertia @ r.T
-                blocks.append(m)
+    def _mass_matrix(self, *, inverse: bool = False) -> FloatArray:
+        """Block-diagonal generalised mass matrix (or its inverse, block by block)."""
         n = self.dof * len(self.bodies)
         out = np.zeros((n, n))
-        for i, blk in enumerate(blocks):
-            out[i * self.dof : (i + 1) * self.dof, i * self.dof : (i + 1) * self.dof] = blk
+        for i, b in enumerate(self.bodies):
+            k = i * self.dof
+            m = 1.0 / b.mass if inverse else b.mass
+            if self.dim == 2:
+                inertia = float(b.inertia[0, 0])
+                out[k, k] = out[k + 1, k + 1] = m
+                out[k + 2, k + 2] = 1.0 / inertia if inverse else inertia
+            else:
+                r = self.rotation[i]
+                body = self._inertia_inverse[i] if inverse else b.inertia
+                out[k : k + 3, k : k + 3] = m * np.eye(3)
+                out[k + 3 : k + 6, k + 3 : k + 6] = r @ body @ r.T
         return out
 
     def _forces(self) -> FloatArray:
@@ -566,7 +565,7 @@ class Simulator:
         ('f', 0.0981)
         """
         mass = self._mass_matrix()
-        minv: FloatArray = np.asarray(np.linalg.inv(mass), dtype=np.float64)
+        minv = self._mass_matrix(inverse=True)
         v = self.velocity.reshape(-1)
         v_star = v + self.h * (minv @ self._forces())
         contacts = self._active(v)
@@ -603,7 +602,7 @@ class Simulator:
         size = nc + nc * k + nc
         m = np.zeros((size, size))
         m[: nc + nc * k, : nc + nc * k] = w
-        e = np.kron(np.eye(nc), np.ones((k, 1)))  # (nc k, nc)
+        e = np.repeat(np.eye(nc), k, axis=0)  # (nc k, nc): contact of each pyramid edge
         m[nc : nc + nc * k, nc + nc * k :] = e
         m[nc + nc * k :, :nc] = np.diag(contacts.mu)
         m[nc + nc * k :, nc : nc + nc * k] = -e.T
