@@ -105,6 +105,21 @@ def main() -> None:
         base = times["mechmanip lemke"]
         for name, t in times.items():
             print(f"  {name:16s} {t * 1e6:11.1f} us   ratio to mechmanip {t / base:8.2f}")
+    box_steps()
+
+
+def box_steps(seconds: float = 1.0) -> None:
+    """Steps per second of a box resting on a plane (4 contacts, 4-edge pyramids)."""
+    from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+
+    print("\nbox on a plane, 4 contacts, 4-edge pyramids, one step:")
+    for method in ("stewart-trinkle", "anitescu-qp", "anitescu-socp"):
+        box = Body.box([0.2, 0.2, 0.1], mass=1.0)
+        floor = HalfSpace([0.0, 0.0, 1.0], 0.0, mu=0.5)
+        sim = Simulator([box], [floor], h=1e-3, gravity=[0, 0, -9.81], edges=4, method=method)
+        sim.place(0, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0], [0.5, 0.0, 0.0, 0.0, 0.0, 0.0])
+        per = timed(sim.step, 300)
+        print(f"  {method:16s} {1.0 / per:10,.0f} steps/s   ({per * 1e6:.0f} us)")
 
 
 if __name__ == "__main__":
