@@ -1,0 +1,336 @@
+"""Matplotlib drawings for chapter 4: C-obstacles, grids, graphs, searched nodes and paths.
+
+Every function takes ``ax=None`` (a new figure is created when it is None),
+draws on the axes and returns them; none calls ``plt.show``. Matplotlib is
+imported when a function is called.
+
+Examples
+--------
+>>> import matplotlib
+>>> matplotlib.use("Agg")
+>>> from mechmanip.planning.plots import plot_polygons
+>>> ax = plot_polygons([[[0, 0], [1, 0], [0, 1]]])
+>>> len(ax.patches)
+1
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from mechmanip.planning.cspace import CSpaceSlices, Geometry, OccupancyGrid
+from mechmanip.planning.search import BFPResult, NHPResult
+from mechmanip.planning.visibility import VisibilityGraph
+from mechmanip.typing import ArrayLike
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+__all__ = [
+    "plot_bfp",
+    "plot_cspace_slices",
+    "plot_nhp",
+    "plot_occupancy_grid",
+    "plot_path",
+    "plot_polygons",
+    "plot_visibility_graph",
+]
+
+
+def _axes(ax: Axes | None, projection: str | None = None) -> Axes:
+    if ax is not None:
+        return ax
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure()
+    return fig.add_subplot(projection=projection)
+
+
+def _rings(polygons: Any) -> list[tuple[np.ndarray, list[np.ndarray]]]:
+    """Exterior and hole rings of polygons given as arrays or shapely geometries."""
+    if hasattr(polygons, "geom_type"):
+        geoms = list(getattr(polygons, "geoms", [polygons]))
+    elif isinstance(polygons, np.ndarray) and polygons.ndim == 2:
+        geoms = [polygons]
+    else:
+        geoms = list(polygons)
+        if geoms and not hasattr(geoms[0], "geom_type") and np.ndim(geoms[0]) == 1:
+            geoms = [np.asarray(geoms, dtype=float)]
+    out = []
+    for g in geoms:
+        if hasattr(g, "geom_type"):
+            if g.geom_type != "Polygon" or g.is_empty:
+                continue
+            out.append(
+                (
+                    np.asarray(g.exterior.coords, dtype=float),
+                    [np.asarray(r.coords, dtype=float) for r in g.interiors],
+                )
+            )
+        else:
+            out.append((np.asarray(g, dtype=float), []))
+    return out
+
+
+def plot_polygons(
+    polygons: ArrayLike | Sequence[ArrayLike] | Geometry,
+    ax: Axes | None = None,
+    *,
+    color: str = "0.6",
+    edgecolor: str = "k",
+    alpha: float = 0.8,
+    label: str | None = None,
+) -> Axes:
+    """Fill polygons (obstacles or C-obstacles; arrays or shapely geometries, holes kept).
+
+    Examples
+    --------
+    >>> import shapely
+    >>> ring = shapely.Point(0, 0).buffer(1).difference(shapely.Point(0, 0).buffer(0.5))
+    >>> ax = plot_polygons(ring)
+    >>> len(ax.patches)
+    1
+    """
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path
+
+    ax = _axes(ax)
+    first = True
+    for exterior, holes in _rings(polygons):
+        verts, codes = [], []
+        for ring in [exterior, *holes]:
+            r = np.vstack([ring, ring[:1]]) if not np.array_equal(ring[0], ring[-1]) else ring
+            verts.append(r)
+            codes += [Path.MOVETO] + [Path.LINETO] * (len(r) - 2) + [Path.CLOSEPOLY]
+        patch = PathPatch(
+            Path(np.vstack(verts), codes),
+            facecolor=color,
+            edgecolor=edgecolor,
+            alpha=alpha,
+            label=label if first else None,
+        )
+        ax.add_patch(patch)
+        first = False
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    return ax
+
+
+def plot_path(
+    path: ArrayLike,
+    ax: Axes | None = None,
+    *,
+    color: str = "C3",
+    label: str | None = "path",
+) -> Axes:
+    """Draw a planar path (the first two coordinates of each row) with its end points marked.
+
+    Examples
+    --------
+    >>> ax = plot_path([[0, 0], [1, 1], [2, 0]])
+    >>> len(ax.lines)
+    1
+    """
+    ax = _axes(ax)
+    p = np.asarray(path, dtype=float)
+    if p.size:
+        ax.plot(p[:, 0], p[:, 1], "-", color=color, lw=2, label=label)
+        ax.scatter(p[[0, -1], 0], p[[0, -1], 1], color=color, zorder=3)
+    return ax
+
+
+def plot_visibility_graph(
+    graph: VisibilityGraph,
+    ax: Axes | None = None,
+    *,
+    path: ArrayLike | None = None,
+    obstacles: ArrayLike | Sequence[ArrayLike] | Geometry | None = None,
+) -> Axes:
+    """Draw a visibility graph (figure 4.1), optionally its obstacles and a shortest path.
+
+    Examples
+    --------
+    >>> from mechmanip.planning.visibility import visibility_shortest_path
+    >>> box = [[1, -1], [2, -1], [2, 1], [1, 1]]
+    >>> r = visibility_shortest_path([box], [0, 0], [3, 0.5])
+    >>> ax = plot_visibility_graph(r.graph, path=r.path, obstacles=[box])
+    >>> len(ax.collections) >= 2
+    True
+    """
+    from matplotlib.collections import LineCollection
+
+    ax = _axes(ax)
+    if obstacles is not None:
+        plot_polygons(obstacles, ax)
+    segs = graph.nodes[graph.edges] if graph.edges.size else np.zeros((0, 2, 2))
+    ax.add_collection(LineCollection(list(segs), colors="C0", linewidths=0.6, alpha=0.6))
+    ax.scatter(graph.nodes[:, 0], graph.nodes[:, 1], s=10, color="C0")
+    for k, name in ((0, "start"), (1, "goal")):
+        ax.annotate(name, graph.nodes[k], textcoords="offset points", xytext=(4, 4))
+    if path is not None:
+        plot_path(path, ax)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    return ax
+
+
+def plot_occupancy_grid(
+    grid: OccupancyGrid,
+    ax: Axes | None = None,
+    *,
+    degrees: bool = False,
+    visited: ArrayLike | None = None,
+    cmap: str = "Greys",
+) -> Axes:
+    """Show a 2-D occupancy grid (occupied dark), e.g. the two-link arm C-space of figure 4.5.
+
+    Parameters
+    ----------
+    grid : OccupancyGrid
+        A two-dimensional grid; axis 0 is drawn horizontally.
+    degrees : bool
+        Label the axes in degrees (for joint angles).
+    visited : array_like of bool, optional
+        Cells to shade as searched nodes.
+
+    Examples
+    --------
+    >>> from mechmanip.planning.cspace import two_link_cspace
+    >>> ax = plot_occupancy_grid(two_link_cspace([1, 1], [[[1.5, -.2], [2, -.2], [2, .2]]],
+    ...                                          (24, 24)), degrees=True)
+    >>> len(ax.images)
+    1
+    """
+    if len(grid.shape) != 2:
+        from mechmanip.errors import ShapeError
+
+        raise ShapeError(f"Expected a 2-D occupancy grid, got shape {grid.shape}")
+    ax = _axes(ax)
+    scale = 180.0 / np.pi if degrees else 1.0
+    extent = (
+        grid.lower[0] * scale,
+        grid.upper[0] * scale,
+        grid.lower[1] * scale,
+        grid.upper[1] * scale,
+    )
+    ax.imshow(
+        grid.occupied.T.astype(float),
+        origin="lower",
+        extent=extent,
+        cmap=cmap,
+        vmin=0,
+        vmax=1.25,
+        interpolation="nearest",
+    )
+    if visited is not None:
+        v = np.asarray(visited, dtype=bool)
+        c = grid.centers()[v] * scale
+        ax.scatter(c[:, 0], c[:, 1], s=2, color="C1", alpha=0.4, label="searched")
+    ax.set_aspect("auto")
+    return ax
+
+
+def plot_bfp(result: BFPResult, grid: OccupancyGrid, ax: Axes | None = None) -> Axes:
+    """Draw a BFP search: the grid, the searched (visited) cells and the path found.
+
+    Examples
+    --------
+    >>> from mechmanip.planning.cspace import polygon_grid
+    >>> from mechmanip.planning.search import best_first_planner
+    >>> g = polygon_grid([[[4, 0], [6, 0], [6, 7], [4, 7]]], [0, 0], [10, 10], (20, 20))
+    >>> ax = plot_bfp(best_first_planner(g, [1, 1], [9, 1]), g)
+    >>> len(ax.lines)
+    1
+    """
+    ax = plot_occupancy_grid(grid, ax, visited=result.visited)
+    if result.path.size:
+        plot_path(result.path, ax)
+    ax.set_aspect("equal")
+    return ax
+
+
+def plot_nhp(
+    result: NHPResult,
+    ax: Axes | None = None,
+    *,
+    obstacles: ArrayLike | Sequence[ArrayLike] | Geometry | None = None,
+    robot: ArrayLike | None = None,
+    every: int = 1,
+) -> Axes:
+    """Draw an NHP search: generated configurations, the path, and headings or robot outlines.
+
+    Parameters
+    ----------
+    result : NHPResult
+        Configurations ``(x, y, theta)``.
+    obstacles : optional
+        Obstacles to fill.
+    robot : array_like, shape (n, 2), optional
+        A robot polygon to outline at every ``every``-th path configuration;
+        without it, headings are drawn as arrows.
+    every : int
+        Stride of the outlines or arrows.
+
+    Examples
+    --------
+    >>> from mechmanip.planning.search import nonholonomic_planner, unicycle_actions
+    >>> r = nonholonomic_planner([0, 0, 0], [0, 1, 0], unicycle_actions(), lambda q: False,
+    ...                          dt=0.25, resolution=[0.1, 0.1, 0.1])
+    >>> ax = plot_nhp(r)
+    >>> len(ax.lines) >= 1
+    True
+    """
+    from mechmanip.planning.cspace import place_polygon
+
+    ax = _axes(ax)
+    if obstacles is not None:
+        plot_polygons(obstacles, ax)
+    g = result.generated
+    if g.size:
+        ax.scatter(g[:, 0], g[:, 1], s=2, color="C1", alpha=0.3, label="generated")
+    p = result.path
+    if p.size:
+        plot_path(p, ax)
+        stride = max(1, int(every))
+        if robot is not None:
+            for q in p[::stride]:
+                outline = place_polygon(robot, q)
+                ax.fill(outline[:, 0], outline[:, 1], fill=False, edgecolor="C0", lw=0.8)
+        elif p.shape[1] >= 3:
+            s = p[::stride]
+            ax.quiver(s[:, 0], s[:, 1], np.cos(s[:, 2]), np.sin(s[:, 2]), color="C0", width=0.004)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    return ax
+
+
+def plot_cspace_slices(
+    slices: CSpaceSlices,
+    ax: Axes | None = None,
+    *,
+    degrees: bool = True,
+    color: str = "C0",
+) -> Axes:
+    """Stack the theta slices of a rotating robot's C-obstacle in 3-D (figure 4.4).
+
+    Examples
+    --------
+    >>> from mechmanip.planning.cspace import cspace_slices
+    >>> tri, box = [[0, 0], [1, 0], [0, 0.5]], [[2, 0], [3, 0], [3, 1]]
+    >>> s = cspace_slices(tri, box, np.linspace(0, 6, 12))
+    >>> ax = plot_cspace_slices(s)
+    >>> ax.name
+    '3d'
+    """
+    ax = _axes(ax, projection="3d")
+    scale = 180.0 / np.pi if degrees else 1.0
+    for theta, poly in zip(slices.thetas, slices.polygons, strict=True):
+        ring = np.vstack([poly, poly[:1]])
+        ax.plot(ring[:, 0], ring[:, 1], np.full(len(ring), theta * scale), color=color, lw=0.7)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("theta (deg)" if degrees else "theta")  # type: ignore[attr-defined]
+    return ax

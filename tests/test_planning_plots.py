@@ -1,0 +1,101 @@
+"""Chapter 4 plots render headless and return their axes."""
+
+from __future__ import annotations
+
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+from mechmanip.errors import ShapeError
+from mechmanip.planning.cspace import (
+    OccupancyGrid,
+    cspace_obstacle,
+    cspace_obstacle_union,
+    cspace_slices,
+    polygon_grid,
+    two_link_cspace,
+)
+from mechmanip.planning.plots import (
+    plot_bfp,
+    plot_cspace_slices,
+    plot_nhp,
+    plot_occupancy_grid,
+    plot_path,
+    plot_polygons,
+    plot_visibility_graph,
+)
+from mechmanip.planning.search import (
+    best_first_planner,
+    collision_checker,
+    nonholonomic_planner,
+    refrigerator_actions,
+)
+from mechmanip.planning.visibility import visibility_shortest_path
+
+TRI = np.array([[0, 0], [1, 0], [0.5, math.sqrt(3) / 2]])
+TRI3 = TRI + np.array([3.0, 0.0])
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def test_polygons_and_cobstacles_compose_on_one_axes() -> None:
+    fig, ax = plt.subplots()
+    out = plot_polygons([TRI3], ax)
+    assert out is ax
+    plot_polygons(cspace_obstacle(TRI - TRI.mean(0), TRI3), ax, color="C0", alpha=0.3)
+    u = [[0, 0], [3, 0], [3, 2], [2, 2], [2, 1], [1, 1], [1, 2], [0, 2]]
+    plot_polygons(cspace_obstacle_union(TRI, u), ax)
+    assert len(ax.patches) == 3
+    fig.canvas.draw()
+
+
+def test_graph_path_and_grids() -> None:
+    box = [[1, -1], [2, -1], [2, 1], [1, 1]]
+    r = visibility_shortest_path([box], [0, 0], [3, 0.5])
+    ax = plot_visibility_graph(r.graph, path=r.path, obstacles=[box])
+    assert len(ax.lines) == 1 and len(ax.patches) == 1
+    ax.figure.canvas.draw()
+    g = polygon_grid([box], [-1, -2], [4, 2], (20, 16))
+    b = best_first_planner(g, [0, 0], [3, 0.5])
+    ax = plot_bfp(b, g)
+    assert len(ax.images) == 1 and len(ax.lines) == 1
+    arm = two_link_cspace([1, 1], [box], (30, 30))
+    ax = plot_occupancy_grid(arm, degrees=True)
+    assert ax.images[0].get_extent() == pytest.approx([-180, 180, -180, 180])
+    with pytest.raises(ShapeError):
+        plot_occupancy_grid(OccupancyGrid([0], [1], np.zeros(3, bool), (False,)))
+    assert len(plot_path(np.zeros((0, 2))).lines) == 0
+
+
+def test_nhp_and_slices() -> None:
+    body = np.array([[-0.5, -0.4], [0.5, -0.4], [0.5, 0.4], [-0.5, 0.4]])
+    room = [[0, 0], [4, 0], [4, 3], [0, 3]]
+    r = nonholonomic_planner(
+        [2, 1.5, 0],
+        [1.2, 1.5, 0],
+        refrigerator_actions(1, 0.8),
+        collision_checker(body, workspace=room),
+        dt=0.35,
+        resolution=[0.1, 0.1, 0.2],
+        periods=[None, None, 2 * math.pi],
+        goal_tolerance=0.2,
+    )
+    assert r.found
+    ax = plot_nhp(r, obstacles=None, robot=body)
+    assert len(ax.patches) == len(r.path)
+    ax = plot_nhp(r, every=2)
+    assert len(ax.collections) >= 2  # generated nodes and heading arrows
+    s = cspace_slices(TRI, TRI3, np.deg2rad(np.arange(0, 360, 30)))
+    ax = plot_cspace_slices(s)
+    assert len(ax.lines) == 12
+    ax.figure.canvas.draw()
