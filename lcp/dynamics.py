@@ -87,7 +87,7 @@ class Method(enum.Enum):
     ANITESCU_SOCP = "anitescu-socp"
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(frozen=True, slots=True, eq=False, init=False)
 class Body(ArrayValue):
     """A rigid body's inertia and contact geometry (planar or spatial).
 
@@ -111,29 +111,30 @@ class Body(ArrayValue):
     mass: float
     inertia: FloatArray
     points: FloatArray
-    radius: float = 0.0
+    radius: float
 
-    def __post_init__(self) -> None:
-        m = as_positive(self.mass, name="mass")
-        pts = as_finite_array(self.points, name="points", shape=(None, None))
+    def __init__(
+        self, mass: float, inertia: ArrayLike, points: ArrayLike, radius: float = 0.0
+    ) -> None:
+        m = as_positive(mass, name="mass")
+        pts = as_finite_array(points, name="points", shape=(None, None))
         if pts.shape[1] not in (2, 3) or pts.shape[0] == 0:
             raise ValidationError(f"Expected points of shape (k, 2) or (k, 3), got {pts.shape}")
         dim = pts.shape[1]
-        inertia = as_finite_array(
-            np.atleast_2d(np.asarray(self.inertia, dtype=np.float64)), name="inertia"
-        )
+        inertia_in = np.atleast_2d(np.asarray(inertia, dtype=np.float64))
+        inertia_arr = as_finite_array(inertia_in, name="inertia")
         expected = (1, 1) if dim == 2 else (3, 3)
-        if inertia.shape != expected:
-            raise ValidationError(f"Expected inertia of shape {expected}, got {inertia.shape}")
-        asym = float(np.abs(inertia - inertia.T).max())
-        if dim == 3 and asym > 1e-12 * float(np.abs(inertia).max()):
+        if inertia_arr.shape != expected:
+            raise ValidationError(f"Expected inertia of shape {expected}, got {inertia_arr.shape}")
+        asym = float(np.abs(inertia_arr - inertia_arr.T).max())
+        if dim == 3 and asym > 1e-12 * float(np.abs(inertia_arr).max()):
             raise ValidationError("Expected a symmetric inertia matrix")
-        if float(np.linalg.eigvalsh(0.5 * (inertia + inertia.T)).min()) <= 0.0:
+        if float(np.linalg.eigvalsh(0.5 * (inertia_arr + inertia_arr.T)).min()) <= 0.0:
             raise ValidationError("Expected a positive-definite inertia")
         object.__setattr__(self, "mass", m)
-        object.__setattr__(self, "inertia", frozen_copy(inertia))
+        object.__setattr__(self, "inertia", frozen_copy(inertia_arr))
         object.__setattr__(self, "points", frozen_copy(pts))
-        object.__setattr__(self, "radius", as_positive(self.radius, name="radius", allow_zero=True))
+        object.__setattr__(self, "radius", as_positive(radius, name="radius", allow_zero=True))
 
     @property
     def dim(self) -> int:
@@ -203,7 +204,7 @@ class Body(ArrayValue):
         return cls(m, 0.4 * m * r * r * np.eye(3), np.zeros((1, 3)), r)
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(frozen=True, slots=True, eq=False, init=False)
 class HalfSpace(ArrayValue):
     """Fixed geometry ``{x : n . x >= offset}`` with friction ``mu`` and restitution.
 
@@ -214,12 +215,14 @@ class HalfSpace(ArrayValue):
     """
 
     normal: FloatArray
-    offset: float = 0.0
-    mu: float = 0.0
-    restitution: float = 0.0
+    offset: float
+    mu: float
+    restitution: float
 
-    def __post_init__(self) -> None:
-        n = np.asarray(self.normal, dtype=np.float64)
+    def __init__(
+        self, normal: ArrayLike, offset: float = 0.0, mu: float = 0.0, restitution: float = 0.0
+    ) -> None:
+        n = np.asarray(normal, dtype=np.float64)
         object.__setattr__(
             self,
             "normal",
@@ -227,14 +230,14 @@ class HalfSpace(ArrayValue):
         )
         if self.normal.shape[0] not in (2, 3):
             raise ValidationError("Expected a planar (2,) or spatial (3,) half-space normal")
-        off = float(self.offset)
+        off = float(offset)
         if not math.isfinite(off):
-            raise ValidationError(f"Expected a finite offset, got {self.offset!r}")
+            raise ValidationError(f"Expected a finite offset, got {offset!r}")
         object.__setattr__(self, "offset", off)
-        object.__setattr__(self, "mu", as_friction(self.mu))
-        e = float(self.restitution)
+        object.__setattr__(self, "mu", as_friction(mu))
+        e = float(restitution)
         if not 0.0 <= e <= 1.0:
-            raise ValidationError(f"Expected restitution in [0, 1], got {self.restitution!r}")
+            raise ValidationError(f"Expected restitution in [0, 1], got {restitution!r}")
         object.__setattr__(self, "restitution", e)
 
 
