@@ -1,0 +1,233 @@
+"""Book examples of chapter 4 for ``mechmanip tour``.
+
+Examples
+--------
+>>> from mechmanip.planning.tour import square_and_triangle
+>>> square_and_triangle().agrees
+True
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+
+from mechmanip.planning.cspace import (
+    cspace_obstacle,
+    free_components,
+    place_polygon,
+    polygon_area,
+    two_link_cspace,
+)
+from mechmanip.planning.mobility import (
+    POINT_WITHOUT_FRICTION,
+    SOFT_FINGER,
+    figure_4_7_hand,
+    grasp_mobility,
+)
+from mechmanip.planning.search import (
+    PlanStatus,
+    collision_checker,
+    nonholonomic_planner,
+    refrigerator_actions,
+    refrigerator_feet,
+    unicycle_actions,
+    unicycle_constraint,
+)
+from mechmanip.planning.visibility import translating_polygon_path
+from mechmanip.tour import TourExample, TourResult
+
+__all__ = [
+    "EXAMPLES",
+    "refrigerator_walk",
+    "salisbury_three_fingers",
+    "square_and_triangle",
+    "translating_square_path",
+    "two_link_torus",
+    "unicycle_never_slides",
+]
+
+
+def square_and_triangle() -> TourResult:
+    """Exercise 4.1: C-obstacle of a unit triangle for a translating unit square (eq. 4.4).
+
+    Examples
+    --------
+    >>> square_and_triangle().computed
+    '6 vertices, area 3.299038'
+    """
+    square = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) / 2
+    triangle = np.array([[0, 0], [1, 0], [0.5, math.sqrt(3) / 2]])
+    co = cspace_obstacle(square, triangle)
+    area = polygon_area(co)
+    expected = 2 + 3 * math.sqrt(3) / 4  # |B| + |A| + perimeter-width term
+    return TourResult(
+        "translating square and triangle obstacle: CO_A(B)",
+        "section 4.1, eq. 4.4; exercise 4.1",
+        f"{len(co)} vertices, area {area:.6f}",
+        f"hexagon (3 + 4 edges, two parallel merge), area 2 + 3 sqrt(3)/4 = {expected:.6f}",
+        len(co) == 6 and math.isclose(area, expected, rel_tol=1e-12),
+    )
+
+
+def translating_square_path() -> TourResult:
+    """Figure 4.3: a translating square's shortest path past a wall, via its C-obstacle.
+
+    Examples
+    --------
+    >>> translating_square_path().agrees
+    True
+    """
+    square = [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
+    wall = [[2, -1], [3, -1], [3, 1], [2, 1]]
+    r = translating_polygon_path(square, [wall], [0, 0], [5, 0.5])
+    expected = math.hypot(1.5, 1.5) + 2 + math.hypot(1.5, 1.0)
+    clear = all(
+        shapely.Polygon(place_polygon(square, (1 - t) * a + t * b))
+        .intersection(shapely.Polygon(wall))
+        .area
+        < 1e-12
+        for a, b in zip(r.path[:-1], r.path[1:], strict=True)
+        for t in np.linspace(0, 1, 11)
+    )
+    return TourResult(
+        "translating square past a wall: visibility graph on C-obstacles",
+        "section 4.1, figures 4.1 and 4.3",
+        f"length {r.length:.6f} through {len(r.path) - 2} C-obstacle vertices",
+        f"length 1.5 sqrt(2) + 2 + sqrt(3.25) = {expected:.6f}, never overlapping the wall",
+        r.found and math.isclose(r.length, expected, rel_tol=1e-12) and clear,
+    )
+
+
+def two_link_torus() -> TourResult:
+    """Figure 4.5 and exercise 4.6: components of a two-link arm's free space on the torus.
+
+    Examples
+    --------
+    >>> two_link_torus().agrees
+    True
+    """
+    far = 5.0
+    walls = [
+        [[-0.05, 0.2], [0.05, 0.2], [0.05, far], [-0.05, far]],
+        [[-0.05, -far], [0.05, -far], [0.05, -0.2], [-0.05, -0.2]],
+    ]
+    g = two_link_cspace([1.0, 0.5], walls, (72, 24))
+    torus, _ = free_components(g)
+    return TourResult(
+        "two-link arm between two walls: free components",
+        "section 4.1, example 5, figure 4.5; exercise 4.6",
+        f"{torus} components on the torus ({int(g.occupied.sum())} of {g.occupied.size} cells hit)",
+        "2: the walls cut the theta1 circle twice; theta2 wraps freely",
+        torus == 2,
+    )
+
+
+def unicycle_never_slides() -> TourResult:
+    """Section 4.2: NHP plans a unicycle path around a wall with no sideways motion (eq. 2.9).
+
+    Examples
+    --------
+    >>> unicycle_never_slides().agrees
+    True
+    """
+    wall = [[1.5, -1.0], [2.0, -1.0], [2.0, 1.2], [1.5, 1.2]]
+    collides = collision_checker([[0, 0]], [wall], clearance=0.15)
+    r = nonholonomic_planner(
+        [0, 0, 0],
+        [3.5, 0, 0],
+        unicycle_actions(),
+        collides,
+        dt=0.5,
+        resolution=[0.25, 0.25, math.pi / 8],
+        periods=[None, None, 2 * math.pi],
+        weights=[1, 1, 0.3],
+        goal_tolerance=0.3,
+        max_expansions=20_000,
+    )
+    worst = max(
+        (abs(unicycle_constraint(a, b - a)) for a, b in zip(r.path[:-1], r.path[1:], strict=True)),
+        default=0.0,
+    )
+    return TourResult(
+        "unicycle around a wall with NHP",
+        "section 4.2 (NHP), section 2.5 eq. 2.9",
+        f"{r.status.name}: {len(r.actions)} actions, {r.switches} switches, "
+        f"max |xdot sin - ydot cos| = {worst:.1e}",
+        "a path of forward/reverse rolls and turns in place; sideways velocity 0",
+        r.status is PlanStatus.FOUND and worst < 1e-12,
+    )
+
+
+def refrigerator_walk() -> TourResult:
+    """Exercises 2.4 and 4.9: walk a refrigerator into the corner by pivoting on its feet.
+
+    Examples
+    --------
+    >>> refrigerator_walk().agrees
+    True
+    """
+    body = np.array([[-0.5, -0.4], [0.5, -0.4], [0.5, 0.4], [-0.5, 0.4]])
+    kitchen = [[0, 0], [6, 0], [6, 5], [0, 5]]
+    goal = [0.55, 0.45, 0.0]
+    r = nonholonomic_planner(
+        [3.0, 2.5, 0.0],
+        goal,
+        refrigerator_actions(1.0, 0.8),
+        collision_checker(body, workspace=kitchen),
+        dt=math.radians(20),
+        resolution=[0.1, 0.1, math.radians(10)],
+        periods=[None, None, 2 * math.pi],
+        weights=[1, 1, 0.5],
+        goal_tolerance=0.15,
+        switch_penalty=0.05,
+        max_expansions=40_000,
+    )
+    feet = refrigerator_feet(1.0, 0.8)
+    pivots = all(
+        np.allclose(place_polygon([feet[int(n[4])]], a), place_polygon([feet[int(n[4])]], b))
+        for a, b, n in zip(r.path[:-1], r.path[1:], r.actions, strict=True)
+    )
+    used = sorted({n[:5] for n in r.actions})
+    return TourResult(
+        "walking a refrigerator into the corner with NHP",
+        "exercise 2.4; exercises 4.8-4.9",
+        f"{r.status.name}: {len(r.actions)} pivots of 20 deg on {', '.join(used)}, "
+        f"{r.switches} switches",
+        "a sequence of rotations about single feet, inside the walls",
+        r.status is PlanStatus.FOUND and pivots and len(used) >= 2,
+    )
+
+
+def salisbury_three_fingers() -> TourResult:
+    """Figure 4.7: three 3-joint fingers with frictional point contacts: M = 6, C = 6, C' = 0.
+
+    Examples
+    --------
+    >>> salisbury_three_fingers().computed
+    "M = 6, C = 6, C' = 0; frictionless C' = 3; soft C = 3"
+    """
+    m = grasp_mobility(figure_4_7_hand())
+    frictionless = grasp_mobility(figure_4_7_hand(POINT_WITHOUT_FRICTION))
+    soft = grasp_mobility(figure_4_7_hand(SOFT_FINGER))
+    ok = (m.mobility, m.connectivity, m.connectivity_locked) == (6, 6, 0)
+    return TourResult(
+        "three-finger hand: Salisbury's mobility and connectivity",
+        "section 4.3, figures 4.7-4.8; exercises 4.11-4.12",
+        f"M = {m.mobility}, C = {m.connectivity}, C' = {m.connectivity_locked}; "
+        f"frictionless C' = {frictionless.connectivity_locked}; soft C = {soft.connectivity}",
+        "M = 6, C = 6, C' = 0 (the book); the other two fail Salisbury's criteria",
+        ok and frictionless.connectivity_locked > 0 and soft.connectivity < 6,
+    )
+
+
+EXAMPLES: list[TourExample] = [
+    square_and_triangle,
+    translating_square_path,
+    two_link_torus,
+    unicycle_never_slides,
+    refrigerator_walk,
+    salisbury_three_fingers,
+]
