@@ -7,6 +7,8 @@ import math
 import numpy as np
 import pytest
 import shapely
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.planning.cspace import (
@@ -282,3 +284,26 @@ def test_two_link_bad_input() -> None:
         two_link_cspace([1.0, -1.0], [[0, 0], [1, 0], [0, 1]])
     with pytest.raises(ShapeError):
         two_link_points([1, 1], [[0, 0, 0]])
+
+
+coords = st.floats(-5, 5, allow_nan=False, allow_infinity=False)
+point_sets = st.lists(st.tuples(coords, coords), min_size=3, max_size=8)
+
+
+@settings(max_examples=150, deadline=None)
+@given(point_sets, point_sets, st.tuples(coords, coords))
+def test_cobstacle_is_the_minkowski_difference(a_pts, b_pts, shift) -> None:
+    a, b = convex_hull(a_pts), convex_hull(b_pts)
+    assume(len(a) >= 3 and len(b) >= 3 and polygon_area(a) > 1e-3 and polygon_area(b) > 1e-3)
+    co = cspace_obstacle(a, b)
+    ref = shapely.Polygon(minkowski_edges(b, a))
+    assert shapely.Polygon(co).symmetric_difference(ref).area < 1e-8 * max(1.0, ref.area)
+    # translating the obstacle translates the C-obstacle; translating the robot's points
+    # (moving its reference point by -shift) translates it the other way
+    s = np.asarray(shift)
+    for moved, expected in (
+        (cspace_obstacle(a, b + s), co + s),
+        (cspace_obstacle(a + s, b), co - s),
+    ):
+        gap = shapely.Polygon(moved).symmetric_difference(shapely.Polygon(expected)).area
+        assert gap < 1e-8 * max(1.0, ref.area)

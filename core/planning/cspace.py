@@ -325,9 +325,7 @@ def ear_clipping(polygon: ArrayLike, *, atol: float = GEOMETRY_ATOL) -> list[Flo
     tol = atol * max(scale, 1.0)
     idx = list(range(p.shape[0]))
     triangles: list[FloatArray] = []
-    guard = 0
-    while len(idx) > 3 and guard < 4 * p.shape[0] ** 2:
-        guard += 1
+    while len(idx) > 3:  # each pass removes one vertex or raises, so at most n passes
         n = len(idx)
         clipped = False
         for k in range(n):
