@@ -276,6 +276,11 @@ def test_refrigerator_walk_into_the_corner() -> None:
         assert np.allclose(place_polygon([f], q0), place_polygon([f], q1), atol=1e-9)  # a pivot
         assert name in names
         assert room.covers(shapely.Polygon(place_polygon(body, q1)))
+        # densely along the pivot, not only at the planner's 4 samples per step
+        act = next(a for a in refrigerator_actions(width, depth) if a.name == name)
+        for t in np.linspace(0, math.radians(20), 41):
+            swept = shapely.Polygon(place_polygon(body, act.step(q0, t)))
+            assert swept.difference(room).area < 1e-12
     assert np.linalg.norm((r.path[-1] - goal) * [1, 1, 0.5]) <= 0.15
     # walking needs more than one foot
     assert len({a[:5] for a in r.actions}) >= 2
