@@ -51,6 +51,7 @@ __all__ = [
     "angular_acceleration",
     "euler_torque",
     "newton_euler",
+    "polhode",
     "principal_euler_equations",
     "spin_stability",
     "torque_free_motion",
@@ -349,6 +350,95 @@ def torque_free_motion(
     L = np.einsum("kij,jl,kl->ki", R, Ia, om)
     T = 0.5 * np.einsum("ki,ij,kj->k", om, Ia, om)
     return TorqueFreeMotion(sol.t.copy(), om, R, L, T, Ia.copy())
+
+
+def polhode(
+    inertia: ArrayLike,
+    omega0: ArrayLike,
+    *,
+    max_duration: float = 1e3,
+    samples: int = 400,
+    rtol: float = 1e-11,
+    atol: float = 1e-12,
+) -> FloatArray:
+    """One closed polhode: the body angular velocity over one period (Mason 2001, 8.7).
+
+    Integrates the torque-free Euler equations until ``w`` returns to
+    ``omega0`` (detected as the zero crossing of ``(w - w0) . w'(0)`` from
+    below), then resamples that period at ``samples`` equal time steps.
+
+    Parameters
+    ----------
+    inertia : array_like, shape (3, 3)
+        Non-singular inertia about the centre of mass.
+    omega0 : array_like, shape (3,)
+        Initial angular velocity.
+    max_duration : float
+        Give up after this time (a separatrix has an infinite period).
+    samples : int
+        Points on the returned curve.
+    rtol, atol : float
+        ``solve_ivp`` tolerances.
+
+    Returns
+    -------
+    numpy.ndarray, shape (samples, 3)
+        The polhode; a single repeated point for steady spin about a principal
+        axis.
+
+    Raises
+    ------
+    SolverError
+        If no period is found within ``max_duration``.
+
+    Examples
+    --------
+    >>> p = polhode(np.diag([1.0, 2.0, 3.0]), [1.0, 0.1, 0.0])
+    >>> bool(np.allclose(p[0], p[-1], atol=1e-6))
+    True
+    """
+    from scipy.integrate import solve_ivp
+
+    Ia = as_finite_array(inertia, name="inertia", shape=(3, 3))
+    check_inertia(sp.Matrix(Ia))
+    if abs(np.linalg.det(Ia)) == 0.0:
+        raise ValidationError("Expected a non-singular inertia matrix (det I = 0)")
+    w0 = as_vector(omega0, 3, name="omega0")
+    if not isinstance(samples, int) or samples < 2:
+        raise ValidationError(f"Expected samples as an int >= 2, got {samples!r}")
+    w = sp.symbols("w1:4", real=True)
+    acc = to_numpy(angular_acceleration(sp.Matrix(Ia), w), w, backend="math")
+    a0 = np.array(acc(*w0), dtype=np.float64)
+    if np.linalg.norm(a0) <= atol * max(1.0, float(np.linalg.norm(w0))) ** 2:
+        return np.tile(w0, (samples, 1))
+
+    def rhs(_t: float, y: FloatArray) -> FloatArray:
+        return np.array(acc(*y), dtype=np.float64)
+
+    # ignore the trivial zero at t = 0: the event is held positive for a short time
+    t_min = 1e-3 * float(np.linalg.norm(w0) / np.linalg.norm(a0))
+
+    def back(t: float, y: FloatArray) -> float:
+        return float((y - w0) @ a0) if t > t_min else 1.0
+
+    back.terminal = True  # type: ignore[attr-defined]
+    back.direction = 1  # type: ignore[attr-defined]
+    sol = solve_ivp(
+        rhs, (0.0, max_duration), w0, method="DOP853", rtol=rtol, atol=atol, events=back
+    )
+    if sol.status != 1 or len(sol.t_events[0]) == 0:
+        raise SolverError(f"No period found within max_duration = {max_duration}")
+    period = float(sol.t_events[0][0])
+    dense = solve_ivp(
+        rhs,
+        (0.0, period),
+        w0,
+        method="DOP853",
+        rtol=rtol,
+        atol=atol,
+        t_eval=np.linspace(0.0, period, samples),
+    )
+    return np.asarray(dense.y.T, dtype=np.float64)
 
 
 class SpinStatus(enum.Enum):

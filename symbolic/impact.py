@@ -300,7 +300,7 @@ def routh_impact(
     r : array_like, shape (2,)
         Contact point from the centre of mass ``(rt, rn)``.
     c0 : array_like, shape (2,)
-        Contact-point velocity before impact ``(c0t, c0n)``, with ``c0n < 0``.
+        Contact-point velocity before impact ``(c0t, c0n)``, with ``c0n <= 0``.
     e : float
         Poisson's coefficient of restitution, in [0, 1].
     mu : float
@@ -316,7 +316,15 @@ def routh_impact(
     Raises
     ------
     ValidationError
-        If the contact is not approaching (``c0n >= 0``) or parameters are bad.
+        If the contact is separating (``c0n > 0``), compression never ends, or
+        parameters are bad.
+
+    Notes
+    -----
+    A *tangential* impact (``c0n = 0``, example 2 of section 9.2) is handled:
+    if the first stage's impulse drives the normal velocity negative,
+    compression runs until ``cn`` returns to zero; otherwise there is no
+    impact and the result has zero impulse and no stages.
 
     Examples
     --------
@@ -330,8 +338,8 @@ def routh_impact(
     c = as_vector(c0, 2, name="c0")
     ev = _restitution(e)
     muv = as_friction(mu)
-    if c[1] >= 0:
-        raise ValidationError(f"Expected an approaching contact (c0n < 0), got c0n = {c[1]}")
+    if c[1] > 0:
+        raise ValidationError(f"Expected an approaching contact (c0n <= 0), got c0n = {c[1]}")
     K = np.array(contact_impulse_matrix(m, k, rv.tolist()).evalf(), dtype=np.float64)
     stick_slope = -K[0, 1] / K[0, 0]  # dIt/dIn along the sticking line
     P = np.zeros(2)
@@ -357,12 +365,20 @@ def routh_impact(
         if mode != "f" and rate[0] != 0 and -v[0] / rate[0] > atol:
             steps.append(-v[0] / rate[0])  # reach the sticking line
         if phase == "compression":
-            if rate[1] <= 0:
-                raise ValidationError("The impulse cannot end compression (degenerate contact)")
-            steps.append(-v[1] / rate[1])
+            if not stages and v[1] >= 0 and rate[1] >= 0:
+                # tangential contact whose impulse would only separate it: no impact
+                return PlanarImpact(np.zeros(2), c.copy(), 0.0, (), 0.0)
+            if rate[1] > 0:
+                steps.append(-v[1] / rate[1])
         else:
             steps.append(end_In - P[1])
-        h = min(s for s in steps if s >= 0)
+        valid = [s for s in steps if s > atol]
+        if not valid:
+            raise ValidationError(
+                "The impulse grows without bound (no stage ends compression); "
+                "check the contact geometry"
+            )
+        h = min(valid)
         newP = P + h * d
         stages.append(ImpactStage(mode, phase, P.copy(), newP.copy()))
         P = newP

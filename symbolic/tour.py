@@ -33,6 +33,7 @@ __all__ = [
     "cart_is_holonomic",
     "cylinder_moments",
     "impact_example_1",
+    "impact_example_2",
     "intermediate_axis",
     "sliding_rod_inconsistent",
     "unicycle_bracket",
@@ -194,6 +195,33 @@ def impact_example_1() -> TourResult:
     )
 
 
+def impact_example_2() -> TourResult:
+    """Section 9.2, example 2: the sliding rod's tangential impact (figures 9.7-9.8).
+
+    Examples
+    --------
+    >>> impact_example_2().agrees
+    True
+    """
+    It, In = sp.symbols("I_t I_n")
+    r, c0 = (-1, -4), (-1, 0)
+    s = sticking_line(1, 1, r, c0)
+    c = compression_line(1, 1, r, c0)
+    res = routh_impact(1, 1, r, c0, 0.5, math.tan(math.radians(75)))
+    modes = [(st.mode, st.phase) for st in res.stages]
+    expected = [("l", "compression"), ("f", "compression"), ("f", "restitution")]
+    ok = s == -1 + 17 * It - 4 * In and c == -4 * It + 2 * In and modes == expected
+    shown = " -> ".join(f"{m}/{p}" for m, p in modes)
+    return TourResult(
+        "tangential impact of the sliding rod, example 2 (m = 1, rho = 1, r = (-1, -4))",
+        "section 9.2, eq. 9.41-9.42, figure 9.8",
+        f"s-line {s} = 0, c-line {c} = 0; {shown}",
+        "-1 + 17 It - 4 In = 0, -4 It + 2 In = 0 (minus restored: the map is symmetric); "
+        "left sliding, then along the sticking line through compression and restitution",
+        bool(ok),
+    )
+
+
 EXAMPLES: list[TourExample] = [
     unicycle_bracket,
     cart_is_holonomic,
@@ -202,4 +230,5 @@ EXAMPLES: list[TourExample] = [
     intermediate_axis,
     sliding_rod_inconsistent,
     impact_example_1,
+    impact_example_2,
 ]

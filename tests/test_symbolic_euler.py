@@ -143,3 +143,19 @@ def test_bad_inputs() -> None:
         spin_stability((1, 2, 3), 3)
     with pytest.raises(ValidationError, match="positive mass"):
         newton_euler(0, sp.eye(3), W, [0, 0, 0], [0, 0, 0])
+
+
+def test_polhode_is_closed_and_on_both_ellipsoids() -> None:
+    from mechmanip.symbolic.euler import polhode
+
+    Ib = np.diag([1.0, 2.0, 3.0])
+    w0 = np.array([1.0, 0.3, 0.1])
+    p = polhode(Ib, w0)
+    np.testing.assert_allclose(p[-1], w0, atol=1e-7)
+    T = 0.5 * np.einsum("ki,ij,kj->k", p, Ib, p)
+    L2 = np.einsum("ki,ki->k", p @ Ib, p @ Ib)
+    np.testing.assert_allclose(T, T[0], rtol=1e-9)
+    np.testing.assert_allclose(L2, L2[0], rtol=1e-9)
+    assert np.ptp(p[:, 0]) > 0.01  # it moves
+    steady = polhode(Ib, [0.0, 0.0, 2.0], samples=5)
+    np.testing.assert_allclose(steady, np.tile([0.0, 0.0, 2.0], (5, 1)))

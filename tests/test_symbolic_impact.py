@@ -117,3 +117,25 @@ def test_bad_inputs() -> None:
         sticking_line(1, 1, (1, 2, 3), (0, -1))
     with pytest.raises(ValidationError, match="law"):
         particle_impact(1.0, [0, -1], 0.5, law="huygens")  # type: ignore[arg-type]
+
+
+def test_book_example_2_tangential_impact_of_the_sliding_rod() -> None:
+    # lines -1 + 17 It - 4 In = 0 and -4 It + 2 In = 0 (the extraction lost the minus of -4 It:
+    # the impulse map is symmetric, so both cross terms are -rt rn / (m rho^2) = -4)
+    r, c0 = (-1, -4), (-1, 0)
+    assert sticking_line(1, 1, r, c0) == -1 + 17 * It - 4 * In
+    assert compression_line(1, 1, r, c0) == -4 * It + 2 * In
+    res = routh_impact(1, 1, r, c0, 0.5, float(sp.tan(sp.rad(75))))
+    assert [(s.mode, s.phase) for s in res.stages] == [
+        ("l", "compression"),
+        ("f", "compression"),
+        ("f", "restitution"),
+    ]
+    assert res.velocity[0] == pytest.approx(0.0, abs=1e-12) and res.velocity[1] > 0
+    assert res.energy_change < 0
+
+
+def test_tangential_contact_without_impact() -> None:
+    # low friction: left sliding keeps the rod on the surface (8.8), no impulse
+    res = routh_impact(1, 1, (-(3**0.5) * 2, -2), (-1, 0), 0.5, 0.1)
+    assert res.stages == () and res.impulse.tolist() == [0.0, 0.0]
