@@ -165,6 +165,39 @@ def test_nhp_switch_penalty_reduces_switches() -> None:
     assert dear.switches <= cheap.switches
 
 
+def test_nhp_priced_switches() -> None:
+    moves = [
+        Action("E", lambda q, t: q + t * np.array([1.0, 0.0])),
+        Action("N", lambda q, t: q + t * np.array([0.0, 1.0])),
+    ]
+
+    def price(prev: Action, nxt: Action) -> float:
+        return 10.0 if (prev.name, nxt.name) == ("E", "N") else 0.1
+
+    opts = {"dt": 1.0, "resolution": [1, 1], "goal_tolerance": 0.0}
+    r = nonholonomic_planner([0, 0], [3, 2], moves, lambda q: False, switch_penalty=price, **opts)
+    assert r.actions == ("N", "N", "E", "E", "E")  # the cheap switch, once
+    assert r.cost == pytest.approx(5.0 + 0.1)
+    flipped = nonholonomic_planner(
+        [0, 0],
+        [3, 2],
+        moves,
+        lambda q: False,
+        switch_penalty=lambda a, b: 10.0 - price(a, b),
+        **opts,
+    )
+    # the book's pruning keeps the first configuration generated in a cell, so NHP need not
+    # find the cheapest path; the cost it reports is still the exact price of its path
+    paid = sum(
+        10.0 - price(Action(a, moves[0].step), Action(b, moves[0].step))
+        for a, b in zip(flipped.actions[:-1], flipped.actions[1:], strict=True)
+        if a != b
+    )
+    assert flipped.found and flipped.cost == pytest.approx(5.0 + paid)
+    with pytest.raises(ValidationError, match="switch_penalty"):
+        plan_unicycle(switch_penalty=lambda a, b: -1.0)
+
+
 def test_nhp_infeasible_queries_are_results() -> None:
     collides = collision_checker([[0, 0]], UNICYCLE_OBSTACLES, clearance=0.1)
     opts = {"dt": 0.5, "resolution": [0.25, 0.25, 0.4], "periods": [None, None, TWO_PI]}

@@ -409,7 +409,7 @@ def nonholonomic_planner(
     periods: Sequence[float | None] | None = None,
     weights: ArrayLike | None = None,
     goal_tolerance: float | None = None,
-    switch_penalty: float = 1.0,
+    switch_penalty: float | Callable[[Action, Action], float] = 1.0,
     heuristic_weight: float = 1.0,
     samples_per_step: int = 4,
     max_expansions: int = MAX_EXPANSIONS,
@@ -424,7 +424,10 @@ def nonholonomic_planner(
     configuration of least ``g + heuristic_weight * dist(q, goal)`` is
     expanded next, where ``g`` is the sum of action costs plus
     ``switch_penalty`` per change of action. The search succeeds at the first
-    expanded configuration within ``goal_tolerance`` of the goal.
+    expanded configuration within ``goal_tolerance`` of the goal. As in the
+    book, a cell is marked when a configuration is first *generated* in it,
+    so a later, cheaper arrival is dropped: the path is feasible and its
+    reported cost exact, but it need not be the cheapest.
 
     Parameters
     ----------
@@ -448,8 +451,10 @@ def nonholonomic_planner(
         for the goal test and heuristic; default all ones.
     goal_tolerance : float, optional
         Default: half the weighted norm of ``resolution``.
-    switch_penalty : float
-        Added to the cost at each change of action (default 1).
+    switch_penalty : float or callable
+        Added to the cost at each change of action (default 1). A callable
+        ``switch_penalty(previous, next) -> float >= 0`` prices each change
+        separately, e.g. more for a reversal than for a change of steering.
     heuristic_weight : float
         Weight of the distance-to-goal term (default 1; 0 is uniform-cost search).
     samples_per_step : int
@@ -503,7 +508,14 @@ def nonholonomic_planner(
         if goal_tolerance is None
         else as_positive(goal_tolerance, name="goal_tolerance", allow_zero=True)
     )
-    penalty = as_positive(switch_penalty, name="switch_penalty", allow_zero=True)
+    if callable(switch_penalty):
+        price = switch_penalty
+    else:
+        flat = as_positive(switch_penalty, name="switch_penalty", allow_zero=True)
+
+        def price(previous: Action, following: Action) -> float:
+            return flat
+
     h_w = as_positive(heuristic_weight, name="heuristic_weight", allow_zero=True)
     samples = _as_bound(samples_per_step, "samples_per_step")
     bound = _as_bound(max_expansions, "max_expansions")
@@ -572,7 +584,15 @@ def nonholonomic_planner(
             ):
                 continue
             marked.add(c)
-            g = cost[i] + a.cost * step + (penalty if via[i] >= 0 and via[i] != k else 0.0)
+            g = cost[i] + a.cost * step
+            if via[i] >= 0 and via[i] != k:
+                extra = float(price(acts[via[i]], a))
+                if not extra >= 0.0:  # also rejects NaN
+                    raise ValidationError(
+                        f"Expected switch_penalty >= 0, got {extra!r} for "
+                        f"{acts[via[i]].name!r} -> {a.name!r}"
+                    )
+                g += extra
             nodes.append(n)
             parent.append(i)
             via.append(k)
