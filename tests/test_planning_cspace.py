@@ -15,6 +15,7 @@ from mechmanip.planning.cspace import (
     OccupancyGrid,
     convex_hull,
     cspace_obstacle,
+    cspace_obstacle_disk,
     cspace_obstacle_union,
     cspace_slices,
     ear_clipping,
@@ -307,3 +308,20 @@ def test_cobstacle_is_the_minkowski_difference(a_pts, b_pts, shift) -> None:
     ):
         gap = shapely.Polygon(moved).symmetric_difference(shapely.Polygon(expected)).area
         assert gap < 1e-8 * max(1.0, ref.area)
+
+
+def test_round_robot_figure_4_2() -> None:
+    polys = [[[0, 0], [2, 0], [1, 1.5]], [[3, 0], [4, 0], [4, 3], [3, 3]]]
+    r = 0.4
+    co = cspace_obstacle_disk(r, polys)
+    exact = shapely.unary_union([shapely.Polygon(p) for p in polys])
+    rng = np.random.default_rng(11)
+    for q in rng.uniform(-1, 5, size=(2000, 2)):
+        d = exact.distance(shapely.Point(q))
+        if d <= r:
+            assert co.covers(shapely.Point(q))  # contains the exact C-obstacle
+        elif d > r * 1.0013:
+            assert not co.covers(shapely.Point(q))  # and is only slightly larger
+    assert cspace_obstacle_disk(0.0, polys).area == pytest.approx(exact.area)
+    with pytest.raises(ValidationError):
+        cspace_obstacle_disk(-1.0, polys)

@@ -59,6 +59,7 @@ __all__ = [
     "OccupancyGrid",
     "convex_hull",
     "cspace_obstacle",
+    "cspace_obstacle_disk",
     "cspace_obstacle_union",
     "cspace_slices",
     "ear_clipping",
@@ -422,6 +423,51 @@ def cspace_obstacle_union(
                 co = cspace_obstacle(piece_a, piece_b)
                 polys.append(shapely.Polygon(co))
     return shapely.unary_union(polys)
+
+
+def cspace_obstacle_disk(
+    radius: float,
+    obstacles: ArrayLike | Sequence[ArrayLike] | Geometry,
+    *,
+    quad_segs: int = 16,
+) -> Geometry:
+    """C-space obstacle of a round robot: the obstacles grown by its radius (figure 4.2).
+
+    The centre of a disk of radius ``r`` collides exactly when it is within
+    ``r`` of an obstacle. The rounded corners are approximated by polygons
+    of ``4 quad_segs`` sides per full circle that *circumscribe* the true
+    arcs (the buffer distance is ``r / cos(pi / (4 quad_segs))``), so the
+    returned region contains the exact C-obstacle and is at most
+    ``r (1 / cos(pi / (4 quad_segs)) - 1)`` larger (0.12 % of ``r`` by default).
+
+    Parameters
+    ----------
+    radius : float
+        Robot radius, ``>= 0``.
+    obstacles : polygon, sequence of polygons, or shapely geometry
+    quad_segs : int
+        Segments per quarter circle (default 16).
+
+    Returns
+    -------
+    shapely.Polygon or shapely.MultiPolygon
+
+    References
+    ----------
+    Mason 2001, section 4.1, example 2, figure 4.2.
+
+    Examples
+    --------
+    >>> co = cspace_obstacle_disk(0.5, [[[0, 0], [1, 0], [1, 1], [0, 1]]])
+    >>> round(co.area, 3), round(1 + 4 * 0.5 + np.pi * 0.25, 3)  # square + sides + disk
+    (3.788, 3.785)
+    """
+    r = as_positive(radius, name="radius", allow_zero=True)
+    segs = _as_cells(quad_segs)
+    geom = _geometries(obstacles)
+    if r == 0.0:
+        return geom
+    return geom.buffer(r / math.cos(math.pi / (4 * segs)), quad_segs=segs)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
