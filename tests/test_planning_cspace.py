@@ -219,6 +219,9 @@ def test_rotating_slices_figure_4_4() -> None:
             placed = place_polygon(tri, [q[0], q[1], thetas[k]])
             assert body.intersects(shapely.Polygon(placed)) == s.contains([q[0], q[1], thetas[k]])
     assert not s.polygons[0].flags.writeable
+    again = cspace_slices(tri, box, thetas)
+    assert again == s and hash(again) == hash(s)
+    assert cspace_slices(tri, box + 1.0, thetas) != s
     assert np.allclose(rotate_polygon(tri, 2 * np.pi), tri)
 
 

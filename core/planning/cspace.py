@@ -501,6 +501,21 @@ class CSpaceSlices(ArrayValue):
                 f"{self.thetas.shape[0]} angles"
             )
 
+    def __eq__(self, other: object) -> bool:
+        if type(other) is not type(self):
+            return NotImplemented
+        assert isinstance(other, CSpaceSlices)
+        return (
+            np.array_equal(self.thetas, other.thetas)
+            and len(self.polygons) == len(other.polygons)
+            and all(
+                np.array_equal(a, b) for a, b in zip(self.polygons, other.polygons, strict=True)
+            )
+        )
+
+    def __hash__(self) -> int:
+        return hash((self.thetas.tobytes(), tuple((p + 0.0).tobytes() for p in self.polygons)))
+
     def contains(self, configuration: ArrayLike) -> bool:
         """Whether ``(x, y, theta)`` collides, using the slice nearest in angle (mod 2 pi).
 
