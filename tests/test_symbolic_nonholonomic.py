@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.symbolic.compile import to_numpy
@@ -193,3 +195,22 @@ def test_bad_inputs() -> None:
         accessibility_rank([sp.Matrix([1, 0])], [x, y], at={x: 0})
     with pytest.raises(ValidationError, match="eps"):
         bracket_motion([1, 0], [0, x], [x, y], [0, 0], -0.1)
+
+
+_coeffs = st.lists(st.integers(-3, 3), min_size=6, max_size=6)
+
+
+@settings(max_examples=15, deadline=None)
+@given(cf=_coeffs, cg=_coeffs, ca=st.lists(st.integers(-3, 3), min_size=3, max_size=3))
+def test_bracket_leibniz_rule_property(cf: list[int], cg: list[int], ca: list[int]) -> None:
+    # [f, a g] = a [f, g] + (L_f a) g for any scalar function a (a derivation property)
+    x, y = sp.symbols("x y")
+    q = [x, y]
+    f = sp.Matrix([cf[0] + cf[1] * x * y, cf[2] * x**2 + cf[3] * y + cf[4] * x + cf[5]])
+    g = sp.Matrix([cg[0] * y**2 + cg[1], cg[2] * x + cg[3] * x * y + cg[4] * y + cg[5]])
+    a = ca[0] + ca[1] * x + ca[2] * x * y
+    lie_a = (sp.Matrix([a]).jacobian(sp.Matrix(q)) * f)[0]
+    lhs = lie_bracket(f, a * g, q)
+    rhs = a * lie_bracket(f, g, q) + lie_a * g
+    assert (lhs - rhs).expand() == sp.zeros(2, 1)
+    assert (lie_bracket(f, g, q) + lie_bracket(g, f, q)).expand() == sp.zeros(2, 1)
