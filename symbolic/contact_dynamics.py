@@ -49,6 +49,7 @@ __all__ = [
     "single_contact_mode",
     "sliding_rod",
     "sliding_rod_consistency",
+    "standing_rod",
 ]
 
 #: Contact modes of one planar contact (section 8.10 naming).
@@ -177,17 +178,19 @@ def single_contact_mode(
     *,
     applied_force: Any = (0, 0),
     applied_moment: Any = 0,
+    at_rest: bool = False,
 ) -> ContactModeSolution:
     """Solve one contact mode of a planar body touching a horizontal surface (section 8.8).
 
     - ``"s"``: no force; consistent when the contact accelerates away (an > 0).
-    - ``"l"`` (moving left, ct' < 0): ``f = fn (mu, 1)``, an = 0; needs fn > 0.
-    - ``"r"`` (moving right): ``f = fn (-mu, 1)``, an = 0; needs fn > 0.
+    - ``"l"`` (moving left, ct' < 0): ``f = fn (mu, 1)``, an = 0; needs fn >= 0
+      (fn = 0 is a grazing slide).
+    - ``"r"`` (moving right): ``f = fn (-mu, 1)``, an = 0; needs fn >= 0.
     - ``"f"`` (fixed): ``a = 0``; needs fn >= 0 and ``|ft| <= mu fn``.
 
-    The sliding modes assume the contact is already sliding; if it is at rest,
-    the sign of ``at`` (returned in :attr:`ContactModeSolution.acceleration`)
-    must also agree with the direction.
+    With ``at_rest=True`` the contact point starts at rest, so a sliding mode
+    also needs its tangential acceleration in the sliding direction
+    (``at < 0`` for ``l``, ``at > 0`` for ``r``).
 
     Parameters
     ----------
@@ -203,6 +206,8 @@ def single_contact_mode(
         Coulomb friction coefficient (>= 0).
     applied_force, applied_moment : optional
         Loads at the centre of mass.
+    at_rest : bool
+        Whether the contact point is at rest (default False: already sliding).
 
     Returns
     -------
@@ -247,9 +252,13 @@ def single_contact_mode(
             return ContactModeSolution(mode, f, acc(sp.zeros(2, 1)), (), (), None)
         fnv = sp.simplify(sol[0][fn])
         f = sp.ImmutableMatrix(ftrial.subs(fn, fnv))
+        a = acc(f)
         conds = (fnv,)
-        strict = (True,)
-        return ContactModeSolution(mode, f, acc(f), conds, strict, _verdict(conds, strict))
+        strict = (False,)
+        if at_rest:  # starting to slide: the tangential acceleration must agree
+            conds = (fnv, -sign * a[0])
+            strict = (False, True)
+        return ContactModeSolution(mode, f, a, conds, strict, _verdict(conds, strict))
     sol = sp.solve(list(acc(sp.Matrix([ft, fn]))), [ft, fn], dict=True)
     if not sol:
         f = sp.ImmutableMatrix([sp.nan, sp.nan])
@@ -329,4 +338,39 @@ def sliding_rod(
     return {
         mode: single_contact_mode(mode, m, inertia, r, 0, mu, applied_force=fa)
         for mode in ("s", "l")
+    }
+
+
+def standing_rod(
+    mass: Any, inertia: Any, half_length: Any, theta: Any, mu: Any, gravity: Any = "g"
+) -> dict[str, ContactModeSolution]:
+    """The motionless rod of figure 8.7 with gravity along -x: modes ``s``, ``l`` and ``f`` (8.8).
+
+    Gravity ``(-m g, 0)`` (eq. 8.128-8.131), contact at ``r = -l (cos theta,
+    sin theta)``, everything at rest. Separation fails (no normal acceleration);
+    left sliding works with zero contact force (the rod skims the surface); the
+    fixed mode needs ``fn = g m^2 l^2 sin(theta) cos(theta) / (I + m l^2) > 0``
+    and ``ft / fn <= mu``. When both work the problem is indeterminate.
+
+    Returns
+    -------
+    dict
+        ``{"s": ..., "l": ..., "f": ...}`` of :class:`ContactModeSolution`.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> modes = standing_rod(1, 1, 4, sp.pi / 6, sp.tan(sp.rad(75)), 9.81)
+    >>> [modes[k].consistent for k in ("s", "l", "f")]
+    [False, True, True]
+    """
+    m = _positive(mass, "mass")
+    g = sp.sympify(gravity)
+    length = _positive(half_length, "l")
+    t = sp.sympify(theta)
+    r = [-length * sp.cos(t), -length * sp.sin(t)]
+    fa = [-m * g, 0]
+    return {
+        mode: single_contact_mode(mode, m, inertia, r, 0, mu, applied_force=fa, at_rest=True)
+        for mode in ("s", "l", "f")
     }

@@ -13,7 +13,11 @@ import math
 
 import sympy as sp
 
-from mechmanip.symbolic.contact_dynamics import sliding_rod, sliding_rod_consistency
+from mechmanip.symbolic.contact_dynamics import (
+    sliding_rod,
+    sliding_rod_consistency,
+    standing_rod,
+)
 from mechmanip.symbolic.euler import SpinStatus, spin_stability
 from mechmanip.symbolic.examples import kinematic_car, unicycle, unsteered_cart
 from mechmanip.symbolic.impact import compression_line, routh_impact, sticking_line
@@ -36,6 +40,7 @@ __all__ = [
     "impact_example_2",
     "intermediate_axis",
     "sliding_rod_inconsistent",
+    "standing_rod_indeterminate",
     "unicycle_bracket",
 ]
 
@@ -171,6 +176,28 @@ def sliding_rod_inconsistent() -> TourResult:
     )
 
 
+def standing_rod_indeterminate() -> TourResult:
+    """Figure 8.7: the motionless rod with sideways gravity has two consistent modes.
+
+    Examples
+    --------
+    >>> standing_rod_indeterminate().agrees
+    True
+    """
+    modes = standing_rod(1, 1, 4, sp.pi / 6, sp.tan(sp.rad(75)), 9.81)
+    verdict = {k: v.consistent for k, v in modes.items()}
+    fn = float(modes["f"].force[1])
+    ok = verdict == {"s": False, "l": True, "f": True}
+    return TourResult(
+        "rod at rest, gravity along -x: frictional indeterminacy",
+        "section 8.8, eq. 8.128-8.134, figure 8.7 (m = I = 1, l = 4, 30 deg, mu = tan 75 deg)",
+        f"separation {verdict['s']}, left sliding (zero force) {verdict['l']}, "
+        f"fixed {verdict['f']} with fn = {fn:.4f}",
+        "two solutions: skim down with no contact force, or pivot about the contact",
+        ok,
+    )
+
+
 def impact_example_1() -> TourResult:
     """Section 9.2, example 1: sticking and compression lines, and the end at In = 1.5 Inc.
 
@@ -229,6 +256,7 @@ EXAMPLES: list[TourExample] = [
     cylinder_moments,
     intermediate_axis,
     sliding_rod_inconsistent,
+    standing_rod_indeterminate,
     impact_example_1,
     impact_example_2,
 ]

@@ -93,3 +93,21 @@ def test_bad_inputs() -> None:
         planar_contact_acceleration(0, 1, [0, 1], 0, [0, 0])
     with pytest.raises(ShapeError):
         planar_contact_acceleration(1, 1, [0, 1, 2], 0, [0, 0])
+
+
+def test_figure_8_7_indeterminate_rod() -> None:
+    from mechmanip.symbolic.contact_dynamics import standing_rod
+
+    modes = standing_rod(1, 1, 4, sp.pi / 6, sp.tan(sp.rad(75)), 9.81)
+    assert modes["s"].consistent is False
+    assert modes["l"].consistent is True and modes["l"].force == sp.zeros(2, 1)
+    assert modes["f"].consistent is True and float(modes["f"].force[1]) > 0
+    # symbolic fixed-mode normal force and the friction it needs
+    sym = standing_rod(m, Iz, ell, th, mu, g)["f"]
+    fn = g * m**2 * ell**2 * sp.sin(th) * sp.cos(th) / (Iz + m * ell**2)
+    assert sp.simplify(sym.force[1] - fn) == 0
+    need = sp.simplify(sym.force[0] / sym.force[1])
+    ratio = float(need.subs({m: 1, Iz: 1, ell: 4, th: sp.pi / 6}))
+    # below that friction the fixed mode fails and only the skimming slide remains
+    low = standing_rod(1, 1, 4, sp.pi / 6, ratio * 0.99, 9.81)
+    assert low["f"].consistent is False and low["l"].consistent is True
