@@ -536,7 +536,7 @@ def frobenius_test(
     >>> frobenius_test([sp.Matrix([sp.cos(t), sp.sin(t), 0])], [x, y, t]).holonomic
     True
     """
-    c = involutive_closure(fields, q, max_depth=2, rank_rtol=rank_rtol)
+    c = involutive_closure(fields, q, rank_rtol=rank_rtol)
     if c.involutive:
         return FrobeniusResult(True, c.distribution_rank, c.rank, None, None)
     k = c.distribution_rank

@@ -214,3 +214,10 @@ def test_bracket_leibniz_rule_property(cf: list[int], cg: list[int], ca: list[in
     rhs = a * lie_bracket(f, g, q) + lie_a * g
     assert (lhs - rhs).expand() == sp.zeros(2, 1)
     assert (lie_bracket(f, g, q) + lie_bracket(g, f, q)).expand() == sp.zeros(2, 1)
+
+
+def test_frobenius_reports_the_full_closure_rank() -> None:
+    car = kinematic_car()
+    r = frobenius_test(car.fields, car.q)
+    assert not r.holonomic and r.distribution_rank == 2 and r.closure_rank == 4
+    assert r.witness_word == (0, 1)
