@@ -77,6 +77,11 @@ def _mat3(m: Any, name: str) -> sp.ImmutableMatrix:
     return out
 
 
+def _tidy(e: sp.Expr) -> sp.Expr:
+    """Cheap canonical form for integration results (no ``simplify``)."""
+    return sp.factor(sp.cancel(e))
+
+
 def _point_mass_inertia(p: sp.ImmutableMatrix) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix((p.T * p)[0] * sp.eye(3) - p * p.T)
 
@@ -240,6 +245,7 @@ def integrate_mass_properties(
     *,
     position: Any = None,
     jacobian: Any = 1,
+    simplify: bool = False,
 ) -> MassProperties:
     """Mass properties by symbolic integration over a region (Mason 2001, eq. 8.63-8.70).
 
@@ -261,6 +267,9 @@ def integrate_mass_properties(
     jacobian : sympy expression
         Volume element factor (``r`` for cylindrical, ``r**2 sin(phi)`` for
         spherical coordinates).
+    simplify : bool
+        Apply ``sympy.simplify`` to the results (default False: results are
+        put in a cheap canonical form with ``cancel`` and ``factor``).
 
     Returns
     -------
@@ -293,20 +302,26 @@ def integrate_mass_properties(
         out = f
         for s, (lo, hi) in zip(qs, limits, strict=True):
             out = sp.integrate(out, (s, lo, hi))
-        return sp.simplify(out)
+        return _tidy(out)
 
     mass = integrate(w)
     if mass == 0:
         raise ValidationError("Expected a region of non-zero mass")
     first = [integrate(w * xi) for xi in x]
-    center = sp.ImmutableMatrix([sp.simplify(fi / mass) for fi in first])
+    center = sp.ImmutableMatrix([_tidy(fi / mass) for fi in first])
     second = sp.zeros(3, 3)
     for i in range(3):
         for j in range(i, 3):
             second[i, j] = second[j, i] = integrate(w * x[i] * x[j])
     # inertia about the origin: trace(S) I - S, then move to the centre of mass
     origin = second.trace() * sp.eye(3) - second
-    Ic = (origin - mass * _point_mass_inertia(center)).applyfunc(sp.simplify)
+    Ic = (origin - mass * _point_mass_inertia(center)).applyfunc(_tidy)
+    if simplify:
+        mass, center, Ic = (
+            sp.simplify(mass),
+            center.applyfunc(sp.simplify),
+            Ic.applyfunc(sp.simplify),
+        )
     return MassProperties(mass, center, sp.ImmutableMatrix(Ic))
 
 
@@ -452,9 +467,9 @@ def polygonal_prism(vertices: Sequence[Any], height: Any, *, density: Any = 1) -
         raise ValidationError(
             f"Expected counter-clockwise vertices enclosing positive area, got mass {mass}"
         )
-    center = sp.ImmutableMatrix((first / mass).applyfunc(sp.simplify))
+    center = sp.ImmutableMatrix((first / mass).applyfunc(_tidy))
     origin = second.trace() * sp.eye(3) - second
-    Ic = (origin - mass * _point_mass_inertia(center)).applyfunc(sp.simplify)
+    Ic = (origin - mass * _point_mass_inertia(center)).applyfunc(_tidy)
     return MassProperties(mass, center, sp.ImmutableMatrix(Ic))
 
 
@@ -482,13 +497,11 @@ def composite(parts: Sequence[MassProperties]) -> MassProperties:
     c = sp.Matrix.zeros(3, 1)
     for p in parts:
         c += p.mass * p.center
-    c = (c / M).applyfunc(sp.simplify)
+    c = (c / M).applyfunc(_tidy)
     Ic = sp.zeros(3, 3)
     for p in parts:
         Ic += p.inertia + p.mass * _point_mass_inertia(sp.ImmutableMatrix(p.center - c))
-    return MassProperties(
-        sp.simplify(M), sp.ImmutableMatrix(c), sp.ImmutableMatrix(Ic.applyfunc(sp.simplify))
-    )
+    return MassProperties(_tidy(M), sp.ImmutableMatrix(c), sp.ImmutableMatrix(Ic.applyfunc(_tidy)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -560,7 +573,7 @@ def radius_of_gyration(inertia: Any, mass: Any, direction: Any) -> sp.Expr:
     """
     n = _vec3(direction, "direction")
     In = (n.T * _mat3(inertia, "inertia") * n)[0]
-    return sp.sqrt(sp.simplify(In / sp.sympify(mass)))
+    return sp.sqrt(_tidy(In / sp.sympify(mass)))
 
 
 def inertia_ellipsoid_axes(
