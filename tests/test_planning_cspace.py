@@ -328,3 +328,14 @@ def test_round_robot_figure_4_2() -> None:
     assert cspace_obstacle_disk(0.0, polys).area == pytest.approx(exact.area)
     with pytest.raises(ValidationError):
         cspace_obstacle_disk(-1.0, polys)
+
+
+def test_hull_keeps_extreme_points_of_nearly_vertical_sets() -> None:
+    # found by hypothesis: a tolerance in the orientation test dropped the vertex (0, 0)
+    a = [(0.0, 0.0), (0.0, 1.0), (1.0, 0.0)]
+    b = [(0.0, 0.0), (3.1704741052234806e-37, -1.0), (-1.0, 0.0)]
+    co = cspace_obstacle(a, b)
+    assert polygon_area(co) == pytest.approx(2.0)
+    assert len(co) == 3
+    assert convex_hull([[0, 0], [1e-30, 1], [0, 2]]).shape == (2, 2)
+    assert np.allclose(convex_hull([[0, 0], [1e-30, 1], [0, 2]]), [[0, 0], [0, 2]])

@@ -177,8 +177,8 @@ def convex_hull(points: ArrayLike, *, atol: float = GEOMETRY_ATOL) -> FloatArray
 
     def chain(seq: FloatArray) -> list[FloatArray]:
         out: list[FloatArray] = []
-        for p in seq:
-            while len(out) >= 2 and _cross(out[-2], out[-1], p) <= tol:
+        for p in seq:  # exact orientation test: a tolerance here can drop extreme points
+            while len(out) >= 2 and _cross(out[-2], out[-1], p) <= 0.0:
                 out.pop()
             out.append(p)
         return out
@@ -186,6 +186,19 @@ def convex_hull(points: ArrayLike, *, atol: float = GEOMETRY_ATOL) -> FloatArray
     lower = chain(pts)
     upper = chain(pts[::-1])
     hull = lower[:-1] + upper[:-1]
+    if len(hull) >= 3 and abs(polygon_area(np.array(hull))) * 2 <= tol:
+        # all (nearly) collinear: the two points farthest apart span the hull
+        arr = np.array(hull)
+        gaps = np.linalg.norm(arr[:, None, :] - arr[None, :, :], axis=-1)
+        i, j = np.unravel_index(int(np.argmax(gaps)), gaps.shape)
+        return np.asarray(arr[sorted((int(i), int(j)))], dtype=np.float64)
+    # drop vertices (nearly) on the segment joining their neighbours, flattest first
+    while len(hull) > 3:
+        turns = [_cross(hull[k - 1], hull[k], hull[(k + 1) % len(hull)]) for k in range(len(hull))]
+        k = int(np.argmin(turns))
+        if turns[k] > tol:
+            break
+        del hull[k]
     return np.array(hull, dtype=np.float64).reshape(-1, 2)
 
 
