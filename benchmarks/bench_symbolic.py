@@ -10,7 +10,8 @@ form (eq. 8.56), for:
   ``numpy`` backend;
 - the same compiled to a CasADi ``Function`` (called with floats);
 - a hand-written NumPy version (``np.cross`` and ``np.linalg.solve``), the
-  SPEC's peer (17.6 µs on the reference machine).
+  SPEC's peer (17.6 µs on the reference machine), and for the principal form
+  a hand-written pure-Python version.
 
 The SPEC target is <= 4 µs per call for the lambdified equations. Not part of
 the unit suite.
@@ -57,6 +58,11 @@ def main() -> None:
     f_np = to_numpy(general, [*w, *n])
     f_ca = to_casadi(general, [*w, *n])
     p_math = to_numpy(principal, [*w, *n], backend="math")
+    moments_sym = sp.symbols("I1:4", positive=True)
+    p_param = to_numpy(
+        principal_euler_equations(moments_sym, w, n), [*moments_sym, *w, *n], backend="math"
+    )
+    xp = (2.0, 3.0, 4.0, *x)
 
     def hand_numpy(wv: np.ndarray, nv: np.ndarray) -> np.ndarray:
         return np.linalg.solve(inertia, nv - np.cross(wv, inertia @ wv))
@@ -66,12 +72,24 @@ def main() -> None:
     def hand_numpy_principal(wv: np.ndarray, nv: np.ndarray) -> np.ndarray:
         return (nv - np.cross(wv, moments * wv)) / moments
 
+    def hand_python_principal(
+        w1: float, w2: float, w3: float, n1: float, n2: float, n3: float
+    ) -> tuple[float, float, float]:
+        a, b, c = 2.0, 3.0, 4.0
+        return (
+            ((b - c) * w2 * w3 + n1) / a,
+            ((c - a) * w3 * w1 + n2) / b,
+            ((a - b) * w1 * w2 + n3) / c,
+        )
+
     wv, nv = np.array(x[:3]), np.array(x[3:])
     ref = hand_numpy(wv, nv)
     assert np.allclose(f_math(*x), ref, atol=1e-12)
     assert np.allclose(np.ravel(f_np(*x)), ref, atol=1e-12)
     assert np.allclose(np.ravel(f_ca(*x).full()), ref, atol=1e-12)
     assert np.allclose(p_math(*x), hand_numpy_principal(wv, nv), atol=1e-12)
+    assert np.allclose(p_param(*xp), hand_numpy_principal(wv, nv), atol=1e-12)
+    assert np.allclose(hand_python_principal(*x), hand_numpy_principal(wv, nv), atol=1e-12)
 
     rows = [
         ("general I: lambdify math", per_call_us(lambda: f_math(*x), calls)),
@@ -79,7 +97,9 @@ def main() -> None:
         ("general I: CasADi Function", per_call_us(lambda: f_ca(*x), calls // 4)),
         ("general I: hand NumPy", per_call_us(lambda: hand_numpy(wv, nv), calls)),
         ("principal: lambdify math", per_call_us(lambda: p_math(*x), calls)),
+        ("principal, I as inputs: math", per_call_us(lambda: p_param(*xp), calls)),
         ("principal: hand NumPy", per_call_us(lambda: hand_numpy_principal(wv, nv), calls)),
+        ("principal: hand pure Python", per_call_us(lambda: hand_python_principal(*x), calls)),
     ]
     base = rows[0][1]
     print("Euler's equations, one evaluation of w' (6 scalars in, 3 out)")
