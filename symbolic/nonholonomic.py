@@ -419,6 +419,14 @@ def accessibility_rank(
     ValidationError
         If ``at`` does not fix every coordinate.
 
+    Notes
+    -----
+    At a configuration every right-nested bracket word up to ``max_depth``
+    (default n) is evaluated, ``k + k**2 + ... + k**n`` brackets for k fields,
+    because fields may vanish there while their brackets do not; this is meant
+    for the book's small systems. Generic ranks sample seeded configurations in
+    ``[-1.3, 1.3]**n`` and skip samples where a field is undefined.
+
     Examples
     --------
     >>> import sympy as sp
