@@ -101,6 +101,13 @@ class Body(ArrayValue):
         Contact candidate points in the body frame (centre of mass at the origin).
     radius : float
         Offset of the contact surface beyond each point (discs, spheres).
+    faces : numpy.ndarray, shape (f, 5)
+        Planar bodies only: faces other bodies' points can touch, rows
+        ``(nx, ny, c, s_min, s_max)`` for the edge ``n . x = c`` (outward unit
+        normal ``n``, body on ``n . x <= c``) between tangential coordinates
+        ``s_min`` and ``s_max`` along ``(-ny, nx)``, in the body frame.
+    mu : float
+        Surface friction; two bodies touch with the geometric mean of theirs.
 
     Examples
     --------
@@ -112,9 +119,18 @@ class Body(ArrayValue):
     inertia: FloatArray
     points: FloatArray
     radius: float
+    faces: FloatArray
+    mu: float
 
     def __init__(
-        self, mass: float, inertia: ArrayLike, points: ArrayLike, radius: float = 0.0
+        self,
+        mass: float,
+        inertia: ArrayLike,
+        points: ArrayLike,
+        radius: float = 0.0,
+        *,
+        faces: ArrayLike | None = None,
+        mu: float = 0.0,
     ) -> None:
         m = as_positive(mass, name="mass")
         pts = as_finite_array(points, name="points", shape=(None, None))
@@ -135,6 +151,21 @@ class Body(ArrayValue):
         object.__setattr__(self, "inertia", frozen_copy(inertia_arr))
         object.__setattr__(self, "points", frozen_copy(pts))
         object.__setattr__(self, "radius", as_positive(radius, name="radius", allow_zero=True))
+        face_arr = (
+            np.zeros((0, 5))
+            if faces is None
+            else as_finite_array(faces, name="faces", shape=(None, 5))
+        )
+        if face_arr.shape[0] and dim != 2:
+            raise ValidationError(
+                "Expected faces only on planar bodies (spatial body-body contact is not supported)"
+            )
+        if face_arr.shape[0] and np.any(
+            np.abs(np.hypot(face_arr[:, 0], face_arr[:, 1]) - 1.0) > 1e-9
+        ):
+            raise ValidationError("Expected unit face normals")
+        object.__setattr__(self, "faces", frozen_copy(face_arr))
+        object.__setattr__(self, "mu", as_friction(mu))
 
     @property
     def dim(self) -> int:
@@ -142,9 +173,7 @@ class Body(ArrayValue):
         return int(self.points.shape[1])
 
     @classmethod
-    def planar_box(
-        cls, width: float, height: float, mass: float = 1.0, *, _unused: None = None
-    ) -> Body:
+    def planar_box(cls, width: float, height: float, mass: float = 1.0, *, mu: float = 0.0) -> Body:
         """A uniform ``width x height`` rectangle with its four corners as contact points.
 
         Examples
@@ -156,7 +185,17 @@ class Body(ArrayValue):
         hh = as_positive(height, name="height") / 2
         m = as_positive(mass, name="mass")
         corners = np.array([[-w, -hh], [w, -hh], [w, hh], [-w, hh]])
-        return cls(m, np.array([[m * (4 * w * w + 4 * hh * hh) / 12]]), corners)
+        # faces: outward normal, offset, and the extent along the tangent (-ny, nx)
+        faces = np.array(
+            [
+                [0.0, 1.0, hh, -w, w],
+                [0.0, -1.0, hh, -w, w],
+                [1.0, 0.0, w, -hh, hh],
+                [-1.0, 0.0, w, -hh, hh],
+            ]
+        )
+        inertia = np.array([[m * (4 * w * w + 4 * hh * hh) / 12]])
+        return cls(m, inertia, corners, faces=faces, mu=mu)
 
     @classmethod
     def disc(cls, radius: float, mass: float = 1.0) -> Body:
@@ -551,9 +590,64 @@ class Simulator:
                         target,
                     )
                 )
+        if self.dim == 2:
+            parts.extend(self._body_contacts(v))
         if not parts:
             return None
         return _Contacts(*(np.concatenate(field_parts) for field_parts in zip(*parts, strict=True)))
+
+    def _body_contacts(self, v: FloatArray) -> list[tuple[np.ndarray, ...]]:
+        """Planar contacts between one body's points and another body's faces.
+
+        Each point takes the face of the other body with the largest gap among those
+        whose extent it projects onto (the nearest face for a convex body); it is a
+        contact when that gap is below ``activation``. The third key column is
+        ``-1 - b`` for the body ``b`` whose face is touched.
+        """
+        parts: list[tuple[np.ndarray, ...]] = []
+        for b, other in enumerate(self.bodies):
+            if other.faces.shape[0] == 0:
+                continue
+            c_b, s_b = math.cos(self.angle[b]), math.sin(self.angle[b])
+            rot_b = np.array([[c_b, -s_b], [s_b, c_b]])
+            normals = other.faces[:, :2] @ rot_b.T  # world normals
+            tangents = np.column_stack((-normals[:, 1], normals[:, 0]))
+            for a, body in enumerate(self.bodies):
+                if a == b:
+                    continue
+                p = self._world_points(a) + self.position[a]  # (k, 2)
+                rel = p - self.position[b]
+                gap = rel @ normals.T - other.faces[:, 2] - body.radius  # (k, f)
+                along = rel @ tangents.T
+                inside = (along >= other.faces[:, 3]) & (along <= other.faces[:, 4])
+                gap = np.where(inside, gap, -np.inf)
+                face = np.argmax(gap, axis=1)
+                best = gap[np.arange(p.shape[0]), face]
+                idx = np.nonzero(np.isfinite(best) & (best <= self.activation))[0]
+                for k in idx:
+                    n = normals[face[k]]
+                    basis = np.array([[-n[1], n[0]]])
+                    dirs = np.vstack((basis, -basis))
+                    contact = p[k] - body.radius * n
+                    r_a = (contact - self.position[a])[None, :]
+                    r_b = (contact - self.position[b])[None, :]
+
+                    jn = (self._rows(a, r_a, n[None, :]) - self._rows(b, r_b, n[None, :]))[:, 0, :]
+                    jt = self._rows(a, r_a, basis) - self._rows(b, r_b, basis)
+                    jd = self._rows(a, r_a, dirs) - self._rows(b, r_b, dirs)
+                    parts.append(
+                        (
+                            np.array([[a, k, -1 - b]]),
+                            jn,
+                            jt,
+                            basis[None, :, :],
+                            jd,
+                            dirs[None, :, :],
+                            np.array([math.sqrt(body.mu * other.mu)]),
+                            np.array([best[k] / self.h]),
+                        )
+                    )
+        return parts
 
     def step(self) -> StepResult:
         """Advance one time step; returns the active contacts and their impulses.

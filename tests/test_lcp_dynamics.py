@@ -112,3 +112,35 @@ def test_simulator_rejects_bad_input() -> None:
         HalfSpace([0.0, 2.0])
     with pytest.raises(ValidationError, match="positive-definite"):
         Body(1.0, np.zeros((1, 1)), np.zeros((1, 2)))
+
+
+@pytest.mark.parametrize("method", ["stewart-trinkle", "anitescu-qp", "anitescu-socp"])
+def test_a_stack_of_boxes_rests(method: str) -> None:
+    """Two boxes stacked on a floor stay put; the impulses carry the weights."""
+    lower = Body.planar_box(1.0, 0.5, mass=2.0, mu=0.5)
+    upper = Body.planar_box(0.6, 0.4, mass=1.0, mu=0.5)
+    floor = HalfSpace([0.0, 1.0], 0.0, mu=0.5)
+    h = 0.01
+    sim = Simulator([lower, upper], [floor], h=h, gravity=[0.0, -G], method=method)
+    sim.place(0, [0.0, 0.25, 0.0])
+    sim.place(1, [0.1, 0.7, 0.0])
+    run = sim.run(0.5, record_steps=True)
+    assert np.abs(run.velocities[-1]).max() < 1e-6
+    assert np.abs(run.poses[-1] - run.poses[0]).max() < 1e-6
+    last = run.steps[-1]
+    on_floor = last.contacts[:, 2] >= 0
+    assert last.normal_impulses[on_floor].sum() == pytest.approx(3.0 * G * h, rel=1e-6)
+    between = last.contacts[:, 2] == -1  # the upper box's corners on the lower box's faces
+    assert last.normal_impulses[between].sum() == pytest.approx(1.0 * G * h, rel=1e-6)
+    assert between.sum() == 2
+
+
+def test_a_box_sliding_on_a_box_is_slowed_by_their_friction() -> None:
+    lower = Body.planar_box(4.0, 0.5, mass=100.0, mu=0.4)
+    upper = Body.planar_box(0.4, 0.2, mass=1.0, mu=0.4)
+    sim = Simulator([lower, upper], [HalfSpace([0.0, 1.0], 0.0, mu=1.0)], h=0.001, gravity=[0, -G])
+    sim.place(0, [0.0, 0.25, 0.0])
+    sim.place(1, [-1.0, 0.6, 0.0], [1.0, 0.0, 0.0])
+    run = sim.run(0.5)
+    travelled = run.poses[-1, 1, 0] - run.poses[0, 1, 0]
+    assert travelled == pytest.approx(1.0 / (2 * 0.4 * G), rel=1e-2)
