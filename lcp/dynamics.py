@@ -457,6 +457,7 @@ class Simulator:
         self.rotation = np.tile(np.eye(3), (nb, 1, 1))  # spatial
         self.velocity = np.zeros((nb, self.dof))
         self.time = 0.0
+        self.fixed = np.zeros(nb, dtype=bool)
 
     # -- state -----------------------------------------------------------------
     def place(self, index: int, pose: ArrayLike, velocity: ArrayLike | None = None) -> None:
@@ -489,6 +490,27 @@ class Simulator:
             else as_vector(velocity, self.dof, name="velocity")
         )
 
+    def fix(self, index: int) -> None:
+        """Hold body ``index`` still: fixed geometry (a polygon or box) that others touch.
+
+        A fixed body keeps its pose, has zero velocity, and takes any contact
+        impulse (its inverse mass is zero in the LCP; the relaxations constrain
+        its velocity to zero). Place it first.
+
+        Examples
+        --------
+        >>> sim = Simulator([Body.planar_box(1.0, 1.0), Body.disc(0.1)], [], gravity=[0, -9.81])
+        >>> sim.fix(0)
+        >>> sim.run(0.1).velocities[-1, 0].tolist()
+        [0.0, 0.0, 0.0]
+        """
+        if not 0 <= int(index) < len(self.bodies):
+            raise ValidationError(
+                f"Expected a body index in [0, {len(self.bodies)}), got {index!r}"
+            )
+        self.fixed[int(index)] = True
+        self.velocity[int(index)] = 0.0
+
     def _world_points(self, i: int) -> FloatArray:
         b = self.bodies[i]
         if self.dim == 2:
@@ -504,6 +526,8 @@ class Simulator:
         out = np.zeros((n, n))
         for i, b in enumerate(self.bodies):
             k = i * self.dof
+            if inverse and self.fixed[i]:
+                continue  # infinite mass: a zero block in the inverse
             m = 1.0 / b.mass if inverse else b.mass
             if self.dim == 2:
                 inertia = float(b.inertia[0, 0])
@@ -737,6 +761,12 @@ class Simulator:
             g = g.reshape(nc * (1 + m), -1)
             b = np.column_stack((contacts.target, np.zeros((nc, m)))).reshape(-1)
             cones = [clarabel.SecondOrderConeT(1 + m) for _ in range(nc)]
+        held = np.nonzero(np.repeat(self.fixed, self.dof))[0]
+        if held.size:  # fixed bodies: v = 0 on their entries, as equality rows first
+            eye = np.eye(g.shape[1])[held]
+            g = np.vstack((-eye, g))
+            b = np.concatenate((np.zeros(held.size), b))
+            cones = [clarabel.ZeroConeT(held.size), *cones]
         solver = clarabel.DefaultSolver(
             sparse.triu(sparse.csc_matrix(mass)).tocsc(), -mass @ v_star, sparse.csc_matrix(-g),
             b, cones, settings,
@@ -745,7 +775,8 @@ class Simulator:
         if str(sol.status) not in ("Solved", "AlmostSolved"):
             raise SolverError(f"Anitescu step: Clarabel ended with {sol.status}")
         new_v = np.asarray(sol.x, dtype=np.float64)
-        z = np.asarray(sol.z, dtype=np.float64)  # impulses conjugate to the constraint rows
+        new_v[held] = 0.0  # exactly, not to the solver's tolerance
+        z = np.asarray(sol.z, dtype=np.float64)[held.size :]  # impulses of the contact rows
         if self.method is Method.ANITESCU_QP:
             zc = z.reshape(nc, k)
             cn = zc.sum(axis=1)

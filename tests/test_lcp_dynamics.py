@@ -144,3 +144,20 @@ def test_a_box_sliding_on_a_box_is_slowed_by_their_friction() -> None:
     run = sim.run(0.5)
     travelled = run.poses[-1, 1, 0] - run.poses[0, 1, 0]
     assert travelled == pytest.approx(1.0 / (2 * 0.4 * G), rel=1e-2)
+
+
+@pytest.mark.parametrize("method", ["stewart-trinkle", "anitescu-qp", "anitescu-socp"])
+def test_fixed_polygon_geometry(method: str) -> None:
+    """A disc dropped on a fixed box comes to rest on its top face; the box never moves."""
+    table = Body.planar_box(2.0, 0.5, mass=1.0, mu=0.5)
+    disc = Body.disc(0.1, mass=1.0)
+    sim = Simulator([table, disc], [], h=0.002, gravity=[0.0, -G], method=method)
+    sim.place(0, [0.0, 0.25, 0.0])
+    sim.fix(0)
+    sim.place(1, [0.3, 0.65, 0.0])
+    run = sim.run(0.6)
+    assert np.abs(run.poses[:, 0] - run.poses[0, 0]).max() == 0.0
+    assert run.poses[-1, 1, 1] == pytest.approx(0.6, abs=1e-6)  # resting on the top face
+    assert abs(run.velocities[-1, 1, 1]) < 1e-6
+    with pytest.raises(ValidationError, match="body index"):
+        sim.fix(5)
