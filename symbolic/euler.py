@@ -40,7 +40,7 @@ import sympy as sp
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ShapeError, SolverError, ValidationError
 from mechmanip.symbolic.compile import to_numpy
-from mechmanip.symbolic.inertia import check_inertia
+from mechmanip.symbolic.inertia import _vec3, check_inertia
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_vector
 
@@ -56,18 +56,6 @@ __all__ = [
     "spin_stability",
     "torque_free_motion",
 ]
-
-
-def _vec3(v: Any, name: str) -> sp.ImmutableMatrix:
-    try:
-        m = sp.ImmutableMatrix(v)
-    except (TypeError, ValueError, sp.SympifyError) as exc:
-        raise ShapeError(f"Expected {name} as a 3-vector, got {v!r}") from exc
-    if m.shape == (1, 3):
-        m = m.T
-    if m.shape != (3, 1):
-        raise ShapeError(f"Expected {name} as a 3-vector of shape (3, 1), got shape {m.shape}")
-    return m
 
 
 def euler_torque(inertia: Any, omega: Any, omega_dot: Any) -> sp.ImmutableMatrix:
