@@ -458,6 +458,7 @@ class Simulator:
         self.velocity = np.zeros((nb, self.dof))
         self.time = 0.0
         self.fixed = np.zeros(nb, dtype=bool)
+        self.applied = np.zeros((nb, self.dof))
 
     # -- state -----------------------------------------------------------------
     def place(self, index: int, pose: ArrayLike, velocity: ArrayLike | None = None) -> None:
@@ -489,6 +490,26 @@ class Simulator:
             if velocity is None
             else as_vector(velocity, self.dof, name="velocity")
         )
+
+    def apply(self, index: int, wrench: ArrayLike) -> None:
+        """Apply a constant wrench to body ``index`` (at its centre of mass) from now on.
+
+        Planar ``(fx, fy, n)``; spatial ``(f, n)`` with the torque in the world frame.
+        Gravity is separate (``gravity=``); ``apply(i, 0)`` removes the wrench.
+
+        Examples
+        --------
+        >>> sim = Simulator([Body.disc(1.0, mass=2.0)], [], h=0.5)
+        >>> sim.apply(0, [4.0, 0.0, 0.0])
+        >>> float(sim.run(1.0).velocities[-1, 0, 0])
+        2.0
+        """
+        if not 0 <= int(index) < len(self.bodies):
+            raise ValidationError(
+                f"Expected a body index in [0, {len(self.bodies)}), got {index!r}"
+            )
+        w = np.broadcast_to(np.asarray(wrench, dtype=np.float64), (self.dof,))
+        self.applied[int(index)] = as_vector(np.array(w), self.dof, name="wrench")
 
     def fix(self, index: int) -> None:
         """Hold body ``index`` still: fixed geometry (a polygon or box) that others touch.
@@ -541,9 +562,9 @@ class Simulator:
         return out
 
     def _forces(self) -> FloatArray:
-        f = np.zeros(self.dof * len(self.bodies))
+        f = self.applied.reshape(-1).copy()
         for i, b in enumerate(self.bodies):
-            f[i * self.dof : i * self.dof + self.dim] = b.mass * self.gravity
+            f[i * self.dof : i * self.dof + self.dim] += b.mass * self.gravity
             if self.dim == 3:  # gyroscopic torque -omega x (I omega) in the world frame
                 r = self.rotation[i]
                 w = self.velocity[i, 3:]

@@ -161,3 +161,34 @@ def test_fixed_polygon_geometry(method: str) -> None:
     assert abs(run.velocities[-1, 1, 1]) < 1e-6
     with pytest.raises(ValidationError, match="body index"):
         sim.fix(5)
+
+
+def test_relaxations_on_a_sliding_box_and_applied_forces() -> None:
+    """What each relaxation gives for the sliding box: the same stopping distance (to h),
+    but the Anitescu relaxations lift the sliding box off the table by tens of millimetres,
+    while Stewart-Trinkle keeps it on the surface."""
+    mu, v0 = 0.4, 2.0
+    stops, lifts = {}, {}
+    for method in ("stewart-trinkle", "anitescu-qp", "anitescu-socp"):
+        box = Body.planar_box(0.2, 0.1, mass=1.0)
+        sim = Simulator(
+            [box], [HalfSpace([0.0, 1.0], 0.0, mu=mu)], h=0.001, gravity=[0, -G], method=method
+        )
+        sim.place(0, [0.0, 0.05, 0.0], [v0, 0.0, 0.0])
+        run = sim.run(1.5)
+        stops[method] = run.poses[-1, 0, 0]
+        lifts[method] = float((run.poses[:, 0, 1] - 0.05).max())
+    assert lifts["stewart-trinkle"] < 1e-9
+    for method in ("anitescu-qp", "anitescu-socp"):
+        assert stops[method] == pytest.approx(stops["stewart-trinkle"], rel=1e-2)
+        assert lifts[method] > 1e-3
+    # an applied push below mu m g leaves a resting box at rest; above it, it slides
+    for push, moves in [(0.3 * G, False), (0.5 * G, True)]:
+        box = Body.planar_box(0.2, 0.1, mass=1.0)
+        sim = Simulator([box], [HalfSpace([0.0, 1.0], 0.0, mu=mu)], h=0.01, gravity=[0, -G])
+        sim.place(0, [0.0, 0.05, 0.0])
+        sim.apply(0, [push, 0.0, 0.0])
+        v = sim.run(0.5).velocities[-1, 0, 0]
+        assert bool(v > 1e-6) == moves
+        if moves:
+            assert v == pytest.approx((push - mu * G) * 0.5, rel=1e-6)
