@@ -4,8 +4,12 @@ Bodies are planar (pose ``(x, y, theta)``, velocity ``(vx, vy, omega)`` of the
 centre of mass) or spatial (position, rotation matrix, centre-of-mass velocity
 and world angular velocity). Each body carries contact points fixed in its
 frame and a radius (0 for polygon/box corners; a disc or sphere is one point
-with a radius). Contacts are against fixed half-spaces ``n . x >= c``; the
-gap of a point ``p`` is ``n . p - c - radius``.
+with a radius). Contacts are against fixed half-spaces ``n . x >= c`` (the gap
+of a point ``p`` is ``n . p - c - radius``) and, for planar bodies, between one
+body's points and another body's faces (:meth:`Body.planar_box` has four);
+:meth:`Simulator.fix` turns a body into fixed polygon geometry, and
+:meth:`Simulator.apply` adds a constant applied wrench. Spatial bodies touch
+only half-spaces (spatial body-body contact is not implemented).
 
 Each step of length ``h`` is posed, on the contacts whose gap is below
 ``activation``, as
