@@ -4,7 +4,8 @@ The main entry points, importable from here or from their modules:
 
 * :func:`form_closure`, :func:`force_closure`, :func:`force_closure_batch`
   (:mod:`mechmanip.convex.closure`);
-* :func:`equilibrium` (:mod:`mechmanip.convex.equilibrium`);
+* ``equilibrium.equilibrium`` (the module :mod:`mechmanip.convex.equilibrium` keeps the
+  package attribute ``equilibrium``, so import the function from the module);
 * :func:`cone_contains`, :func:`cone_is_full_space` (:mod:`mechmanip.convex.cones`),
   :func:`cone_faces`, :func:`cone_edges`, :func:`supplementary_cone`,
   :func:`twist_cone` (:mod:`mechmanip.convex.duality`);
@@ -27,7 +28,6 @@ from __future__ import annotations
 from mechmanip.convex.closure import force_closure, force_closure_batch, form_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
 from mechmanip.convex.duality import cone_edges, cone_faces, supplementary_cone, twist_cone
-from mechmanip.convex.equilibrium import equilibrium
 from mechmanip.convex.modeling import closure_problem, equilibrium_problem
 from mechmanip.convex.quality import ferrari_canny
 from mechmanip.convex.synthesis import closure_exists_on_polygon, grasp_synthesis
@@ -39,7 +39,6 @@ __all__ = [
     "cone_edges",
     "cone_faces",
     "cone_is_full_space",
-    "equilibrium",
     "equilibrium_problem",
     "ferrari_canny",
     "force_closure",

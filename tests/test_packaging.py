@@ -71,3 +71,16 @@ def test_mypy_is_strict_on_the_package() -> None:
     mypy = PYPROJECT["tool"]["mypy"]
     assert mypy["strict"] is True
     assert mypy["packages"] == ["mechmanip"]
+
+
+def test_engine_modules_are_not_shadowed_by_re_exports() -> None:
+    """A package attribute named like a sub-module must still be that module."""
+    import pkgutil
+    import types
+
+    for package in ("mechmanip", "mechmanip.convex", "mechmanip.lcp", "mechmanip.symbolic"):
+        pkg = importlib.import_module(package)
+        for info in pkgutil.iter_modules(pkg.__path__):
+            importlib.import_module(f"{package}.{info.name}")
+            attr = getattr(pkg, info.name, None)
+            assert attr is None or isinstance(attr, types.ModuleType), f"{package}.{info.name}"
