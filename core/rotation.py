@@ -467,7 +467,8 @@ def quaternion_distance(p: ArrayLike, q: ArrayLike, *, atol: float = UNIT_ATOL) 
     """
     a = _as_unit_quaternion(p, "p", atol=atol)
     b = _as_unit_quaternion(q, "q", atol=atol)
-    return quaternion_angle(quaternion_multiply(quaternion_conjugate(a), b), atol=1e-6)
+    # the product of two unit quaternions is unit to rounding: check it loosely
+    return quaternion_angle(quaternion_multiply(quaternion_conjugate(a), b), atol=1e3 * atol)
 
 
 # ----------------------------------------------------------------------------

@@ -40,7 +40,7 @@ import numpy as np
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ValidationError
 from mechmanip.rotation import axis_angle_from_rotation, transform_parts
-from mechmanip.tolerances import GEOMETRY_ATOL, RANK_RTOL
+from mechmanip.tolerances import GEOMETRY_ATOL, PLUCKER_RTOL, RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_vector, frozen_copy
 
@@ -120,7 +120,7 @@ class Line(ArrayValue):
             raise ValidationError(
                 "Expected a line, got Plücker coordinates (0, 0), which are no line"
             )
-        if abs(float(q @ q0)) > 1e-9 * scale * scale:
+        if abs(float(q @ q0)) > PLUCKER_RTOL * scale * scale:
             raise ValidationError(
                 "Expected Plücker coordinates with q . q0 = 0 (eq. 3.112), "
                 f"got q . q0 = {float(q @ q0):.3g}"

@@ -12,6 +12,11 @@ of these constants; no other bare thresholds appear inside algorithms.
 ``RANK_RTOL``
     Relative singular-value threshold for numerical rank and null spaces.
     Default ``1e-10``.
+``SYMMETRY_RTOL``
+    Relative tolerance of input checks that a matrix is symmetric (inertia,
+    QP matrices). Default ``1e-12``.
+``PLUCKER_RTOL``
+    Relative tolerance of the Plücker condition ``q . q0 = 0``. Default ``1e-9``.
 ``INTERIOR_POINT_ATOL``
     Accuracy, relative to the data scale, accepted from interior-point conic
     solvers (Clarabel) when their answers are re-checked: such solvers meet
@@ -27,9 +32,18 @@ Examples
 
 from __future__ import annotations
 
-__all__ = ["GEOMETRY_ATOL", "INTERIOR_POINT_ATOL", "RANK_RTOL", "UNIT_ATOL"]
+__all__ = [
+    "GEOMETRY_ATOL",
+    "INTERIOR_POINT_ATOL",
+    "PLUCKER_RTOL",
+    "RANK_RTOL",
+    "SYMMETRY_RTOL",
+    "UNIT_ATOL",
+]
 
 UNIT_ATOL: float = 1e-9
 GEOMETRY_ATOL: float = 1e-12
 RANK_RTOL: float = 1e-10
 INTERIOR_POINT_ATOL: float = 1e-6
+SYMMETRY_RTOL: float = 1e-12
+PLUCKER_RTOL: float = 1e-9

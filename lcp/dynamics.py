@@ -63,6 +63,7 @@ from mechmanip._values import ArrayValue
 from mechmanip.errors import SolverError, ValidationError
 from mechmanip.lcp.lemke import LCPStatus, lemke
 from mechmanip.rotation import rotation_from_axis_angle
+from mechmanip.tolerances import SYMMETRY_RTOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import (
     as_finite_array,
@@ -147,7 +148,7 @@ class Body(ArrayValue):
         if inertia_arr.shape != expected:
             raise ValidationError(f"Expected inertia of shape {expected}, got {inertia_arr.shape}")
         asym = float(np.abs(inertia_arr - inertia_arr.T).max())
-        if dim == 3 and asym > 1e-12 * float(np.abs(inertia_arr).max()):
+        if dim == 3 and asym > SYMMETRY_RTOL * float(np.abs(inertia_arr).max()):
             raise ValidationError("Expected a symmetric inertia matrix")
         if float(np.linalg.eigvalsh(0.5 * (inertia_arr + inertia_arr.T)).min()) <= 0.0:
             raise ValidationError("Expected a positive-definite inertia")
@@ -165,7 +166,7 @@ class Body(ArrayValue):
                 "Expected faces only on planar bodies (spatial body-body contact is not supported)"
             )
         if face_arr.shape[0] and np.any(
-            np.abs(np.hypot(face_arr[:, 0], face_arr[:, 1]) - 1.0) > 1e-9
+            np.abs(np.hypot(face_arr[:, 0], face_arr[:, 1]) - 1.0) > UNIT_ATOL
         ):
             raise ValidationError("Expected unit face normals")
         object.__setattr__(self, "faces", frozen_copy(face_arr))

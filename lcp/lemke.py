@@ -47,6 +47,7 @@ from mechmanip.lcp._lemke_kernel import (
     HAVE_NUMBA,
     lemke_kernel,
 )
+from mechmanip.tolerances import RANK_RTOL, SYMMETRY_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, frozen_copy
 
@@ -251,9 +252,9 @@ def _solve_qp_clarabel(m: FloatArray, q: FloatArray, atol: float, start: float) 
 
     n = q.shape[0]
     sym = 0.5 * (m + m.T)
-    if float(np.abs(m - m.T).max()) > 1e-12 * max(1.0, float(np.abs(m).max())):
+    if float(np.abs(m - m.T).max()) > SYMMETRY_RTOL * max(1.0, float(np.abs(m).max())):
         raise ValidationError("Expected a symmetric M for method='qp' (use 'lemke' otherwise)")
-    if float(np.linalg.eigvalsh(sym).min()) < -1e-10 * max(1.0, float(np.abs(m).max())):
+    if float(np.linalg.eigvalsh(sym).min()) < -RANK_RTOL * max(1.0, float(np.abs(m).max())):
         raise ValidationError("Expected a positive-semidefinite M for method='qp'")
     settings = clarabel.DefaultSettings()
     settings.verbose = False
@@ -282,7 +283,7 @@ def _solve_casadi(
 
     n = q.shape[0]
     if method == "casadi-qp":
-        if float(np.abs(m - m.T).max()) > 1e-12 * max(1.0, float(np.abs(m).max())):
+        if float(np.abs(m - m.T).max()) > SYMMETRY_RTOL * max(1.0, float(np.abs(m).max())):
             raise ValidationError("Expected a symmetric M for method='casadi-qp'")
         # the low-level conic interface: numeric data, no symbolic graph to build
         h = ca.DM(0.5 * (m + m.T))
