@@ -5,11 +5,10 @@ centre of mass) or spatial (position, rotation matrix, centre-of-mass velocity
 and world angular velocity). Each body carries contact points fixed in its
 frame and a radius (0 for polygon/box corners; a disc or sphere is one point
 with a radius). Contacts are against fixed half-spaces ``n . x >= c`` (the gap
-of a point ``p`` is ``n . p - c - radius``) and, for planar bodies, between one
-body's points and another body's faces (:meth:`Body.planar_box` has four);
-:meth:`Simulator.fix` turns a body into fixed polygon geometry, and
-:meth:`Simulator.apply` adds a constant applied wrench. Spatial bodies touch
-only half-spaces (spatial body-body contact is not implemented).
+of a point ``p`` is ``n . p - c - radius``) and between one body's points and
+another body's faces (:meth:`Body.planar_box` has four, :meth:`Body.box` six);
+:meth:`Simulator.fix` turns a body into fixed geometry (a polygon or box), and
+:meth:`Simulator.apply` adds a constant applied wrench.
 
 Each step of length ``h`` is posed, on the contacts whose gap is below
 ``activation``, as
@@ -106,11 +105,13 @@ class Body(ArrayValue):
         Contact candidate points in the body frame (centre of mass at the origin).
     radius : float
         Offset of the contact surface beyond each point (discs, spheres).
-    faces : numpy.ndarray, shape (f, 5)
-        Planar bodies only: faces other bodies' points can touch, rows
-        ``(nx, ny, c, s_min, s_max)`` for the edge ``n . x = c`` (outward unit
-        normal ``n``, body on ``n . x <= c``) between tangential coordinates
-        ``s_min`` and ``s_max`` along ``(-ny, nx)``, in the body frame.
+    faces : numpy.ndarray, shape (f, 5) planar or (f, 11) spatial
+        Faces other bodies' points can touch, in the body frame. Planar rows
+        ``(nx, ny, c, s_min, s_max)``: the edge ``n . x = c`` (outward unit normal
+        ``n``, body on ``n . x <= c``) between coordinates ``s_min`` and ``s_max``
+        along ``(-ny, nx)``. Spatial rows ``(n, c, t1, a_min, a_max, b_min,
+        b_max)``: the rectangle of the plane ``n . x = c`` with coordinates
+        along ``t1`` and ``t2 = n x t1`` in the given ranges.
     mu : float
         Surface friction; two bodies touch with the geometric mean of theirs.
 
@@ -156,19 +157,22 @@ class Body(ArrayValue):
         object.__setattr__(self, "inertia", frozen_copy(inertia_arr))
         object.__setattr__(self, "points", frozen_copy(pts))
         object.__setattr__(self, "radius", as_positive(radius, name="radius", allow_zero=True))
+        width = 5 if dim == 2 else 11
         face_arr = (
-            np.zeros((0, 5))
+            np.zeros((0, width))
             if faces is None
-            else as_finite_array(faces, name="faces", shape=(None, 5))
+            else as_finite_array(faces, name="faces", shape=(None, width))
         )
-        if face_arr.shape[0] and dim != 2:
-            raise ValidationError(
-                "Expected faces only on planar bodies (spatial body-body contact is not supported)"
-            )
-        if face_arr.shape[0] and np.any(
-            np.abs(np.hypot(face_arr[:, 0], face_arr[:, 1]) - 1.0) > UNIT_ATOL
-        ):
-            raise ValidationError("Expected unit face normals")
+        if face_arr.shape[0]:
+            normal_len = np.linalg.norm(face_arr[:, :dim], axis=1)
+            if np.any(np.abs(normal_len - 1.0) > UNIT_ATOL):
+                raise ValidationError("Expected unit face normals")
+            if dim == 3:
+                t1 = face_arr[:, 4:7]
+                if np.any(np.abs(np.linalg.norm(t1, axis=1) - 1.0) > UNIT_ATOL) or np.any(
+                    np.abs(np.einsum("ij,ij->i", t1, face_arr[:, :3])) > UNIT_ATOL
+                ):
+                    raise ValidationError("Expected face tangents t1 of unit length, normal to n")
         object.__setattr__(self, "faces", frozen_copy(face_arr))
         object.__setattr__(self, "mu", as_friction(mu))
 
@@ -216,7 +220,7 @@ class Body(ArrayValue):
         return cls(m, np.array([[0.5 * m * r * r]]), np.zeros((1, 2)), r)
 
     @classmethod
-    def box(cls, size: ArrayLike, mass: float = 1.0) -> Body:
+    def box(cls, size: ArrayLike, mass: float = 1.0, *, mu: float = 0.0) -> Body:
         """A uniform box with side lengths ``size`` and its eight corners as contact points.
 
         Examples
@@ -232,7 +236,15 @@ class Body(ArrayValue):
         inertia = np.diag(
             [m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12]
         )
-        return cls(m, inertia, corners)
+        half = np.array([a, b, c]) / 2
+        rows = []
+        for k in range(3):
+            for sign in (1.0, -1.0):
+                n, t1 = np.zeros(3), np.zeros(3)
+                n[k], t1[(k + 1) % 3] = sign, 1.0
+                h1, h2 = half[(k + 1) % 3], half[(k + 2) % 3]
+                rows.append([*n, half[k], *t1, -h1, h1, -h2, h2])
+        return cls(m, inertia, corners, faces=np.array(rows), mu=mu)
 
     @classmethod
     def sphere(cls, radius: float, mass: float = 1.0) -> Body:
@@ -640,14 +652,14 @@ class Simulator:
                         target,
                     )
                 )
-        if self.dim == 2:
+        if len(self.bodies) > 1:
             parts.extend(self._body_contacts(v))
         if not parts:
             return None
         return _Contacts(*(np.concatenate(field_parts) for field_parts in zip(*parts, strict=True)))
 
     def _body_contacts(self, v: FloatArray) -> list[tuple[np.ndarray, ...]]:
-        """Planar contacts between one body's points and another body's faces.
+        """Contacts between one body's points and another body's faces.
 
         Each point takes the face of the other body with the largest gap among those
         whose extent it projects onto (the nearest face for a convex body); it is a
@@ -655,33 +667,46 @@ class Simulator:
         ``-1 - b`` for the body ``b`` whose face is touched.
         """
         parts: list[tuple[np.ndarray, ...]] = []
+        d = self.dim
+        pyramid = 2 if d == 2 else self.edges
         for b, other in enumerate(self.bodies):
             if other.faces.shape[0] == 0:
                 continue
-            c_b, s_b = math.cos(self.angle[b]), math.sin(self.angle[b])
-            rot_b = np.array([[c_b, -s_b], [s_b, c_b]])
-            normals = other.faces[:, :2] @ rot_b.T  # world normals
-            tangents = np.column_stack((-normals[:, 1], normals[:, 0]))
+            if d == 2:
+                c_b, s_b = math.cos(self.angle[b]), math.sin(self.angle[b])
+                rot_b = np.array([[c_b, -s_b], [s_b, c_b]])
+            else:
+                rot_b = self.rotation[b]
+            faces = other.faces
+            normals = faces[:, :d] @ rot_b.T  # world normals
+            if d == 2:
+                axes = [np.column_stack((-normals[:, 1], normals[:, 0]))]
+                ranges = [faces[:, 3:5]]
+            else:
+                t1 = faces[:, 4:7] @ rot_b.T
+                axes = [t1, _cross(normals, t1)]
+                ranges = [faces[:, 7:9], faces[:, 9:11]]
             for a, body in enumerate(self.bodies):
                 if a == b:
                     continue
-                p = self._world_points(a) + self.position[a]  # (k, 2)
+                p = self._world_points(a) + self.position[a]
                 rel = p - self.position[b]
-                gap = rel @ normals.T - other.faces[:, 2] - body.radius  # (k, f)
-                along = rel @ tangents.T
-                inside = (along >= other.faces[:, 3]) & (along <= other.faces[:, 4])
+                gap = rel @ normals.T - faces[:, d] - body.radius  # (k, f)
+                inside = np.ones(gap.shape, dtype=bool)
+                for axis, limits in zip(axes, ranges, strict=True):
+                    along = rel @ axis.T
+                    inside &= (along >= limits[:, 0]) & (along <= limits[:, 1])
                 gap = np.where(inside, gap, -np.inf)
                 face = np.argmax(gap, axis=1)
                 best = gap[np.arange(p.shape[0]), face]
                 idx = np.nonzero(np.isfinite(best) & (best <= self.activation))[0]
                 for k in idx:
                     n = normals[face[k]]
-                    basis = np.array([[-n[1], n[0]]])
-                    dirs = np.vstack((basis, -basis))
+                    basis = _tangents(n, 0)
+                    dirs = _tangents(n, pyramid)
                     contact = p[k] - body.radius * n
                     r_a = (contact - self.position[a])[None, :]
                     r_b = (contact - self.position[b])[None, :]
-
                     jn = (self._rows(a, r_a, n[None, :]) - self._rows(b, r_b, n[None, :]))[:, 0, :]
                     jt = self._rows(a, r_a, basis) - self._rows(b, r_b, basis)
                     jd = self._rows(a, r_a, dirs) - self._rows(b, r_b, dirs)

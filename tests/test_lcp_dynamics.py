@@ -192,3 +192,38 @@ def test_relaxations_on_a_sliding_box_and_applied_forces() -> None:
         assert bool(v > 1e-6) == moves
         if moves:
             assert v == pytest.approx((push - mu * G) * 0.5, rel=1e-6)
+
+
+@pytest.mark.parametrize("method", ["stewart-trinkle", "anitescu-socp"])
+def test_spatial_stack_and_fixed_box(method: str) -> None:
+    """Spatial box-box contacts: a box rests on a box on the floor, and a ball comes to
+    rest on a fixed box (fixed spatial geometry)."""
+    lower = Body.box([1.0, 1.0, 0.4], mass=2.0, mu=0.5)
+    upper = Body.box([0.4, 0.4, 0.2], mass=1.0, mu=0.5)
+    h = 0.01
+    sim = Simulator(
+        [lower, upper],
+        [HalfSpace([0, 0, 1.0], 0.0, mu=0.5)],
+        h=h,
+        gravity=[0, 0, -G],
+        method=method,
+    )
+    sim.place(0, [0.0, 0.0, 0.2, 0.0, 0.0, 0.0])
+    sim.place(1, [0.1, -0.1, 0.5, 0.0, 0.0, 0.0])
+    run = sim.run(0.3, record_steps=True)
+    assert np.abs(run.velocities[-1]).max() < 1e-6
+    last = run.steps[-1]
+    between = last.contacts[:, 2] == -1
+    assert between.sum() == 4  # the upper box's bottom corners on the lower box's top face
+    assert last.normal_impulses[between].sum() == pytest.approx(1.0 * G * h, rel=1e-5)
+    assert last.normal_impulses[~between].sum() == pytest.approx(3.0 * G * h, rel=1e-5)
+
+    table = Body.box([2.0, 2.0, 0.5], mass=1.0, mu=0.5)
+    ball = Body.sphere(0.1, mass=1.0)
+    sim = Simulator([table, ball], [], h=0.002, gravity=[0, 0, -G], method=method)
+    sim.place(0, [0.0, 0.0, 0.25, 0.0, 0.0, 0.0])
+    sim.fix(0)
+    sim.place(1, [0.2, 0.3, 0.7, 0.0, 0.0, 0.0])
+    run = sim.run(0.6)
+    assert run.poses[-1, 1, 2] == pytest.approx(0.6, abs=1e-6)
+    assert np.abs(run.poses[:, 0] - run.poses[0, 0]).max() == 0.0
