@@ -227,3 +227,22 @@ def test_spatial_stack_and_fixed_box(method: str) -> None:
     run = sim.run(0.6)
     assert run.poses[-1, 1, 2] == pytest.approx(0.6, abs=1e-6)
     assert np.abs(run.poses[:, 0] - run.poses[0, 0]).max() == 0.0
+
+
+def test_pyramid_friction_is_anisotropic() -> None:
+    """With a 4-edge inscribed pyramid (edges along the tangent axes) friction is weaker
+    between the edges: sliding at 45 degrees stops sqrt(2) times farther than along an edge."""
+    mu, v0 = 0.5, 1.5
+    exact = v0**2 / (2 * mu * G)
+    distances = []
+    for angle in (0.0, math.pi / 4):
+        box = Body.box([0.2, 0.2, 0.1], mass=1.0)
+        sim = Simulator(
+            [box], [HalfSpace([0, 0, 1.0], 0.0, mu=mu)], h=0.001, gravity=[0, 0, -G], edges=4
+        )
+        v = [v0 * math.cos(angle), v0 * math.sin(angle), 0.0, 0.0, 0.0, 0.0]
+        sim.place(0, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0], v)
+        run = sim.run(1.0)
+        distances.append(float(np.hypot(*run.poses[-1, 0, :2])))
+    assert distances[0] == pytest.approx(exact, rel=1e-2)
+    assert distances[1] == pytest.approx(math.sqrt(2) * exact, rel=1e-2)
