@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import os
 import timeit
+from collections.abc import Callable
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -35,8 +36,8 @@ from mechmanip.symbolic.euler import angular_acceleration, principal_euler_equat
 TARGET_US = 4.0
 
 
-def per_call_us(fn: object, calls: int) -> float:
-    timer = timeit.Timer(fn)  # type: ignore[arg-type]
+def per_call_us(fn: Callable[[], object], calls: int) -> float:
+    timer = timeit.Timer(fn)
     best = min(timer.repeat(repeat=5, number=calls))
     return best / calls * 1e6
 

@@ -58,6 +58,7 @@ import enum
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
@@ -239,14 +240,14 @@ def _min_norm_point(g: FloatArray) -> FloatArray:
     return np.asarray(g.T @ (x / total), dtype=np.float64)
 
 
-def _facets(hull: object) -> tuple[FloatArray, FloatArray]:
-    eq = np.asarray(hull.equations, dtype=np.float64)  # type: ignore[attr-defined]
+def _facets(hull: Any) -> tuple[FloatArray, FloatArray]:
+    eq = np.asarray(hull.equations, dtype=np.float64)
     normals = eq[:, :-1]
     lengths = np.linalg.norm(normals, axis=1)
     return normals / lengths[:, None], -eq[:, -1] / lengths
 
 
-def _qhull(points: FloatArray, *, incremental: bool = False) -> object:
+def _qhull(points: FloatArray, *, incremental: bool = False) -> Any:
     """ConvexHull of a copy, joggled (``QJ``) if qhull fails.
 
     A copy because qhull's option ``Qbb`` rescales the caller's array in place.
@@ -312,7 +313,7 @@ def _l1_hull(g: FloatArray, *, tol: float, rtol: float) -> tuple[_Hull, int]:
             points=g, normals=empty_n, offsets=empty_b,
         ), rank  # fmt: skip
     normals, offsets = _facets(hull)
-    vertices = g[np.asarray(hull.vertices)]  # type: ignore[attr-defined]
+    vertices = g[np.asarray(hull.vertices)]
     _check_facets(g, normals, offsets, tol)
     i = int(np.argmin(offsets))
     if offsets[i] > tol:
@@ -365,7 +366,7 @@ def _linf_support(
     return values, points, choice
 
 
-def _joggled_hull(points: FloatArray) -> object:
+def _joggled_hull(points: FloatArray) -> Any:
     """Incremental qhull on joggled input (``QJ``): simplicial, no merges, robust to the
     many coplanar points of a Minkowski sum (the merging modes fail on them)."""
     return ConvexHull(points.copy(), incremental=True, qhull_options="QJ")
@@ -408,7 +409,7 @@ def _linf_expand(
     try:
         while True:
             normals, offsets = _facets(hull)
-            points = np.asarray(hull.points)  # type: ignore[attr-defined]
+            points = np.asarray(hull.points)
             order = np.argsort(offsets)[:batch]
             nearest = float(offsets[order[0]])
             values, pts, choice = _linf_support(blocks, normals[order])
@@ -423,14 +424,14 @@ def _linf_expand(
                         "L-infinity epsilon: qhull returned an inconsistent inner hull "
                         f"(nearest facet {nearest:.3g}) twice"
                     )
-                hull.close()  # type: ignore[attr-defined]
+                hull.close()
                 hull, rebuilt = _joggled_hull(points), True
                 continue
             rebuilt = False
             if values[r] < best:
                 best, best_a = float(values[r]), normals[order[r]]
             if done:
-                simplex = np.asarray(hull.simplices)[order[0]]  # type: ignore[attr-defined]
+                simplex = np.asarray(hull.simplices)[order[0]]
                 exact = _facet_normal(points[simplex], normals[order[0]], rtol)
                 if exact is not None:
                     height = float(_linf_support(blocks, exact[None, :])[0][0])
@@ -447,13 +448,13 @@ def _linf_expand(
                 raise SolverError("L-infinity epsilon: support expansion stalled")
             steps += 1
             try:
-                hull.add_points(np.array(fresh))  # type: ignore[attr-defined]
+                hull.add_points(np.array(fresh))
             except QhullError:
-                hull.close()  # type: ignore[attr-defined]
+                hull.close()
                 hull = _joggled_hull(np.vstack((points, np.array(fresh))))
-        vertices = points[np.asarray(hull.vertices)]  # type: ignore[attr-defined]
+        vertices = points[np.asarray(hull.vertices)]
     finally:
-        hull.close()  # type: ignore[attr-defined]
+        hull.close()
     return _Hull(
         QualityStatus.CLOSURE, best, best_a, max(best - nearest, 0.0), vertices, normals, offsets,
         steps,
@@ -474,7 +475,8 @@ def _vertices_of(points: FloatArray, rtol: float) -> FloatArray:
         hull = _qhull(centred @ vt[:r].T)
     except QhullError:
         return np.unique(points, axis=0)
-    return points[np.asarray(hull.vertices)]  # type: ignore[attr-defined]
+    vertices: FloatArray = points[np.asarray(hull.vertices)]
+    return vertices
 
 
 def _linf_minkowski(blocks: list[FloatArray], *, tol: float, rtol: float) -> _Hull:
@@ -487,7 +489,7 @@ def _linf_minkowski(blocks: list[FloatArray], *, tol: float, rtol: float) -> _Hu
         total = _vertices_of(total, rtol)
     hull = _qhull(total)
     normals, offsets = _facets(hull)
-    points = total[np.asarray(hull.vertices)]  # type: ignore[attr-defined]
+    points = total[np.asarray(hull.vertices)]
     _check_facets(total, normals, offsets, tol)
     i = int(np.argmin(offsets))
     a = normals[i]

@@ -15,7 +15,7 @@ True
 from __future__ import annotations
 
 import dataclasses
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -43,7 +43,7 @@ class ArrayValue:
     def _fields(self) -> tuple[Any, ...]:
         return tuple(
             getattr(self, f.name)
-            for f in dataclasses.fields(self)  # type: ignore[arg-type]
+            for f in dataclasses.fields(cast(Any, self))  # a mixin of dataclasses
             if f.compare
         )
 

@@ -142,13 +142,12 @@ def to_numpy(
     symbols = as_symbols(args)
     e = _sympify(expr)
     _check_free(e, symbols)
-    if backend == "numpy":
-        return sp.lambdify(symbols, e, modules="numpy", cse=cse)  # type: ignore[no-any-return]
-    if backend == "math":
-        if isinstance(e, sp.MatrixBase):
-            return sp.lambdify(symbols, tuple(e), modules="math", cse=cse)  # type: ignore[no-any-return]
-        return sp.lambdify(symbols, e, modules="math", cse=cse)  # type: ignore[no-any-return]
-    raise ValidationError(f"Expected backend 'numpy' or 'math', got {backend!r}")
+    if backend not in ("numpy", "math"):
+        raise ValidationError(f"Expected backend 'numpy' or 'math', got {backend!r}")
+    if backend == "math" and isinstance(e, sp.MatrixBase):
+        e = tuple(e)
+    fn: Callable[..., Any] = sp.lambdify(symbols, e, modules=backend, cse=cse)
+    return fn
 
 
 def _casadi_unary() -> dict[type, Callable[[Any], Any]]:

@@ -409,10 +409,11 @@ def polhode(
     def back(t: float, y: FloatArray) -> float:
         return float((y - w0) @ a0) if t > t_min else 1.0
 
-    back.terminal = True  # type: ignore[attr-defined]
-    back.direction = 1  # type: ignore[attr-defined]
+    event: Any = back  # solve_ivp reads these attributes off the event function
+    event.terminal = True
+    event.direction = 1
     sol = solve_ivp(
-        rhs, (0.0, max_duration), w0, method="DOP853", rtol=rtol, atol=atol, events=back
+        rhs, (0.0, max_duration), w0, method="DOP853", rtol=rtol, atol=atol, events=event
     )
     if sol.status != 1 or len(sol.t_events[0]) == 0:
         raise SolverError(f"No period found within max_duration = {max_duration}")
