@@ -40,7 +40,8 @@ from typing import Any
 
 import sympy as sp
 
-from mechmanip.errors import ShapeError, ValidationError
+from mechmanip.errors import ValidationError
+from mechmanip.symbolic._checks import column_vector
 
 __all__ = [
     "MODES",
@@ -57,15 +58,7 @@ MODES: tuple[str, ...] = ("s", "l", "r", "f")
 
 
 def _vec2(v: Any, name: str) -> sp.ImmutableMatrix:
-    try:
-        m = sp.ImmutableMatrix(v)
-    except (TypeError, ValueError, sp.SympifyError) as exc:
-        raise ShapeError(f"Expected {name} as a 2-vector, got {v!r}") from exc
-    if m.shape == (1, 2):
-        m = m.T
-    if m.shape != (2, 1):
-        raise ShapeError(f"Expected {name} as a 2-vector of shape (2, 1), got shape {m.shape}")
-    return m
+    return column_vector(v, 2, name)
 
 
 def _positive(x: Any, name: str) -> sp.Expr:

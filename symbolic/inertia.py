@@ -33,6 +33,7 @@ import numpy as np
 import sympy as sp
 
 from mechmanip.errors import ShapeError, ValidationError
+from mechmanip.symbolic._checks import column_vector
 from mechmanip.symbolic.compile import as_symbols
 from mechmanip.tolerances import GEOMETRY_ATOL
 
@@ -56,15 +57,7 @@ __all__ = [
 
 
 def _vec3(v: Any, name: str) -> sp.ImmutableMatrix:
-    try:
-        m = sp.ImmutableMatrix(v)
-    except (TypeError, ValueError, sp.SympifyError) as exc:
-        raise ShapeError(f"Expected {name} as a 3-vector, got {v!r}") from exc
-    if m.shape == (1, 3):
-        m = m.T
-    if m.shape != (3, 1):
-        raise ShapeError(f"Expected {name} as a 3-vector of shape (3, 1), got shape {m.shape}")
-    return m
+    return column_vector(v, 3, name)
 
 
 def _mat3(m: Any, name: str) -> sp.ImmutableMatrix:
