@@ -310,7 +310,10 @@ class StepResult(ArrayValue):
         Tangential impulse of each contact in its tangent basis.
     modes : str
         Per contact ``s`` (separating, no impulse), ``f`` (fixed) or ``l``/``r``
-        (sliding), from the post-step contact velocity.
+        (sliding), from the post-step contact velocity. Planar ``r`` is sliding
+        along ``(ny, -nx)``, so on a floor (``n = +y``) right is ``+x``, as in
+        :mod:`mechmanip.symbolic.contact_dynamics`; spatial ``r`` is sliding with a
+        positive component along the first tangent of the contact basis.
     solver_status : str
 
     Examples
@@ -752,9 +755,11 @@ class Simulator:
         un = contacts.jn @ new_v
         ut = np.einsum("cmn,n->cm", contacts.jt, new_v)
         speed = np.linalg.norm(ut, axis=1)
+        # the planar basis is (-ny, nx); "right" is along (ny, -nx)
+        right = ut[:, 0] < 0 if self.dim == 2 else ut[:, 0] > 0
         modes = "".join(
             "s" if cn[c] <= 1e-12 and un[c] > 1e-9 else "f" if speed[c] <= 1e-6
-            else ("r" if ut[c, 0] > 0 else "l")
+            else ("r" if right[c] else "l")
             for c in range(cn.shape[0])
         )  # fmt: skip
         self._integrate(new_v)

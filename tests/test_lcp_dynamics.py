@@ -246,3 +246,13 @@ def test_pyramid_friction_is_anisotropic() -> None:
         distances.append(float(np.hypot(*run.poses[-1, 0, :2])))
     assert distances[0] == pytest.approx(exact, rel=1e-2)
     assert distances[1] == pytest.approx(math.sqrt(2) * exact, rel=1e-2)
+
+
+def test_planar_sliding_modes_follow_the_symbolic_convention() -> None:
+    """On a floor, sliding toward +x is mode 'r' (as in mechmanip.symbolic.contact_dynamics)."""
+    for v, mode in [(1.0, "r"), (-1.0, "l")]:
+        box = Body.planar_box(0.2, 0.1)
+        sim = Simulator([box], [HalfSpace([0.0, 1.0], 0.0, mu=0.2)], h=0.001, gravity=[0, -G])
+        sim.place(0, [0.0, 0.05, 0.0], [v, 0.0, 0.0])
+        sim.step()
+        assert set(sim.step().modes) == {mode}
