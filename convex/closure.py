@@ -420,6 +420,23 @@ def _planar_chunk(
     return holds, escape
 
 
+def _batch_inputs(
+    points: ArrayLike, normals: ArrayLike, mu: ArrayLike | float, dim: int, unit_atol: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Validated ``(B, n, dim)`` points and unit normals, and ``(B, n)`` friction."""
+    p = as_finite_array(points, name="points", shape=(None, None, dim))
+    nrm = as_finite_array(normals, name="normals", shape=p.shape)
+    bsz, n, _ = p.shape
+    if n == 0:
+        raise ValidationError("Expected at least one contact per grasp, got n = 0")
+    if np.any(np.abs(np.linalg.norm(nrm, axis=2) - 1.0) > unit_atol):
+        raise ValidationError("Expected unit normals, got some normals with |n| != 1")
+    m = np.broadcast_to(np.asarray(mu, dtype=np.float64), (bsz, n))
+    if not np.all(np.isfinite(m)) or np.any(m < 0.0):
+        raise ValidationError("Expected friction coefficients that are finite and >= 0")
+    return p, nrm, m
+
+
 def force_closure_planar_batch(
     points: ArrayLike,
     normals: ArrayLike,
@@ -465,17 +482,8 @@ def force_closure_planar_batch(
     >>> holds
     array([ True])
     """
-    p = as_finite_array(points, name="points", shape=(None, None, 2))
-    nrm = as_finite_array(normals, name="normals", shape=p.shape)
+    p, nrm, m = _batch_inputs(points, normals, mu, 2, unit_atol)
     bsz, n, _ = p.shape
-    if n == 0:
-        raise ValidationError("Expected at least one contact per grasp, got n = 0")
-    lengths = np.linalg.norm(nrm, axis=2)
-    if np.any(np.abs(lengths - 1.0) > unit_atol):
-        raise ValidationError("Expected unit normals, got some normals with |n| != 1")
-    m = np.broadcast_to(np.asarray(mu, dtype=np.float64), (bsz, n))
-    if not np.all(np.isfinite(m)) or np.any(m < 0.0):
-        raise ValidationError("Expected friction coefficients that are finite and >= 0")
     tang = np.stack((-nrm[..., 1], nrm[..., 0]), axis=-1)
     dirs = np.concatenate((nrm - m[..., None] * tang, nrm + m[..., None] * tang), axis=1)
     pts = np.concatenate((p, p), axis=1)
@@ -562,18 +570,9 @@ def force_closure_batch(
     p = np.asarray(points, dtype=np.float64)
     if p.ndim == 3 and p.shape[2] == 2:
         return force_closure_planar_batch(points, normals, mu, atol=atol, unit_atol=unit_atol)
-    p = as_finite_array(points, name="points", shape=(None, None, 3))
-    nrm = as_finite_array(normals, name="normals", shape=p.shape)
-    bsz, n, _ = p.shape
-    if n == 0:
-        raise ValidationError("Expected at least one contact per grasp, got n = 0")
-    if np.any(np.abs(np.linalg.norm(nrm, axis=2) - 1.0) > unit_atol):
-        raise ValidationError("Expected unit normals, got some normals with |n| != 1")
-    m = np.broadcast_to(np.asarray(mu, dtype=np.float64), (bsz, n))
-    if not np.all(np.isfinite(m)) or np.any(m < 0.0):
-        raise ValidationError("Expected friction coefficients that are finite and >= 0")
-    if isinstance(edges, bool) or int(edges) != edges or edges < 3:
-        raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+    p, nrm, m = _batch_inputs(points, normals, mu, 3, unit_atol)
+    bsz = p.shape[0]
+    _check_edges(edges)
     g_all = _spatial_generators(p, nrm, m, int(edges), inscribed)
     holds = np.empty(bsz, dtype=bool)
     escape = np.zeros((bsz, 6))
