@@ -59,6 +59,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mechmanip._values import ArrayValue
+from mechmanip.contact import _check_edges
 from mechmanip.errors import SolverError, ValidationError
 from mechmanip.lcp.lemke import LCPStatus, lemke
 from mechmanip.rotation import rotation_from_axis_angle
@@ -461,8 +462,7 @@ class Simulator:
             raise ValidationError(
                 f"Expected method in {[m.value for m in Method]}, got {method!r}"
             ) from None
-        if isinstance(edges, bool) or int(edges) != edges or edges < 3:
-            raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
+        _check_edges(edges)
         self.edges = int(edges)
         self.activation = as_positive(activation, name="activation", allow_zero=True)
         self.impact_speed = as_positive(impact_speed, name="impact_speed", allow_zero=True)
