@@ -66,6 +66,7 @@ TOUR_MODULES: tuple[str, ...] = (
     "mechmanip.symbolic.tour",
     "mechmanip.convex.tour",
     "mechmanip.lcp.tour",
+    "mechmanip.lcp.impact_tour",
 )
 
 
