@@ -1,8 +1,13 @@
-"""mechmanip.lcp: complementarity problems and multi-contact time stepping.
+"""mechmanip.lcp: complementarity problems, multi-contact time stepping and contact modes.
 
 * :func:`solve_lcp`, :func:`all_lcp_solutions` and ``lemke.lemke``
   (:mod:`mechmanip.lcp.lemke`: the package attribute ``lemke`` stays the module);
-* :class:`Simulator`, :class:`Body`, :class:`HalfSpace` (:mod:`mechmanip.lcp.dynamics`).
+* :class:`Simulator`, :class:`Body`, :class:`HalfSpace` (:mod:`mechmanip.lcp.dynamics`);
+* contact modes (:mod:`mechmanip.lcp.modes`): :func:`contact_mode_arrangement`,
+  :class:`PlanarBody`, :func:`solve_mode`, :func:`mode_dynamics`,
+  :func:`mode_wrench_cone`;
+* tray tilting (:mod:`mechmanip.lcp.tray`): :func:`allen_wrench`,
+  :func:`tilt_mode_map`, :func:`tilt_plan`, :func:`simulate_tilt`.
 
 Examples
 --------
@@ -15,5 +20,32 @@ from __future__ import annotations
 
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
 from mechmanip.lcp.lemke import all_lcp_solutions, solve_lcp
+from mechmanip.lcp.modes import (
+    DynamicsStatus,
+    PlanarBody,
+    contact_mode_arrangement,
+    mode_dynamics,
+    mode_of_twist,
+    mode_wrench_cone,
+    solve_mode,
+)
+from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tilt_plan
 
-__all__ = ["Body", "HalfSpace", "Simulator", "all_lcp_solutions", "solve_lcp"]
+__all__ = [
+    "Body",
+    "DynamicsStatus",
+    "HalfSpace",
+    "PlanarBody",
+    "Simulator",
+    "all_lcp_solutions",
+    "allen_wrench",
+    "contact_mode_arrangement",
+    "mode_dynamics",
+    "mode_of_twist",
+    "mode_wrench_cone",
+    "simulate_tilt",
+    "solve_lcp",
+    "solve_mode",
+    "tilt_mode_map",
+    "tilt_plan",
+]

@@ -1,0 +1,534 @@
+"""Quasidynamic tray tilting: moving an allen wrench into the corner of a tray (section 10.1).
+
+Mason 2001, section 10.1, figures 10.1-10.4. A tray with a left wall
+(``x >= 0``) and a bottom wall (``y >= 0``) is tilted; the tray's floor is
+frictionless, so the only load in the tray's plane is gravity's component
+``g sin(tilt) (cos phi, sin phi)`` through the centre of mass, where ``phi`` is
+the *tilt direction* (the downhill direction in the tray plane; ``phi = pi``
+points at the left wall, ``3 pi / 2`` at the bottom wall). Quasidynamic
+analysis (the body starts at rest, velocities stay negligible) makes the
+contact mode a function of ``phi`` alone: a mode is produced by the tilt
+directions whose gravity wrench lies in the mode's cone of applied wrenches
+(:func:`mechmanip.lcp.modes.mode_wrench_cone`), i.e. the cone's intersection
+with the plane of forces through the centre of mass (the book's moment
+labelling with the centre-of-mass point added, figure 10.2).
+
+The allen wrench (:func:`allen_wrench`) is an L of uniform thickness: a long
+leg lying along the bottom wall and a short leg standing up at its left end,
+so that sliding left brings the short leg flush against the left wall (the
+"short end aligned with the wall" of figure 10.1). Its outer elbow is
+chamfered (a real wrench's bend is rounded), so in the corner it touches the
+walls at four distinct points, numbered counter-clockwise around the wrench as
+in figure 8.8:
+
+1. top of the short leg on the left wall, ``(0, short)``;
+2. bottom of the short leg on the left wall, ``(0, chamfer)``;
+3. the elbow on the bottom wall, ``(chamfer, 0)``;
+4. the tip of the long leg on the bottom wall, ``(long, 0)``.
+
+Against the bottom wall alone it touches at contacts 3 and 4 (mode strings
+of two letters in that order). Letters follow :mod:`mechmanip.lcp.modes`:
+on the left wall ``l`` is up and ``r`` down; on the bottom wall ``l`` is
+toward the corner and ``r`` away.
+
+Examples
+--------
+>>> from mechmanip.lcp.tray import allen_wrench, tilt_mode_map
+>>> tilt_mode_map(allen_wrench(), "corner").modes
+('ffff', 'llss', 'ssrr', 'ssss')
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from mechmanip._values import ArrayValue
+from mechmanip.contact import Contact
+from mechmanip.errors import ValidationError
+from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator, Trajectory
+from mechmanip.lcp.modes import (
+    MODE_ATOL,
+    PlanarBody,
+    contact_mode_arrangement,
+    mode_wrench_cone,
+)
+from mechmanip.typing import FloatArray
+from mechmanip.validation import as_friction, as_positive, as_real, frozen_copy
+
+__all__ = [
+    "STARTS",
+    "AllenWrench",
+    "TiltModeMap",
+    "TiltPlan",
+    "TiltSimulation",
+    "allen_wrench",
+    "simulate_tilt",
+    "tilt_mode_map",
+    "tilt_plan",
+]
+
+#: The two starting configurations of figure 10.4.
+STARTS: tuple[str, ...] = ("corner", "wall")
+
+#: Standard gravity (m/s^2).
+G = 9.81
+
+
+def _polygon_inertia(poly: FloatArray, mass: float) -> tuple[FloatArray, float]:
+    """Centroid and polar moment about it of a uniform simple polygon of the given mass."""
+    x, y = poly[:, 0], poly[:, 1]
+    xn, yn = np.roll(x, -1), np.roll(y, -1)
+    cross = x * yn - xn * y
+    area = 0.5 * float(cross.sum())
+    cx = float(((x + xn) * cross).sum()) / (6 * area)
+    cy = float(((y + yn) * cross).sum()) / (6 * area)
+    ixx = float(((y * y + y * yn + yn * yn) * cross).sum()) / 12  # about the origin, per density
+    iyy = float(((x * x + x * xn + xn * xn) * cross).sum()) / 12
+    polar = (ixx + iyy) - area * (cx * cx + cy * cy)
+    return np.array([cx, cy]), mass * polar / area
+
+
+@dataclass(frozen=True, slots=True, eq=False, init=False)
+class AllenWrench(ArrayValue):
+    """An L-shaped allen wrench in the tray's frame (corner of the tray at the origin).
+
+    Attributes
+    ----------
+    long, short, thickness, chamfer : float
+        Leg lengths (outer edges), bar thickness and the elbow's chamfer.
+    mass, mu : float
+        Mass and wall friction coefficient.
+    polygon : numpy.ndarray, shape (7, 2)
+        Outline (counter-clockwise) in the corner position.
+    com : numpy.ndarray, shape (2,)
+        Centre of mass in the corner position.
+    inertia : float
+        Moment of inertia about the centre of mass (uniform density).
+
+    Examples
+    --------
+    >>> w = allen_wrench()
+    >>> w.polygon.shape, bool(w.com[0] > w.com[1] > 0)
+    ((7, 2), True)
+    """
+
+    long: float
+    short: float
+    thickness: float
+    chamfer: float
+    mass: float
+    mu: float
+    polygon: FloatArray
+    com: FloatArray
+    inertia: float
+
+    def __init__(
+        self,
+        long: float,
+        short: float,
+        thickness: float,
+        chamfer: float,
+        mass: float = 1.0,
+        mu: float = 0.25,
+    ) -> None:
+        a = as_positive(long, name="long")
+        b = as_positive(short, name="short")
+        t = as_positive(thickness, name="thickness")
+        c = as_positive(chamfer, name="chamfer")
+        if not (c < t < b <= a):
+            raise ValidationError(
+                f"Expected chamfer < thickness < short <= long, got {c:g}, {t:g}, {b:g}, {a:g}"
+            )
+        poly = np.array([[c, 0.0], [a, 0.0], [a, t], [t, t], [t, b], [0.0, b], [0.0, c]])
+        m = as_positive(mass, name="mass")
+        com, inertia = _polygon_inertia(poly, m)
+        for name, value in (("long", a), ("short", b), ("thickness", t), ("chamfer", c)):
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "mass", m)
+        object.__setattr__(self, "mu", as_friction(mu))
+        object.__setattr__(self, "polygon", frozen_copy(poly))
+        object.__setattr__(self, "com", frozen_copy(com))
+        object.__setattr__(self, "inertia", inertia)
+
+    def contacts(self, start: str = "corner", offset: float = 0.0) -> tuple[Contact, ...]:
+        """The wall contacts of a start: ``"corner"`` (four) or ``"wall"`` (two, shifted
+        ``offset`` to the right of the corner position).
+
+        Examples
+        --------
+        >>> [c.point.round(6).tolist() for c in allen_wrench().contacts("wall", 0.1)]
+        [[0.102, 0.0], [0.19, 0.0]]
+        """
+        if start not in STARTS:
+            raise ValidationError(f"Expected start in {STARTS}, got {start!r}")
+        dx = as_real(offset, name="offset")
+        if start == "corner" and dx != 0.0:
+            raise ValidationError("Expected offset = 0 in the corner")
+        left, up = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+        bottom = (
+            Contact([self.chamfer + dx, 0.0], up, mu=self.mu),
+            Contact([self.long + dx, 0.0], up, mu=self.mu),
+        )
+        if start == "wall":
+            return bottom
+        return (
+            Contact([0.0, self.short], left, mu=self.mu),
+            Contact([0.0, self.chamfer], left, mu=self.mu),
+            *bottom,
+        )
+
+    def planar_body(self, start: str = "corner", offset: float = 0.0) -> PlanarBody:
+        """The wrench with the contacts of ``start``, for :mod:`mechmanip.lcp.modes`.
+
+        Examples
+        --------
+        >>> len(allen_wrench().planar_body("corner").contacts)
+        4
+        """
+        return PlanarBody(
+            self.mass,
+            self.inertia,
+            self.contacts(start, offset),
+            self.com + np.array([offset, 0.0]),
+        )
+
+    def body(self) -> Body:
+        """The wrench as a :class:`mechmanip.lcp.dynamics.Body` (outline corners as points).
+
+        Examples
+        --------
+        >>> allen_wrench().body().points.shape
+        (7, 2)
+        """
+        return Body(self.mass, [[self.inertia]], self.polygon - self.com, mu=self.mu)
+
+
+def allen_wrench(
+    long: float = 0.09,
+    short: float = 0.03,
+    thickness: float = 0.006,
+    chamfer: float = 0.002,
+    *,
+    mass: float = 1.0,
+    mu: float = 0.25,
+) -> AllenWrench:
+    """The allen wrench of figures 8.8-8.9 and 10.1-10.4 (dimensions in metres).
+
+    Defaults: a 90 mm long leg, 30 mm short leg, 6 mm bar and a 2 mm chamfer at
+    the elbow; friction 0.25 against the walls (the book's exercise 8.13 uses
+    the same coefficient); mass 1 (quasidynamic answers do not depend on it).
+
+    Examples
+    --------
+    >>> w = allen_wrench()
+    >>> round(w.long / w.short, 1), w.mu
+    (3.0, 0.25)
+    """
+    return AllenWrench(long, short, thickness, chamfer, mass, mu)
+
+
+def _cone_arc(vectors: FloatArray, atol: float) -> tuple[float, float] | None:
+    """The arc ``(start, width)`` of directions of the 2D cone generated by ``vectors``."""
+    v = vectors[np.linalg.norm(vectors, axis=1) > atol * float(np.abs(vectors).max(initial=1.0))]
+    if v.shape[0] == 0:
+        return None
+    ang = np.sort(np.mod(np.arctan2(v[:, 1], v[:, 0]), 2 * math.pi))
+    gaps = np.diff(np.concatenate((ang, [ang[0] + 2 * math.pi])))
+    i = int(np.argmax(gaps))
+    if gaps[i] < math.pi - atol:
+        return 0.0, 2 * math.pi  # no gap of a half-turn: every direction
+    start = float(ang[(i + 1) % ang.shape[0]])
+    width = 2 * math.pi - float(gaps[i])
+    return start, width
+
+
+@dataclass(frozen=True, slots=True)
+class TiltModeMap:
+    """Which tilt directions produce which contact modes from a start (figures 10.3-10.4).
+
+    Attributes
+    ----------
+    start : str
+        ``"corner"`` or ``"wall"``.
+    arcs : tuple of (str, float, float)
+        ``(mode, start, width)``: the mode is produced by the tilt directions
+        ``phi`` in the open arc from ``start`` counter-clockwise by ``width``
+        (radians, ``start`` in ``[0, 2 pi)``). Modes that no tilt produces are
+        absent; arcs of zero width (single directions) are dropped.
+
+    Examples
+    --------
+    >>> m = tilt_mode_map(allen_wrench(), "corner")
+    >>> m.modes_at(5 * 3.14159 / 4)      # downhill into the corner: it stays
+    ('ffff',)
+    """
+
+    start: str
+    arcs: tuple[tuple[str, float, float], ...]
+
+    @property
+    def modes(self) -> tuple[str, ...]:
+        """The modes that some tilt direction produces, sorted."""
+        return tuple(sorted({a[0] for a in self.arcs}))
+
+    def modes_at(self, phi: float) -> tuple[str, ...]:
+        """The modes the tilt direction ``phi`` produces (several: indeterminate).
+
+        Examples
+        --------
+        >>> tilt_mode_map(allen_wrench(), "wall").modes_at(3.5)   # down and toward the corner
+        ('ll',)
+        """
+        p = float(phi) % (2 * math.pi)
+        out = []
+        for mode, a, w in self.arcs:
+            d = (p - a) % (2 * math.pi)
+            if 0.0 < d < w or w >= 2 * math.pi:
+                out.append(mode)
+        return tuple(sorted(out))
+
+
+def tilt_mode_map(
+    wrench: AllenWrench, start: str = "corner", *, atol: float = MODE_ATOL
+) -> TiltModeMap:
+    """Map tilt directions to contact modes for the wrench at rest in a start (10.1).
+
+    For every kinematically feasible mode (and the mode of rest), the cone of
+    applied wrenches that produce it (:func:`mechmanip.lcp.modes.mode_wrench_cone`)
+    is cut by the plane of gravity wrenches, the forces through the centre of
+    mass (moment about it zero); the cut is a planar cone of forces, i.e. an arc
+    of tilt directions.
+
+    Parameters
+    ----------
+    wrench : AllenWrench
+    start : {"corner", "wall"}
+    atol : float
+
+    Returns
+    -------
+    TiltModeMap
+
+    References
+    ----------
+    Mason 2001, section 10.1, figures 10.2-10.4.
+
+    Examples
+    --------
+    >>> tilt_mode_map(allen_wrench(), "wall").modes
+    ('ff', 'll', 'rr', 'ss')
+    """
+    body = wrench.planar_body(start)
+    c = body.com
+    ell = np.array([c[1], -c[0], 1.0])  # moment about the centre of mass
+    modes = sorted(
+        {*contact_mode_arrangement(body.contacts, atol=atol).modes, "f" * len(body.contacts)}
+    )
+    arcs = []
+    for mode in modes:
+        g = mode_wrench_cone(body, mode, atol=atol).generators
+        g = g / np.linalg.norm(g, axis=1)[:, None]
+        lv = g @ ell
+        pos, neg = g[lv > atol], g[lv < -atol]
+        cut = [g[np.abs(lv) <= atol, :2]]
+        if pos.shape[0] and neg.shape[0]:
+            lp, ln = pos @ ell, neg @ ell
+            comb = -ln[None, :, None] * pos[:, None, :] + lp[:, None, None] * neg[None, :, :]
+            cut.append(comb.reshape(-1, 3)[:, :2])
+        arc = _cone_arc(np.vstack(cut), 1e3 * atol)
+        if arc is not None and arc[1] > 1e3 * atol:
+            arcs.append((mode, *arc))
+    return TiltModeMap(start, tuple(arcs))
+
+
+@dataclass(frozen=True, slots=True)
+class TiltPlan:
+    """A range of tilt directions that brings the wrench into the corner from either start.
+
+    Attributes
+    ----------
+    start, width : float
+        The open arc of tilt directions (radians, counter-clockwise from ``start``)
+        in which the wrench against the bottom wall slides toward the corner
+        (mode ``"ll"`` only) and the wrench in the corner stays (``"ffff"`` only).
+    maps : tuple of TiltModeMap
+        The corner and wall maps it was built from.
+
+    Examples
+    --------
+    >>> plan = tilt_plan(allen_wrench())
+    >>> bool(3.14159 < plan.direction < 3 * 3.14159 / 2)
+    True
+    """
+
+    start: float
+    width: float
+    maps: tuple[TiltModeMap, TiltModeMap]
+
+    @property
+    def direction(self) -> float:
+        """The middle of the range."""
+        return (self.start + 0.5 * self.width) % (2 * math.pi)
+
+    def contains(self, phi: float) -> bool:
+        """Whether the tilt direction ``phi`` is in the range.
+
+        Examples
+        --------
+        >>> tilt_plan(allen_wrench()).contains(0.0)
+        False
+        """
+        return 0.0 < (float(phi) - self.start) % (2 * math.pi) < self.width
+
+
+def tilt_plan(wrench: AllenWrench) -> TiltPlan:
+    """The widest arc of tilt directions that moves the wrench into the corner from both starts.
+
+    Combines the corner and wall maps (figure 10.4's combined map): a direction
+    works when the corner start gives only ``"ffff"`` (it stays) and the wall
+    start gives only ``"ll"`` (it slides along the bottom wall toward the
+    corner, where it then stays). The range's end points are end points of the
+    maps' arcs.
+
+    Parameters
+    ----------
+    wrench : AllenWrench
+
+    Returns
+    -------
+    TiltPlan
+
+    Raises
+    ------
+    ValidationError
+        If no tilt direction works (e.g. a wrench too tall to slide without tipping).
+
+    Examples
+    --------
+    >>> plan = tilt_plan(allen_wrench())
+    >>> bool(plan.width > 0.5), plan.contains(plan.direction)
+    (True, True)
+    """
+    corner, wall = tilt_mode_map(wrench, "corner"), tilt_mode_map(wrench, "wall")
+    ends = sorted(
+        {0.0}
+        | {a[1] % (2 * math.pi) for m in (corner, wall) for a in m.arcs}
+        | {(a[1] + a[2]) % (2 * math.pi) for m in (corner, wall) for a in m.arcs}
+    )
+    ends.append(2 * math.pi)
+    good: list[tuple[float, float]] = []
+    for a, b in itertools.pairwise(ends):
+        if b - a <= 0.0:
+            continue
+        mid = 0.5 * (a + b)
+        if corner.modes_at(mid) == ("ffff",) and wall.modes_at(mid) == ("ll",):
+            if good and abs(good[-1][0] + good[-1][1] - a) < 1e-12:
+                good[-1] = (good[-1][0], good[-1][1] + b - a)
+            else:
+                good.append((a, b - a))
+    if not good:
+        raise ValidationError("Expected some tilt direction to reach the corner from both starts")
+    if len(good) > 1 and good[0][0] == 0.0 and abs(good[-1][0] + good[-1][1] - 2 * math.pi) < 1e-12:
+        first = good.pop(0)
+        good[-1] = (good[-1][0], good[-1][1] + first[1])
+    best = max(good, key=lambda s: s[1])
+    return TiltPlan(best[0], best[1], (corner, wall))
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class TiltSimulation(ArrayValue):
+    """A time-stepped run of the tilted tray and whether the wrench ended in the corner.
+
+    Attributes
+    ----------
+    start : str
+    direction : float
+        Tilt direction ``phi`` (radians).
+    final_pose : numpy.ndarray, shape (3,)
+        ``(x, y, theta)`` of the centre of mass at the end.
+    corner_pose : numpy.ndarray, shape (3,)
+        The pose of the wrench in the corner.
+    in_corner : bool
+        Final pose within ``tolerance`` of the corner pose (positions; angle
+        within ``tolerance / long``) and speed below ``tolerance`` per second.
+    trajectory : Trajectory
+
+    Examples
+    --------
+    >>> run = simulate_tilt(allen_wrench(), "corner", 5 * 3.14159 / 4, duration=0.05)
+    >>> run.in_corner
+    True
+    """
+
+    start: str
+    direction: float
+    final_pose: FloatArray
+    corner_pose: FloatArray
+    in_corner: bool
+    trajectory: Trajectory
+
+
+def simulate_tilt(
+    wrench: AllenWrench,
+    start: str,
+    direction: float,
+    *,
+    tilt: float = 0.2,
+    offset: float = 0.05,
+    duration: float = 0.6,
+    h: float = 2e-3,
+    tolerance: float = 1e-3,
+) -> TiltSimulation:
+    """Simulate the tilted tray with :class:`mechmanip.lcp.Simulator` (Stewart-Trinkle).
+
+    The walls are half-spaces ``x >= 0`` and ``y >= 0`` with the wrench's
+    friction; gravity in the tray plane is ``g sin(tilt)`` along ``direction``.
+    The wrench starts at rest in the corner or ``offset`` to the right along the
+    bottom wall, and is stepped for ``duration`` seconds (full dynamics with
+    inelastic wall impacts, not the quasidynamic idealisation).
+
+    Parameters
+    ----------
+    wrench : AllenWrench
+    start : {"corner", "wall"}
+    direction : float
+        Tilt direction ``phi`` (radians).
+    tilt : float
+        Tilt of the tray from horizontal (radians).
+    offset : float
+        Distance from the corner of the wall start (m).
+    duration, h : float
+        Simulated time and time step (s).
+    tolerance : float
+        Distance (m) within which the final pose counts as in the corner.
+
+    Returns
+    -------
+    TiltSimulation
+
+    Examples
+    --------
+    >>> plan = tilt_plan(allen_wrench())
+    >>> simulate_tilt(allen_wrench(), "wall", plan.direction).in_corner
+    True
+    """
+    if start not in STARTS:
+        raise ValidationError(f"Expected start in {STARTS}, got {start!r}")
+    phi = as_real(direction, name="direction")
+    g = G * math.sin(as_real(tilt, name="tilt"))
+    walls = [HalfSpace([1.0, 0.0], 0.0, mu=wrench.mu), HalfSpace([0.0, 1.0], 0.0, mu=wrench.mu)]
+    sim = Simulator([wrench.body()], walls, h=h, gravity=[g * math.cos(phi), g * math.sin(phi)])
+    corner = np.array([wrench.com[0], wrench.com[1], 0.0])
+    dx = 0.0 if start == "corner" else as_positive(offset, name="offset")
+    sim.place(0, corner + np.array([dx, 0.0, 0.0]))
+    run = sim.run(duration)
+    final = np.array(run.poses[-1, 0])
+    speed = float(np.linalg.norm(run.velocities[-1, 0, :2]))
+    err = np.abs(final - corner)
+    tol = as_positive(tolerance, name="tolerance")
+    ok = bool(err[0] <= tol and err[1] <= tol and err[2] * wrench.long <= tol and speed <= tol)
+    return TiltSimulation(start, phi, frozen_copy(final), frozen_copy(corner), ok, run)

@@ -1,0 +1,324 @@
+"""Contact modes: the arrangement of figure 8.8, dynamics per mode (8.8), force duals (8.9-8.10)."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from mechmanip.contact import Contact
+from mechmanip.errors import ValidationError
+from mechmanip.lcp.lemke import all_lcp_solutions
+from mechmanip.lcp.modes import (
+    DynamicsStatus,
+    PlanarBody,
+    contact_mode_arrangement,
+    mode_dynamics,
+    mode_of_twist,
+    mode_wrench_cone,
+    solve_mode,
+)
+from mechmanip.lcp.tray import allen_wrench
+from mechmanip.symbolic.contact_dynamics import (
+    single_contact_mode,
+    sliding_rod_consistency,
+    standing_rod,
+)
+
+#: The modes written in the cells of figure 8.8 (allen wrench in the corner).
+FIGURE_8_8 = {
+    "ssss", "lsss", "fsss", "rsss", "llss", "rsrs", "ssrr", "ssrs",
+    "sssl", "slsl", "slss", "sssf", "sssr",
+}  # fmt: skip
+
+
+def _random_contacts(rng: np.random.Generator, k: int, mu: float | None = None) -> list[Contact]:
+    out = []
+    for _ in range(k):
+        a = rng.uniform(0, 2 * math.pi)
+        m = rng.uniform(0.0, 1.0) if mu is None else mu
+        out.append(Contact(rng.normal(size=2), [math.cos(a), math.sin(a)], mu=m))
+    return out
+
+
+# -- kinematics ---------------------------------------------------------------
+
+
+def test_allen_wrench_in_the_corner_has_the_modes_of_figure_8_8() -> None:
+    arr = contact_mode_arrangement(allen_wrench().contacts("corner"))
+    assert set(arr.modes) == FIGURE_8_8
+    assert arr.vertices - arr.edges + arr.faces == 2
+    # rsrs is the single point where the normals of contacts 1 and 3 cross (counter-clockwise)
+    (cell,) = arr.cells_of("rsrs")
+    assert cell.dimension == 0 and cell.center.sign == 1
+    np.testing.assert_allclose(cell.center.euclidean, [0.002, 0.03], atol=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_arrangement_cells_against_sampled_twists(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    contacts = _random_contacts(rng, 1 + seed % 4)
+    arr = contact_mode_arrangement(contacts)
+    assert arr.vertices - arr.edges + arr.faces == 2  # Euler: a cell complex on the sphere
+    for cell in arr.cells:
+        assert mode_of_twist(contacts, cell.twist) == cell.mode
+        assert len(cell.rays) >= 1
+        for ray in cell.rays:  # the closure's rays: each letter agrees or is a limit of it
+            m = mode_of_twist(contacts, ray)
+            assert "p" not in m
+            for a, b in zip(cell.mode, m, strict=True):
+                assert b == a or b == "f" or (a == "s" and b in "lr")
+    # independent: random twists (generic, so in regions) land only in enumerated regions
+    twists = rng.normal(size=(4000, 3))
+    sampled = {mode_of_twist(contacts, t) for t in twists} - {""}
+    regions = {c.mode for c in arr.cells if c.dimension == 2}
+    feasible = {m for m in sampled if "p" not in m}
+    assert feasible <= regions
+    assert feasible == regions or len(regions - feasible) <= 1  # a tiny region may be missed
+
+
+def test_mode_of_twist_conventions() -> None:
+    floor = Contact([0.0, 0.0], [0.0, 1.0])
+    wall = Contact([0.0, 0.0], [1.0, 0.0])  # a left wall: right is down
+    assert mode_of_twist([floor], [1.0, 0.0, 0.0]) == "r"
+    assert mode_of_twist([wall], [0.0, -1.0, 0.0]) == "r"
+    assert mode_of_twist([floor], [0.0, -1.0, 0.0]) == "p"
+    assert mode_of_twist([floor, wall], [0.0, 0.0, 1.0]) == "ff"
+
+
+def test_coincident_contacts_and_bad_input() -> None:
+    corner = [Contact([0, 0], [0, 1]), Contact([0, 0], [1, 0])]
+    arr = contact_mode_arrangement(corner)
+    assert set(arr.modes) == {"ff", "rs", "sl", "ss"}
+    assert arr.vertices - arr.edges + arr.faces == 2
+    with pytest.raises(ValidationError):
+        contact_mode_arrangement([])
+    with pytest.raises(ValidationError):
+        contact_mode_arrangement([Contact([0, 0, 0], [0, 0, 1])])
+    body = PlanarBody(1.0, 1.0, corner)
+    with pytest.raises(ValidationError):
+        solve_mode(body, "fx", [0, 0, 0])
+    with pytest.raises(ValidationError):
+        solve_mode(body, "f", [0, 0, 0])
+    with pytest.raises(ValidationError):  # approaching the floor: an impact
+        mode_dynamics(body, [0, 0, 0], velocity=[0.0, -1.0, 0.0])
+    with pytest.raises(ValidationError):  # sliding right cannot be "l"
+        solve_mode(body, "ls", [0, 0, 0], velocity=[1.0, 0.0, 0.0])
+    with pytest.raises(ValidationError):
+        PlanarBody(0.0, 1.0, corner)
+
+
+# -- dynamics: the book's cases -------------------------------------------------
+
+
+def _rod(theta: float, mu: float, half: float = 4.0) -> PlanarBody:
+    end = [-half * math.cos(theta), -half * math.sin(theta)]
+    return PlanarBody(1.0, 1.0, [Contact(end, [0.0, 1.0], mu=mu)])
+
+
+def test_sliding_rod_is_inconsistent_for_the_book_parameters() -> None:
+    """m = I = 1, l = 4, theta = 30 deg, friction angle 75 deg: no mode (eq. 8.127)."""
+    t, mu = math.radians(30), math.tan(math.radians(75))
+    r = mode_dynamics(_rod(t, mu), [0.0, -9.81, 0.0], velocity=[-1.0, 0.0, 0.0])
+    assert r.status is DynamicsStatus.INCONSISTENT and r.candidates == ("l", "s")
+    assert float(sliding_rod_consistency(1, 1, 4, sp.pi / 6, sp.tan(sp.rad(75)))) < 0
+
+
+@pytest.mark.parametrize("theta_deg", [10, 30, 50, 70])
+def test_sliding_rod_left_sliding_agrees_with_eq_8_127(theta_deg: int) -> None:
+    t = math.radians(theta_deg)
+    for phi_deg in (20, 45, 60, 75, 85):
+        mu = math.tan(math.radians(phi_deg))
+        factor = float(sliding_rod_consistency(1, 1, 4, t, mu))
+        s = solve_mode(_rod(t, mu), "l", [0.0, -9.81, 0.0], velocity=[-1.0, 0.0, 0.0])
+        assert s.consistent == (factor > 0)
+        if s.consistent:
+            assert s.forces[0, 1] == pytest.approx(9.81 / factor, rel=1e-9)
+            assert s.forces[0, 0] == pytest.approx(mu * s.forces[0, 1], rel=1e-9)
+
+
+def test_standing_rod_is_indeterminate_and_matches_the_symbolic_engine() -> None:
+    """Figure 8.7: gravity along -x, rod at rest: left sliding with no force, or pivoting."""
+    t, mu = math.radians(30), math.tan(math.radians(75))
+    r = mode_dynamics(_rod(t, mu), [-9.81, 0.0, 0.0])
+    assert r.status is DynamicsStatus.INDETERMINATE and r.modes == ("f", "l")
+    sym = standing_rod(1, 1, 4, sp.pi / 6, sp.tan(sp.rad(75)), 9.81)
+    f, slide = r.solutions
+    np.testing.assert_allclose(f.forces[0], np.array(sym["f"].force, dtype=float).ravel())
+    np.testing.assert_allclose(slide.forces[0], [0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(slide.acceleration, [-9.81, 0.0, 0.0], atol=1e-9)
+    # the fixed mode rotates about the contact point: the acceleration centre is the end
+    centre = f.acceleration_center
+    assert centre is not None
+    np.testing.assert_allclose(centre.euclidean, _rod(t, mu).contacts[0].point, atol=1e-9)
+
+
+# -- dynamics: random single contacts against independent enumerations ----------
+
+
+def _lcp_modes(body: PlanarBody, wrench: np.ndarray) -> set[str]:
+    """Modes from every solution of the acceleration-level Stewart-Trinkle LCP (at rest)."""
+    (ct,) = body.contacts
+    r = ct.point - body.com
+    n, tr = ct.normal, np.array([ct.normal[1], -ct.normal[0]])
+    rows = np.array([[*n, r[0] * n[1] - r[1] * n[0]], [*tr, r[0] * tr[1] - r[1] * tr[0]]])
+    minv = np.diag([1 / body.mass, 1 / body.mass, 1 / body.inertia])
+    wc = np.array(
+        [wrench[0], wrench[1], wrench[2] - (body.com[0] * wrench[1] - body.com[1] * wrench[0])]
+    )
+    w = rows @ minv @ rows.T
+    b = rows @ minv @ wc
+    # z = (fn, beta+, beta-, lambda); a_n, lambda + a_t, lambda - a_t, mu fn - beta+ - beta-
+    m = np.array(
+        [
+            [w[0, 0], w[0, 1], -w[0, 1], 0.0],
+            [w[1, 0], w[1, 1], -w[1, 1], 1.0],
+            [-w[1, 0], -w[1, 1], w[1, 1], 1.0],
+            [ct.mu, -1.0, -1.0, 0.0],
+        ]
+    )
+    q = np.array([b[0], b[1], -b[1], 0.0])
+    out = set()
+    for z in all_lcp_solutions(m, q):
+        fn, bp, bm, lam = z
+        an = w[0, 0] * fn + w[0, 1] * (bp - bm) + b[0]
+        at = w[1, 0] * fn + w[1, 1] * (bp - bm) + b[1]
+        if an > 1e-9 and fn <= 1e-12:
+            out.add("s")
+        elif lam > 1e-9:
+            out.add("r" if at > 0 else "l")
+        else:
+            out.add("f")
+    return out
+
+
+def test_random_single_contacts_at_rest_agree_with_lcp_enumeration() -> None:
+    rng = np.random.default_rng(7)
+    seen: set[tuple[str, ...]] = set()
+    for _ in range(150):
+        (ct,) = _random_contacts(rng, 1)
+        body = PlanarBody(rng.uniform(0.2, 3), rng.uniform(0.05, 3), [ct], com=rng.normal(size=2))
+        w = rng.normal(size=3) * 3
+        modes = mode_dynamics(body, w).modes
+        assert set(modes) == _lcp_modes(body, w)
+        seen.add(modes)
+    assert len(seen) >= 4  # several different answers, including indeterminate ones
+
+
+def test_random_sliding_contacts_agree_with_the_symbolic_engine() -> None:
+    rng = np.random.default_rng(11)
+    answers = set()
+    for _ in range(20):
+        r = rng.normal(size=2)
+        r[1] = -abs(r[1]) - 0.1  # the centre of mass above a floor contact
+        m, inertia, mu = rng.uniform(0.3, 2), rng.uniform(0.05, 2), rng.uniform(0, 3)
+        omega = rng.normal()
+        fa = rng.normal(size=2) * 5
+        na = rng.normal()
+        body = PlanarBody(m, inertia, [Contact(r, [0.0, 1.0], mu=mu)])
+        # contact point velocity: v_c + omega k x r; choose v_c to make it slide with un = 0
+        speed = rng.choice([-1.0, 1.0]) * rng.uniform(0.5, 2)
+        vc = np.array([speed + omega * r[1], -omega * r[0]])
+        ours = set(mode_dynamics(body, [*fa, na], velocity=[*vc, omega]).modes)
+        letter = "r" if speed > 0 else "l"
+        theirs = {
+            mode
+            for mode in ("s", letter)
+            if single_contact_mode(
+                mode, m, inertia, list(r), omega, mu, applied_force=list(fa), applied_moment=na
+            ).consistent
+        }
+        assert ours == theirs
+        answers.add(tuple(sorted(ours)))
+    assert len(answers) >= 3
+
+
+# -- dynamics: several contacts --------------------------------------------------
+
+
+def test_arrangement_candidates_give_the_same_answer_as_all_letter_products() -> None:
+    rng = np.random.default_rng(3)
+    for _ in range(12):
+        k = int(rng.integers(2, 4))
+        body = PlanarBody(
+            1.0, rng.uniform(0.1, 2), _random_contacts(rng, k), com=rng.normal(size=2)
+        )
+        w = rng.normal(size=3) * 2
+        products = ["".join(p) for p in itertools.product("slrf", repeat=k)]
+        a = mode_dynamics(body, w)
+        b = mode_dynamics(body, w, candidates=products)
+        assert set(a.modes) == set(b.modes)
+
+
+def test_allen_wrench_at_rest_under_gravity_into_the_corner_stays() -> None:
+    body = allen_wrench().planar_body("corner")
+    c = body.com
+    f = np.array([-1.0, -1.0])
+    r = mode_dynamics(body, [*f, c[0] * f[1] - c[1] * f[0]])
+    assert r.modes == ("ffff",)
+    total = r.solutions[0].forces.sum(axis=0)
+    np.testing.assert_allclose(total, -f, atol=1e-9)  # the walls hold the weight
+
+
+def test_zero_friction_slides_either_way_with_the_same_force() -> None:
+    body = PlanarBody(1.0, 1.0, [Contact([0.0, -1.0], [0.0, 1.0], mu=0.0)])
+    r = mode_dynamics(body, [1.0, -1.0, 0.0])
+    assert r.modes == ("r",)
+    np.testing.assert_allclose(r.solutions[0].forces, [[0.0, 1.0]], atol=1e-12)
+
+
+# -- force duals (figure 8.9) ----------------------------------------------------
+
+
+def test_figure_8_9_rsrs_is_a_triangle_of_force_duals_off_the_line_at_infinity() -> None:
+    body = allen_wrench().planar_body("corner")
+    cone = mode_wrench_cone(body, "rsrs")
+    assert cone.generators.shape == (3, 3)  # one acceleration centre, two friction edges
+    c = body.com
+    g = cone.generators
+    about_com = g[:, 2] - (c[0] * g[:, 1] - c[1] * g[:, 0])
+    np.testing.assert_allclose(cone.about_com()[:, 2], about_com)
+    assert np.all(about_com > 0)  # all duals on the + sheet: no force through the centre of mass
+    duals = cone.force_duals
+    assert all(d.sign == 1 for d in duals)
+    # the acceleration centre (in units of rho, about the centre of mass) is its load's dual
+    (cell,) = contact_mode_arrangement(body.contacts).cells_of("rsrs")
+    rho = body.radius_of_gyration
+    np.testing.assert_allclose(duals[0].euclidean, (cell.center.euclidean - c) / rho, atol=1e-9)
+
+
+@pytest.mark.parametrize("mode", ["rsrs", "ssrr", "llss", "ssss", "lsss", "ffff", "sssf"])
+def test_wrench_cone_membership_agrees_with_solve_mode(mode: str) -> None:
+    body = allen_wrench().planar_body("corner")
+    cone = mode_wrench_cone(body, mode)
+    rng = np.random.default_rng(5)
+    c = body.com
+    hits = 0
+    for _ in range(60):
+        w = rng.normal(size=3) * [1.0, 1.0, 0.03]
+        if rng.random() < 0.5:  # bias toward the cone
+            w = cone.generators.T @ rng.uniform(0, 1, cone.generators.shape[0])
+            w += rng.normal(size=3) * 1e-3
+        consistent = solve_mode(body, mode, w).consistent
+        assert consistent == cone.contains(w) or _near_boundary(cone, w)
+        hits += consistent
+    del c
+    assert hits > 0 or mode in ("rsrs", "sssf")
+
+
+def _near_boundary(cone: object, w: np.ndarray) -> bool:
+    from mechmanip.lcp.modes import ModeWrenchCone
+
+    assert isinstance(cone, ModeWrenchCone)
+    rng = np.random.default_rng(0)
+    probes = {cone.contains(w + 1e-6 * np.linalg.norm(w) * rng.normal(size=3)) for _ in range(20)}
+    return len(probes) == 2
+
+
+def test_wrench_cone_of_an_infeasible_mode_is_rejected() -> None:
+    body = allen_wrench().planar_body("corner")
+    with pytest.raises(ValidationError):
+        mode_wrench_cone(body, "rrrr")
