@@ -1,0 +1,276 @@
+"""Parts orienting (section 7.4): radius, push, diameter and squeeze functions; Goldberg plans.
+
+Plans are checked against an independent world-frame simulation of square
+pushes (``simulate_push``: the lowest vertex's lever about the centre of
+friction, stepped and bisected), not against the push-function table.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mechmanip.errors import ShapeError, ValidationError
+from mechmanip.planning.cspace import convex_hull
+from mechmanip.planning.orienting import (
+    PlanAction,
+    diameter,
+    diameter_function,
+    execute_plan,
+    plan_orienting,
+    plan_pushes,
+    plan_squeezes,
+    push_function,
+    radius,
+    radius_function,
+    rotational_symmetry,
+    simulate_plan,
+    simulate_push,
+    simulate_squeeze,
+    squeeze_function,
+)
+
+RECT = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
+BROST = np.array([[0.0, -4.0], [-6.0, -4.0], [6.0, 8.0]])  # exercise 7.8, centroid at 0
+# dense sample, shifted off the exact unstable orientations of symmetric parts
+PHIS = np.linspace(0.0, 2 * math.pi, 720, endpoint=False) + 1e-3 * math.sqrt(2)
+
+
+def _spread(phi: np.ndarray, period: float, target: float) -> float:
+    r = np.mod(phi - target + period / 2, period) - period / 2
+    return float(np.max(np.abs(r)))
+
+
+def _random_polygon(rng: np.random.Generator) -> np.ndarray:
+    n = int(rng.integers(3, 9))
+    ang = np.sort(rng.uniform(0, 2 * math.pi, n))
+    r = rng.uniform(0.5, 1.5, n)
+    return convex_hull(np.c_[r * np.cos(ang), r * np.sin(ang)])
+
+
+def test_radius_function_matches_brute_force_inside_and_outside() -> None:
+    rng = np.random.default_rng(0)
+    t = rng.uniform(-10, 10, 500)
+    for _ in range(20):
+        poly = _random_polygon(rng)
+        for centre in (poly.mean(axis=0), rng.uniform(-4, 4, 2)):
+            f = radius_function(poly, centre)
+            np.testing.assert_allclose(f(t), radius(poly, t, centre), atol=1e-12)
+            # derivative = lateral offset of the support vertex (central differences)
+            h = 1e-6
+            num = (radius(poly, t + h, centre) - radius(poly, t - h, centre)) / (2 * h)
+            smooth = np.abs(f.derivative(t + h) - f.derivative(t - h)) < 1e-3
+            np.testing.assert_allclose(f.derivative(t)[smooth], num[smooth], atol=1e-6)
+
+
+def test_radius_of_a_square_with_centre_outside_is_negative_somewhere() -> None:
+    # exercise 7.10: a reference point on the diagonal, outside the square
+    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    f = radius_function(square, [-1.0, -1.0])
+    t = np.linspace(0, 2 * math.pi, 2001)
+    assert np.min(f(t)) < 0
+    # the minimum is a sinusoid's minimum (smooth), not a breakpoint: rad = -|v| there
+    p = push_function(square, [-1.0, -1.0])
+    assert p.stable.size == 1
+    theta = float(p.stable[0])
+    assert f(theta) == pytest.approx(-math.sqrt(2), abs=1e-12)
+    assert min(abs(math.remainder(theta - b, 2 * math.pi)) for b in f.breakpoints) > 0.1
+
+
+def test_rectangle_push_function_and_two_push_plan() -> None:
+    """Figures 7.22-7.25: steps of width pi - 2 atan(1/2) and 2 atan(1/2); plan of two pushes."""
+    p = push_function(RECT)
+    alpha = math.atan(0.5)
+    np.testing.assert_allclose(sorted(p.step_widths), [2 * alpha] * 2 + [math.pi - 2 * alpha] * 2)
+    np.testing.assert_allclose(p.stable, np.arange(4) * math.pi / 2, atol=1e-12)
+    np.testing.assert_allclose(
+        p.unstable,
+        np.sort(
+            np.mod(
+                np.array([alpha, -alpha, math.pi + alpha, math.pi - alpha]) + np.pi / 2, 2 * math.pi
+            )
+        ),
+        atol=1e-12,
+    )
+    assert p.order == 2
+    plan = plan_pushes(RECT)
+    assert plan.complete and plan.symmetry_order == 2 and plan.part_symmetry == 2
+    assert len(plan.pusher_angles) == 2
+    # the book: "a push, followed by a rotation of pi/4 and another push"
+    turn = math.remainder(plan.pusher_angles[1] - plan.pusher_angles[0], 2 * math.pi)
+    assert abs(turn) == pytest.approx(math.pi / 4, abs=1e-12)
+    widths = plan.intervals[:, 1] - plan.intervals[:, 0]
+    np.testing.assert_allclose(widths, [math.pi, math.pi - 2 * alpha])
+    sim = simulate_plan(RECT, plan, PHIS)
+    assert _spread(sim, math.pi, plan.final_orientation) < 1e-9
+    # one push alone does not orient it
+    one = simulate_push(RECT, PHIS)
+    assert np.unique(np.round(np.mod(one, math.pi), 6)).size == 2
+
+
+def test_push_function_convention_closed_left_open_right() -> None:
+    p = push_function(RECT)
+    for k in range(p.starts.size):
+        s, e, d = p.starts[k], p.ends[k], p.destinations[k]
+        assert float(p(s)) == pytest.approx(math.fmod(d, 2 * math.pi) % (2 * math.pi), abs=1e-12)
+        assert float(p(e - 1e-7)) == pytest.approx(d % (2 * math.pi), abs=1e-12)
+    # an unstable orientation (a maximum) goes to the stable one on its right
+    m = float(p.unstable[0])
+    assert float(p(m)) == pytest.approx(float(p(m + 1e-6)), abs=1e-12)
+    assert float(p(m)) != pytest.approx(float(p(m - 1e-6)), abs=1e-3)
+
+
+def test_random_push_plans_agree_with_independent_simulation() -> None:
+    rng = np.random.default_rng(7)
+    for _ in range(12):
+        poly = _random_polygon(rng)
+        w = rng.dirichlet(np.ones(len(poly)))
+        centre = w @ poly
+        plan = plan_pushes(poly, centre)
+        assert plan.complete
+        assert plan.symmetry_order == 1 and plan.period == pytest.approx(2 * math.pi)
+        sim = simulate_plan(poly, plan, PHIS, centre)
+        assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
+        table = execute_plan(push_function(poly, centre), plan, PHIS)
+        assert _spread(table, plan.period, plan.final_orientation) < 1e-9
+        assert np.all(plan.margins > 0)
+
+
+def test_random_plans_with_centres_outside_the_part() -> None:
+    rng = np.random.default_rng(8)
+    for _ in range(6):
+        poly = _random_polygon(rng)
+        centre = rng.uniform(-3, 3, 2)
+        plan = plan_pushes(poly, centre)
+        assert plan.complete
+        sim = simulate_plan(poly, plan, PHIS, centre)
+        assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
+
+
+def test_random_squeeze_plans_agree_with_simulation() -> None:
+    rng = np.random.default_rng(9)
+    for _ in range(8):
+        poly = _random_polygon(rng)
+        plan = plan_squeezes(poly)
+        assert plan.complete and plan.action is PlanAction.SQUEEZE
+        assert plan.period == pytest.approx(math.pi)  # the jaws are symmetric
+        sim = simulate_plan(poly, plan, PHIS)
+        assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
+
+
+def test_diameter_function_of_the_brost_triangle() -> None:
+    """Exercise 7.11: diam = max of sinusoids of vertex differences; rad(t) + rad(t + pi)."""
+    f = diameter_function(BROST)
+    t = np.linspace(0, 2 * math.pi, 1001)
+    np.testing.assert_allclose(f(t), diameter(BROST, t), atol=1e-12)
+    np.testing.assert_allclose(f(t), f(t + math.pi), atol=1e-12)
+    # the minimum width is the altitude onto the longest edge, 72 / (12 sqrt 2)
+    longest = np.linalg.norm(BROST[2] - BROST[1])
+    a, b = BROST[1] - BROST[0], BROST[2] - BROST[0]
+    area = 0.5 * abs(a[0] * b[1] - a[1] * b[0])
+    assert float(np.min(f(np.linspace(0, math.pi, 200001)))) == pytest.approx(
+        2 * area / longest, abs=1e-7
+    )
+    # the maximum is the longest edge (6, 8) - (-6, -4)
+    assert float(np.max(f(t))) == pytest.approx(longest, abs=1e-4)
+
+
+def test_squeeze_function_of_the_brost_triangle() -> None:
+    """Exercise 7.14: the obtuse triangle has one stable squeeze per half-turn."""
+    s = squeeze_function(BROST)
+    assert s.order == 2 and s.stable.size == 2
+    edge = BROST[2] - BROST[1]  # longest edge, opposite the obtuse vertex (0, -4)
+    theta = math.atan2(edge[1], edge[0])
+    assert np.min(np.abs(np.remainder(s.stable - theta + 0.5, math.pi) - 0.5)) < 1e-12
+    plan = plan_squeezes(BROST)
+    assert len(plan.pusher_angles) == 1 and plan.complete
+    sim = simulate_squeeze(BROST, PHIS)
+    assert _spread(sim, math.pi, plan.final_orientation) < 1e-9
+
+
+def test_brost_triangle_radius_function_has_a_semi_stable_orientation() -> None:
+    """Exercise 7.17: a sinusoid's maximum on a breakpoint (the foot of the centre is a vertex)."""
+    p = push_function(BROST)
+    f = radius_function(BROST)
+    # at theta = 0 the edge y = -4 lies on the pusher and the centre is above its end (0, -4)
+    assert any(abs(math.remainder(d, 2 * math.pi)) < 1e-12 for d in p.stable)
+    assert float(f.derivative(0.0)) == pytest.approx(0.0, abs=1e-12)
+    plan = plan_pushes(BROST)
+    assert plan.complete
+    sim = simulate_plan(BROST, plan, PHIS)
+    assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
+
+
+def test_square_with_centre_at_a_vertex() -> None:
+    """Exercise 7.15: rad is 0 on a quarter turn (neutral), yet pushes still orient it."""
+    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    f = radius_function(square, [0, 0])
+    flat = np.linspace(1.5 * math.pi + 1e-3, 2 * math.pi - 1e-3, 50)
+    np.testing.assert_allclose(f(flat), 0.0, atol=1e-15)
+    p = push_function(square, [0, 0])
+    assert p.identity.sum() == 1
+    np.testing.assert_allclose(p(flat), flat, atol=1e-15)
+    # pushed on the pusher from the flat, the part only translates
+    np.testing.assert_allclose(
+        simulate_push(square, -flat, 0.0, [0, 0]), np.mod(-flat, 2 * math.pi), atol=1e-12
+    )
+    plan = plan_pushes(square, [0, 0])
+    assert plan.complete
+    sim = simulate_plan(square, plan, PHIS, [0, 0])
+    assert _spread(sim, 2 * math.pi, plan.final_orientation) < 1e-8
+
+
+def test_one_push_orients_a_part_with_a_single_stable_orientation() -> None:
+    """Exercise 7.16: a polygonal spiral about an interior centre has one stable edge."""
+    k = np.arange(12)
+    r = 1.2**k
+    spiral = np.c_[r * np.cos(k * math.pi / 6), r * np.sin(k * math.pi / 6)]
+    p = push_function(spiral)
+    assert p.stable.size == 1 and p.unstable.size == 1
+    plan = plan_pushes(spiral)
+    assert len(plan.pusher_angles) == 1 and plan.complete
+    assert _spread(simulate_push(spiral, PHIS), 2 * math.pi, plan.final_orientation) < 1e-9
+
+
+def test_symmetry_detection() -> None:
+    hexagon = [[math.cos(k * math.pi / 3), math.sin(k * math.pi / 3)] for k in range(6)]
+    assert rotational_symmetry(hexagon) == 6
+    assert push_function(hexagon).order == 6
+    plan = plan_pushes(hexagon)
+    assert plan.period == pytest.approx(math.pi / 3) and plan.part_symmetry == 6
+    sim = simulate_plan(hexagon, plan, PHIS)
+    assert _spread(sim, math.pi / 3, plan.final_orientation) < 1e-9
+    # an eccentric centre breaks the symmetry (section 7.4)
+    assert rotational_symmetry(hexagon, [0.1, 0.0]) == 1
+    assert push_function(hexagon, [0.1, 0.05]).order == 1
+    assert rotational_symmetry(RECT) == 2 and squeeze_function(RECT).order == 2
+
+
+def test_plan_orienting_reports_intervals_consistently() -> None:
+    rng = np.random.default_rng(3)
+    poly = _random_polygon(rng)
+    tf = push_function(poly, poly.mean(axis=0))
+    plan = plan_orienting(tf)
+    widths = plan.intervals[:, 1] - plan.intervals[:, 0]
+    assert widths[0] == pytest.approx(tf.period)
+    assert np.all(np.diff(widths) < 0)  # each earlier interval is wider
+    img = plan.images[:, 1] - plan.images[:, 0]
+    assert img[-1] == 0.0
+    np.testing.assert_allclose(plan.margins, 0.5 * (widths[1:] - img[:-1]))
+
+
+def test_bad_input() -> None:
+    with pytest.raises(ShapeError):
+        radius_function([[0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    with pytest.raises(ValidationError):
+        radius_function([[0, 0], [1, 1], [2, 2]])
+    with pytest.raises(ValidationError):
+        push_function([[0, 0], [1, 0]])
+    with pytest.raises(ValidationError):
+        plan_pushes(RECT, margin=-1.0)
+    with pytest.raises(ValidationError):
+        simulate_push(RECT, [0.0], step=0.0)
+    with pytest.raises(ShapeError):
+        radius(RECT, 0.0, centre=[0, 0, 0])
