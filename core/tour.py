@@ -189,6 +189,169 @@ def planar_instantaneous_center() -> TourResult:
     )
 
 
+# ---------------------------------------------------------------------------
+# Graphical methods of the oriented plane (sections 2.5, 5.5-5.9, 6.4, 7.5)
+# ---------------------------------------------------------------------------
+
+
+def _on_edge(a: list[float], b: list[float], t: float, mu: float = 0.0) -> Contact:
+    """A finger at ``a + t (b - a)`` pushing along the inward normal of the CCW edge ``a b``."""
+    pa, pb = np.array(a), np.array(b)
+    e = pb - pa
+    return Contact(pa + t * e, np.array([-e[1], e[0]]) / float(np.linalg.norm(e)), mu=mu)
+
+
+#: The triangle of figures 2.19b, 5.13, 5.17 and 6.10 (counter-clockwise), one finger per edge.
+_TRIANGLE = ([-1.5, -0.8], [1.5, -0.8], [0.0, 1.8])
+
+
+def _triangle_fingers(mu: float = 0.0) -> list[Contact]:
+    v = _TRIANGLE
+    return [_on_edge(list(v[i]), list(v[(i + 1) % 3]), 0.6, mu) for i in range(3)]
+
+
+def _peg(depth: float, mu: float = 0.5) -> list[Contact]:
+    return [Contact([-1.0, 0.0], [1.0, 0.0], mu=mu), Contact([1.0, -depth], [-1.0, 0.0], mu=mu)]
+
+
+def reuleaux_antiparallel() -> TourResult:
+    """Figures 2.19a, 5.13, 5.17 (left): two antiparallel fingers on the square [-1, 1]^2."""
+    from mechmanip.graphical import force_dual_hull, reuleaux
+
+    fingers = [Contact([-0.5, -1.0], [0.0, 1.0]), Contact([0.5, 1.0], [0.0, -1.0])]
+    r = reuleaux(fingers, box=(-2, 2, -2, 2))
+    d = force_dual_hull(fingers, box=(-3, 3, -3, 3))
+    strip = r.negative
+    ok = r.positive.shape[0] == 0 and strip.shape[0] == 4
+    ok = ok and bool(np.allclose(np.sort(np.unique(strip[:, 0])), [-0.5, 0.5]))
+    ok = ok and bool(np.allclose(np.degrees(r.ideal), [[-90, -90], [90, 90]]))
+    ok = ok and d.positive.shape[0] == 0 and bool(np.allclose(d.negative, [[-2, 0], [2, 0]]))
+    return TourResult(
+        "Reuleaux / force dual: two antiparallel fingers",
+        "section 2.5, figure 2.19a; section 5.8, figure 5.17 left",
+        f"- centres for {strip[:, 0].min():g} <= x <= {strip[:, 0].max():g} and ideal points "
+        f"at {', '.join(f'{a:g}' for a in np.degrees(r.ideal[:, 0]))} deg; force dual: - segment "
+        f"({d.negative[0, 0]:g}, 0)-({d.negative[1, 0]:g}, 0)",
+        "only clockwise rotations about centres between the normals (and translations along "
+        "them); the force dual is one segment of a single sign, its ends dual to the normals",
+        ok,
+    )
+
+
+def reuleaux_triangle() -> TourResult:
+    """Figures 2.19b, 5.17 (right): three fingers on a triangle leave a triangle of centres."""
+    from mechmanip.graphical import force_dual_hull, line_of_action, reuleaux
+
+    fingers = _triangle_fingers()
+    r = reuleaux(fingers)
+    lines = [line_of_action(c.normal_wrench()).covector for c in fingers]
+    corners = [np.cross(lines[i], lines[(i + 1) % 3]) for i in range(3)]
+    corners_xy = [h[:2] / h[2] for h in corners]
+    ok = r.negative.shape[0] == 0 and r.positive.shape[0] == 3 and r.ideal.shape[0] == 0
+    ok = ok and all(
+        min(float(np.linalg.norm(v - c)) for c in corners_xy) < 1e-9 for v in r.positive
+    )
+    d = force_dual_hull(fingers)
+    ok = ok and not d.covers_plane and d.generators.shape[0] == 3
+    return TourResult(
+        "Reuleaux: three fingers on a triangle",
+        "section 2.5, figure 2.19b; section 5.8, figure 5.17 right",
+        f"+ triangle of centres with vertices {np.round(r.positive, 3).tolist()}; force dual: "
+        f"a triangle, covers the plane: {d.covers_plane}",
+        "a triangle of centres of one sign, its vertices the intersections of the normals; "
+        "not immobilised",
+        ok,
+    )
+
+
+def block_on_table() -> TourResult:
+    """Figure 6.8: a block on a table (mu = 0.5) balances gravity, not a push beyond friction."""
+    from mechmanip.graphical import force_dual_hull, moment_labeling
+
+    block = [Contact([-1.0, 0.0], [0.0, 1.0], mu=0.5), Contact([1.0, 0.0], [0.0, 1.0], mu=0.5)]
+    m = moment_labeling(block)
+    d = force_dual_hull(block)
+    pushes = [0.0, 0.25, 0.5, 0.51, 1.0]
+    balanced = []
+    for p in pushes:  # gravity through (0, 0.5) and a push (p, 0) at (-1, 0.5)
+        load = np.array([p, -1.0, -0.5 * p])
+        balanced.append(m.contains_wrench(-load) and d.contains_wrench(-load))
+    expected = [abs(p) <= 0.5 for p in pushes]
+    return TourResult(
+        "moment labeling / force dual: block on a table",
+        "section 6.5, example 1, figure 6.8",
+        ", ".join(
+            f"push {p:g}: {'held' if b else 'moves'}" for p, b in zip(pushes, balanced, strict=True)
+        ),
+        "gravity is balanced; a sideways push is balanced while it is <= mu m g = 0.5",
+        balanced == expected,
+    )
+
+
+def frictional_triangle() -> TourResult:
+    """Figure 6.10: with friction the three-finger triangle is in force closure."""
+    from mechmanip.graphical import force_dual_hull, moment_labeling
+
+    grasp = _triangle_fingers(mu=0.5)
+    m = moment_labeling(grasp)
+    d = force_dual_hull(grasp)
+    frictionless = moment_labeling(_triangle_fingers())
+    ok = m.is_empty and d.covers_plane and not frictionless.is_empty
+    return TourResult(
+        "moment labeling: frictional triangle in force closure",
+        "section 6.5, example 3, figure 6.10",
+        f"mu = 0.5: + region {m.positive.shape[0]} vertices, - region {m.negative.shape[0]}, "
+        f"ideal arcs {m.ideal.shape[0]}; force dual covers the plane: {d.covers_plane}; "
+        f"mu = 0: labeling empty: {frictionless.is_empty}",
+        "both labeled regions empty: the resultants are all of wrench space (force closure); "
+        "without friction they are not",
+        ok,
+    )
+
+
+def wedged_and_jammed_peg() -> TourResult:
+    """Figures 7.28-7.29: a peg of width 2 touching both walls of its hole, mu = 0.5."""
+    from mechmanip.graphical import force_dual_hull, moment_labeling
+
+    depths = [0.5, 0.9, 1.1, 3.0]
+    wedged = [force_dual_hull(_peg(h)).covers_plane for h in depths]
+    jam = moment_labeling(_peg(3.0), box=(-6, 4, -6, 4))
+    p = np.array([-3.0, -1.0])  # Simunovic's point: the upper friction-cone edges meet there
+    has_p = min(float(np.linalg.norm(v - p)) for v in jam.negative) < 1e-9
+    lines = [-4.0, -3.0, -2.0, 0.0]
+    jams = [jam.contains_wrench(np.array([0.0, 1.0, x0])) for x0 in lines]
+    ok = wedged == [True, True, False, False] and has_p and jams == [True, True, False, False]
+    return TourResult(
+        "force dual / moment labeling: wedged and jammed peg",
+        "section 7.5, figures 7.27-7.29",
+        f"force closure (wedged) at depths {depths}: {wedged}; at depth 3, P = (-3, -1) is a "
+        f"vertex: {has_p}; downward push along x = {lines} jams: {jams}",
+        "wedged (force closure) iff each friction cone holds the other contact, depth < 2 mu "
+        "= 1; jammed peg: P is a labeling vertex and a push passing left of P is balanced",
+        ok,
+    )
+
+
+def closure_arrangements_example() -> TourResult:
+    """Figure 5.19: irreducible arrangements of 4, 5 and 6 oriented points that cover the plane."""
+    from mechmanip.graphical import closure_arrangements, covers_oriented_plane
+
+    sizes, ok = [], True
+    for pts in closure_arrangements().values():
+        sizes.append(len(pts))
+        ok = ok and covers_oriented_plane(pts).holds
+        ok = ok and not any(
+            covers_oriented_plane(np.delete(pts, i, axis=0)).holds for i in range(len(pts))
+        )
+    return TourResult(
+        "oriented plane: irreducible closure arrangements",
+        "section 5.8, figure 5.19",
+        f"arrangements of {sorted(sizes)} points cover the plane, none with a point removed",
+        "irreducible arrangements have 4, 5 or 6 points",
+        ok and sorted(set(sizes)) == [4, 5, 6],
+    )
+
+
 EXAMPLES: list[TourExample] = [
     cube_face_diagonals,
     six_fingers_on_cube,
@@ -196,6 +359,12 @@ EXAMPLES: list[TourExample] = [
     frictionless_contact_wrench,
     planar_instantaneous_center,
     grubler_mobility,
+    reuleaux_antiparallel,
+    reuleaux_triangle,
+    closure_arrangements_example,
+    block_on_table,
+    frictional_triangle,
+    wedged_and_jammed_peg,
 ]
 
 

@@ -1,0 +1,154 @@
+"""The graphical-method drawings render (Agg) and draw what the regions hold."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from matplotlib.axes import Axes
+from matplotlib.patches import Polygon
+
+from mechmanip import Contact
+from mechmanip.errors import ValidationError
+from mechmanip.graphical import (
+    force_dual_hull,
+    moment_labeling,
+    oriented_hull,
+    reuleaux,
+    zigzag_locus,
+)
+from mechmanip.plotting import (
+    plot_cone_region,
+    plot_contacts,
+    plot_force_dual,
+    plot_moment_labels,
+    plot_reuleaux,
+    plot_zigzag,
+)
+
+SQUARE = [[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]]
+ANTIPARALLEL = [Contact([-0.5, -1.0], [0.0, 1.0]), Contact([0.5, 1.0], [0.0, -1.0])]
+TRIANGLE = np.array([[-1.5, -0.8], [1.5, -0.8], [0.0, 1.8]])
+
+
+def edge_contact(i: int, mu: float = 0.0) -> Contact:
+    a, b = TRIANGLE[i], TRIANGLE[(i + 1) % 3]
+    e = b - a
+    return Contact(a + 0.6 * e, np.array([-e[1], e[0]]) / np.linalg.norm(e), mu=mu)
+
+
+@pytest.fixture(autouse=True)
+def _close_figures() -> Iterator[None]:
+    yield
+    plt.close("all")
+
+
+def render(ax: Axes) -> None:
+    ax.figure.canvas.draw()
+
+
+def labelled(ax: Axes, label: str) -> list[object]:
+    return [a for a in [*ax.patches, *ax.lines] if a.get_label() == label]
+
+
+def test_region_polygons_are_drawn_as_computed() -> None:
+    region = reuleaux(ANTIPARALLEL, box=(-2, 2, -2, 2))
+    ax = plot_cone_region(region)
+    render(ax)
+    (neg,) = labelled(ax, "negative region")
+    assert isinstance(neg, Polygon) and np.allclose(neg.get_xy()[:-1], region.negative)
+    assert labelled(ax, "positive region") == []
+    assert len(labelled(ax, "ideal points")) == 2  # the two ends of the strip at infinity
+    assert "−" in [t.get_text() for t in ax.texts]
+
+
+def test_segment_point_and_whole_plane_regions() -> None:
+    seg = oriented_hull([[0, 0, 1], [1, 0, 1]], box=(-2, 2, -2, 2))
+    ax = plot_cone_region(seg)
+    render(ax)
+    (line,) = labelled(ax, "positive region")
+    assert np.allclose(np.column_stack(line.get_data()), seg.positive)
+    whole = oriented_hull([[0, 0, 1], [0, 0, -1], [1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]])
+    ax = plot_cone_region(whole)
+    render(ax)
+    assert any("whole oriented plane" in t.get_text() for t in ax.texts)
+    empty = moment_labeling([edge_contact(i, mu=0.5) for i in range(3)])  # figure 6.10
+    ax = plot_cone_region(empty)
+    render(ax)
+    assert any("empty" in t.get_text() for t in ax.texts)
+    assert labelled(ax, "positive region") == labelled(ax, "negative region") == []
+    with pytest.raises(ValidationError):
+        plot_cone_region("region")
+
+
+def test_plot_reuleaux_draws_normals_labels_and_region() -> None:
+    _fig, ax = plt.subplots()
+    out = plot_reuleaux(ANTIPARALLEL, ax, outline=SQUARE, box=(-3, 3, -3, 3))
+    assert out is ax
+    render(ax)
+    texts = [t.get_text() for t in ax.texts]
+    assert texts.count("+") >= 2 and texts.count("−") >= 3  # per-normal labels + region label
+    assert len(labelled(ax, "line")) == 2 and len(labelled(ax, "outline")) == 1
+    assert len(labelled(ax, "negative region")) == 1
+
+
+def test_plot_moment_labels_with_friction_cones() -> None:
+    block = [Contact([-1.0, 0.0], [0.0, 1.0], mu=0.5), Contact([1.0, 0.0], [0.0, 1.0], mu=0.5)]
+    ax = plot_moment_labels(block, outline=[[-1, 0], [1, 0], [1, 1], [-1, 1]])
+    render(ax)
+    assert len(labelled(ax, "friction cone")) == 2
+    assert len(labelled(ax, "line")) == 4
+    region = moment_labeling(block)
+    for name, poly in (("positive region", region.positive), ("negative region", region.negative)):
+        drawn = labelled(ax, name)
+        assert len(drawn) == (1 if poly.shape[0] else 0)
+    # wrench rows instead of contacts
+    ax = plot_moment_labels(np.array([[0.0, 1.0, 0.5], [0.0, -1.0, 0.5]]), outline=SQUARE)
+    render(ax)
+    assert len(labelled(ax, "line")) == 2
+
+
+def test_plot_force_dual_marks_duals_and_hull() -> None:
+    contacts = [edge_contact(i) for i in range(3)]
+    ax = plot_force_dual(contacts, outline=TRIANGLE)
+    render(ax)
+    region = force_dual_hull(contacts)
+    assert labelled(ax, "origin")
+    markers = labelled(ax, "positive") + labelled(ax, "negative")
+    assert sum(len(m.get_xdata()) for m in markers) == 3
+    (poly,) = labelled(ax, "positive region")
+    assert np.allclose(poly.get_xy()[:-1], region.positive)
+
+
+def test_plot_force_dual_with_ideal_duals() -> None:
+    # a normal through the origin has an ideal dual
+    ax = plot_force_dual([Contact([0.0, -1.0], [0.0, 1.0]), Contact([1.0, 0.0], [-1.0, 0.0])])
+    render(ax)
+    assert len(labelled(ax, "ideal dual")) == 2
+
+
+def test_plot_zigzag_breaks_at_infinity() -> None:
+    z = zigzag_locus(SQUARE)  # normals through the origin send the locus to infinity
+    ax = plot_zigzag(z)
+    render(ax)
+    plus, minus = labelled(ax, "zigzag +"), labelled(ax, "zigzag −")
+    assert plus and minus
+    assert any(np.isnan(np.asarray(line.get_xdata(), dtype=float)).any() for line in plus + minus)
+    with pytest.raises(ValidationError):
+        plot_zigzag(SQUARE)
+
+
+def test_plot_contacts_arrows_point_along_normals() -> None:
+    c = Contact([0.0, 0.0], [0.0, 1.0], mu=0.3)
+    ax = plot_contacts([c], length=1.0)
+    render(ax)
+    (arrow,) = [t for t in ax.texts if hasattr(t, "xyann")]
+    assert np.allclose(arrow.xy, [0.0, 0.0]) and np.allclose(arrow.xyann, [0.0, -1.0])
+    with pytest.raises(ValidationError):
+        plot_contacts([Contact([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])])
