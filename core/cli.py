@@ -37,6 +37,8 @@ Exit codes
     An internal error (a bug: please report the message).
 130
     Interrupted (Ctrl-C); ``simulate`` leaves no partial output file.
+141
+    Standard output was closed early (e.g. piped into ``head``).
 
 Examples
 --------
@@ -69,6 +71,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from mechmanip.scene import Scene
 
 __all__ = [
+    "EXIT_BROKEN_PIPE",
     "EXIT_CHECK_FAILED",
     "EXIT_INTERNAL",
     "EXIT_INTERRUPTED",
@@ -85,13 +88,15 @@ EXIT_USAGE = 2
 EXIT_SOLVER = 3
 EXIT_INTERNAL = 4
 EXIT_INTERRUPTED = 130
+EXIT_BROKEN_PIPE = 141
 
 #: Runs with fewer steps than this show no progress bar.
 _PROGRESS_MIN_STEPS = 200
 
 _EPILOG = (
     "exit codes: 0 success (yes or no, printed); 1 --check given and the answer is no; "
-    "2 bad usage or scene file; 3 solver failure; 4 internal error; 130 interrupted"
+    "2 bad usage or scene file; 3 solver failure; 4 internal error; 130 interrupted; "
+    "141 stdout closed early"
 )
 
 
@@ -547,11 +552,14 @@ def _simulate(args: argparse.Namespace) -> int:
     duration = settings.duration if args.duration is None else args.duration
     if duration < 0:
         raise ValidationError(f"--duration: expected a number >= 0, got {duration:g}")
-    steps = round(duration / settings.h)
     from mechmanip.scene import MAX_STEPS
 
-    if steps > MAX_STEPS:
-        raise ValidationError(f"--duration: expected at most {MAX_STEPS} steps, got {steps}")
+    if duration / settings.h > MAX_STEPS:
+        raise ValidationError(
+            f"--duration: expected at most {MAX_STEPS} steps of h = {settings.h:g}, "
+            f"got {duration / settings.h:.3g}"
+        )
+    steps = round(duration / settings.h)
     sim = scene.simulator()
     from tqdm import tqdm
 
@@ -679,27 +687,43 @@ def _pose_n(scene: Scene) -> int:
 
 
 def _plot_trajectory(scene: Scene, data: Any) -> Any:
-    """Two panels: the path of each body's frame origin, and its angle (or height) in time."""
+    """Two panels: each body's path (planar bodies drawn at start and end), and its pose in time."""
     from matplotlib.figure import Figure
 
-    figure = Figure(figsize=(9, 4))
+    figure = Figure(figsize=(10, 4))
     path_ax, time_ax = figure.subplots(1, 2)
     per = (data.shape[1] - 3) // len(scene.bodies)
+    coords = ("x", "y", "theta") if scene.dim == 2 else ("x", "y", "z")
     for i, b in enumerate(scene.bodies):
         x, y = data[:, 1 + i * per], data[:, 2 + i * per]
-        path_ax.plot(x, y, label=b.name)
-        path_ax.plot(x[:1], y[:1], "o", color=path_ax.lines[-1].get_color())
-        if scene.dim == 2:
-            time_ax.plot(data[:, 0], data[:, 3 + i * per], label=f"{b.name} theta")
-        else:
-            time_ax.plot(data[:, 0], data[:, 3 + i * per], label=f"{b.name} z")
+        (line,) = path_ax.plot(x, y, label=f"{b.name} (frame origin)")
+        if scene.dim == 2 and b.shape in ("box", "polygon"):
+            local = np.asarray(b.points) + np.asarray(b.centroid)
+            for row, style in ((data[0], ":"), (data[-1], "-")):
+                ox, oy, th = row[1 + i * per : 4 + i * per]
+                c, s = math.cos(th), math.sin(th)
+                world = local @ np.array([[c, s], [-s, c]]) + [ox, oy]
+                closed = np.vstack((world, world[:1]))
+                path_ax.plot(closed[:, 0], closed[:, 1], style, color=line.get_color(), lw=1)
+        for k, name in enumerate(coords):
+            time_ax.plot(data[:, 0], data[:, 1 + i * per + k], label=f"{b.name}.{name}")
+    reach = 1.0 + max(float(np.abs(np.asarray(b.points)).max()) + b.radius for b in scene.bodies)
+    reach += float(np.abs(data[:, 1:3]).max())
+    for f in scene.fixed if scene.dim == 2 else ():  # fixed half-spaces as wall segments
+        n = np.asarray(f.normal)
+        foot = n * f.offset
+        t = np.array([-n[1], n[0]])
+        s0 = -float(foot @ t)
+        span = np.vstack((foot + (s0 - reach) * t, foot + (s0 + reach) * t))
+        span = np.clip(span, -reach, reach)
+        path_ax.plot(span[:, 0], span[:, 1], color="0.4", lw=2)
     path_ax.set_xlabel("x")
     path_ax.set_ylabel("y")
     path_ax.set_aspect("equal", adjustable="datalim")
-    path_ax.set_title("paths (o: start)")
-    path_ax.legend()
+    path_ax.set_title("paths (dotted: start, solid: end)")
+    path_ax.legend(loc="upper right")
     time_ax.set_xlabel("t (s)")
-    time_ax.set_title(scene.info.name or Path(scene.source).name)
+    time_ax.set_title(scene.info.name or Path(scene.source).name, fontsize="medium")
     time_ax.legend()
     figure.tight_layout()
     return figure
@@ -883,6 +907,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         _error("interrupted")
         return EXIT_INTERRUPTED
+    except BrokenPipeError:  # stdout closed early (e.g. piped into head): stop quietly
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_BROKEN_PIPE
     except SolverError as exc:
         _error(f"solver failure: {exc}")
         return EXIT_SOLVER

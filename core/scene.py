@@ -128,6 +128,8 @@ MAX_ITEMS = 10_000
 MAX_BYTES = 2_000_000
 #: Largest number of simulation steps (``duration / h``).
 MAX_STEPS = 10_000_000
+#: Shortest time step accepted.
+_MIN_STEP = 1e-9
 #: Shortest normal or direction accepted (it is normalised).
 _MIN_NORM = 1e-9
 
@@ -546,10 +548,6 @@ def _reject_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return out
 
 
-def _reject_constant(name: str) -> NoReturn:
-    raise ValueError(f"non-finite number {name}")
-
-
 def _one_line(text: str) -> str:
     return " ".join(text.split())
 
@@ -589,9 +587,8 @@ def parse_scene(text: str, *, source: str = "<scene>", format: str = "toml") -> 
         if format == "toml":
             raw: Any = tomllib.loads(text)
         elif format == "json":
-            raw = json.loads(
-                text, object_pairs_hook=_reject_duplicates, parse_constant=_reject_constant
-            )
+            # NaN and Infinity parse to floats; the field checks reject them by name
+            raw = json.loads(text, object_pairs_hook=_reject_duplicates)
         else:
             raise SceneError(f"{source}: expected format 'toml' or 'json', got {format!r}")
     except SceneError:
@@ -630,7 +627,7 @@ def _type_name(value: Any) -> Any:
     if isinstance(value, Mapping):
         return _Raw("a table")
     if isinstance(value, list):
-        return _Raw(f"a list of {len(value)} items")
+        return _Raw("a list of " + _count(len(value), "item"))
     return value
 
 
@@ -654,8 +651,9 @@ class _Reader:
         allowed = set(required) | set(optional)
         for key in value:
             if key not in allowed:
-                keys = ", ".join(sorted(allowed))
-                self.fail(_join(path, str(key)), f"no such field (allowed: {keys})", show=False)
+                keys = ", ".join(sorted(allowed)) or "none"
+                where = _join(path, str(key))
+                raise SceneError(f"{self.source}: {where}: unknown field; expected one of: {keys}")
         for key in required:
             if key not in value:
                 self.fail(_join(path, key), "a value (this field is required)", show=False)
@@ -665,7 +663,7 @@ class _Reader:
         if not isinstance(value, list):
             self.fail(path, "a list", _type_name(value))
         if len(value) > max_items:
-            self.fail(path, f"at most {max_items} items", _Raw(f"{len(value)} items"))
+            self.fail(path, f"at most {max_items} items", _Raw(_count(len(value), "item")))
         return value
 
     def real(
@@ -728,7 +726,7 @@ class _Reader:
         if not isinstance(value, list):
             self.fail(path, f"a list of {_sizes(sizes)} numbers", _type_name(value))
         if len(value) not in sizes:
-            self.fail(path, f"a list of {_sizes(sizes)} numbers", _Raw(f"{len(value)} items"))
+            self.fail(path, f"a list of {_sizes(sizes)} numbers", _Raw(_count(len(value), "item")))
         out = tuple(self.real(v, f"{path}[{i}]") for i, v in enumerate(value))
         if nonzero and math.sqrt(sum(x * x for x in out)) < _MIN_NORM:
             self.fail(path, "a non-zero vector", value)
@@ -944,7 +942,11 @@ class _Reader:
             rows = self.items(t["vertices"], f"{path}.vertices", max_items=1000)
             verts = [self.vector(v, f"{path}.vertices[{i}]", (2,)) for i, v in enumerate(rows)]
             if len(verts) < 3:
-                self.fail(f"{path}.vertices", "at least 3 vertices", _Raw(f"{len(verts)} vertices"))
+                self.fail(
+                    f"{path}.vertices",
+                    "at least 3 vertices",
+                    _Raw(_count(len(verts), "vertex", "vertices")),
+                )
             dim = 2
             area, cxy, j_centroid = _polygon_moments(np.array(verts))
             if not _simple_polygon(np.array(verts)) or area <= 0.0:
@@ -1024,7 +1026,7 @@ class _Reader:
             ("h", "duration", "gravity", "method", "edges", "activation", "impact_speed"),
         )
         d = SimulationSettings()
-        h = self.real(t.get("h", d.h), "simulation.h", lo=0.0, hi=1.0, lo_open=True)
+        h = self.real(t.get("h", d.h), "simulation.h", lo=_MIN_STEP, hi=1.0)
         duration = self.real(t.get("duration", d.duration), "simulation.duration", lo=0.0)
         gravity = None
         if "gravity" in t:
@@ -1046,6 +1048,10 @@ class _Reader:
                 t.get("torque_scale", d.torque_scale), "analysis.torque_scale", lo=0.0, lo_open=True
             ),
         )
+
+
+def _count(n: int, one: str, many: str | None = None) -> str:
+    return f"{n} {one}" if n == 1 else f"{n} {many or one + 's'}"
 
 
 def _join(path: str, key: str) -> str:

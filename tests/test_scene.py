@@ -230,7 +230,10 @@ GOOD = "[[contacts]]\npoint = [1.0, 0.0]\nnormal = [-1.0, 0.0]\nmu = 0.5\n"
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        (GOOD + "colour = 1\n", "s.toml: contacts[0].colour: expected no such field"),
+        (
+            GOOD + "colour = 1\n",
+            "s.toml: contacts[0].colour: unknown field; expected one of: model, mu, normal, point",
+        ),
         ("[[contacts]]\npoint = [1.0, 0.0]\n", "contacts[0].normal: expected a value"),
         (GOOD.replace("0.5", '"high"'), 'contacts[0].mu: expected a number, got "high"'),
         (GOOD.replace("0.5", "true"), "contacts[0].mu: expected a number, got true"),
@@ -251,7 +254,7 @@ GOOD = "[[contacts]]\npoint = [1.0, 0.0]\nnormal = [-1.0, 0.0]\nmu = 0.5\n"
         (GOOD[:40], "s.toml: cannot parse TOML"),
         ("contacts = 3\n", "contacts: expected a list, got 3"),
         ("[scene]\ndim = 4\n", "scene.dim: expected an integer in [2, 3], got 4"),
-        ("[simulation]\nh = 0\n", "simulation.h: expected a number > 0, got 0"),
+        ("[simulation]\nh = 0\n", "simulation.h: expected a number >= 1e-09, got 0"),
         ("[simulation]\nmethod = 'euler'\n", "simulation.method: expected one of"),
         ("[[bodies]]\nname = 'b'\nshape = 'disc'\nradius = 1.0\n", "bodies[0].mass: expected"),
         (
@@ -288,7 +291,9 @@ def test_json_specific_errors() -> None:
     dup = '{"contacts": [], "contacts": []}'
     with pytest.raises(SceneError, match="duplicate key 'contacts'"):
         parse_scene(dup, source="s.json", format="json")
-    with pytest.raises(SceneError, match="non-finite number NaN"):
+    with pytest.raises(
+        SceneError, match=r"analysis\.torque_scale: expected a finite number, got nan"
+    ):
         parse_scene('{"analysis": {"torque_scale": NaN}}', source="s.json", format="json")
     with pytest.raises(SceneError, match="magnitude at most"):
         parse_scene('{"analysis": {"torque_scale": 1' + "0" * 400 + "}}", format="json")
