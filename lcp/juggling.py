@@ -46,7 +46,7 @@ from typing import Any
 
 import numpy as np
 from scipy.optimize import brentq
-from tqdm.auto import tqdm
+from tqdm import tqdm
 
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ValidationError
