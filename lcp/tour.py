@@ -13,16 +13,31 @@ import math
 
 import numpy as np
 
+from mechmanip.contact import Contact
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
 from mechmanip.lcp.lemke import all_lcp_solutions, lemke
+from mechmanip.lcp.modes import (
+    DynamicsStatus,
+    PlanarBody,
+    contact_mode_arrangement,
+    mode_dynamics,
+    mode_wrench_cone,
+)
+from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tilt_plan
 from mechmanip.tour import TourExample, TourResult
 
 __all__ = [
     "EXAMPLES",
+    "allen_wrench_contact_modes",
     "ball_bounce_height",
     "lemke_nonunique_lcp",
+    "rsrs_not_by_tilting",
     "sliding_block_on_incline",
     "sliding_box_stopping_distance",
+    "sliding_rod_inconsistency",
+    "standing_rod_indeterminacy",
+    "tray_tilt_plan",
+    "tray_tilting_corner_modes",
 ]
 
 G = 9.81
@@ -124,9 +139,151 @@ def ball_bounce_height() -> TourResult:
     )
 
 
+def _rod(theta: float, mu: float) -> PlanarBody:
+    end = [-4.0 * math.cos(theta), -4.0 * math.sin(theta)]
+    return PlanarBody(1.0, 1.0, [Contact(end, [0.0, 1.0], mu=mu)])
+
+
+def sliding_rod_inconsistency() -> TourResult:
+    """The sliding rod has no consistent contact mode (figure 8.6, eq. 8.127).
+
+    Examples
+    --------
+    >>> sliding_rod_inconsistency().agrees
+    True
+    """
+    t, mu = math.radians(30), math.tan(math.radians(75))
+    r = mode_dynamics(_rod(t, mu), [0.0, -G, 0.0], velocity=[-1.0, 0.0, 0.0])
+    return TourResult(
+        "sliding rod: Painleve inconsistency",
+        "section 8.8, eq. 8.127; m = I = 1, l = 4, theta = 30 deg, friction angle 75 deg",
+        f"{r.status.value}: consistent modes {list(r.modes)} of candidates {list(r.candidates)}",
+        "no contact mode works (inconsistent)",
+        r.status is DynamicsStatus.INCONSISTENT,
+    )
+
+
+def standing_rod_indeterminacy() -> TourResult:
+    """The motionless rod with gravity along -x can skim down or pivot (figure 8.7).
+
+    Examples
+    --------
+    >>> standing_rod_indeterminacy().agrees
+    True
+    """
+    t, mu = math.radians(30), math.tan(math.radians(75))
+    r = mode_dynamics(_rod(t, mu), [-G, 0.0, 0.0])
+    fn = G * 16.0 * math.sin(t) * math.cos(t) / (1.0 + 16.0)  # g m^2 l^2 sin cos / (I + m l^2)
+    fixed = [s for s in r.solutions if s.mode == "f"]
+    ok = r.status is DynamicsStatus.INDETERMINATE and r.modes == ("f", "l") and bool(fixed)
+    ok = ok and abs(float(fixed[0].forces[0, 1]) - fn) < 1e-9 * fn
+    return TourResult(
+        "standing rod: frictional indeterminacy",
+        "section 8.8, figure 8.7, eq. 8.128-8.134 (same rod, gravity along -x)",
+        f"{r.status.value}: modes {list(r.modes)}; fixed-mode normal force "
+        f"{float(fixed[0].forces[0, 1]) if fixed else float('nan'):.6f}",
+        f"left sliding with no force, or fixed with fn = {fn:.6f}",
+        ok,
+    )
+
+
+#: The modes written in the cells of figure 8.8.
+FIGURE_8_8 = (
+    "fsss", "llss", "lsss", "rsrs", "rsss", "slsl", "slss", "ssrr", "ssrs", "sssf", "sssl",
+    "sssr", "ssss",
+)  # fmt: skip
+
+
+def allen_wrench_contact_modes() -> TourResult:
+    """Reuleaux's method for contact modes: the allen wrench in the corner (figure 8.8).
+
+    Examples
+    --------
+    >>> allen_wrench_contact_modes().agrees
+    True
+    """
+    arr = contact_mode_arrangement(allen_wrench().contacts("corner"))
+    return TourResult(
+        "allen wrench in the corner: kinematically feasible contact modes",
+        "section 8.10, figure 8.8 (contacts numbered counter-clockwise from the left wall's top)",
+        f"{len(arr.modes)} modes: {' '.join(arr.modes)}",
+        f"{len(FIGURE_8_8)} modes: {' '.join(FIGURE_8_8)}",
+        arr.modes == FIGURE_8_8,
+    )
+
+
+def rsrs_not_by_tilting() -> TourResult:
+    """Mode rsrs needs applied wrenches whose force duals form a finite triangle (figure 8.9).
+
+    Examples
+    --------
+    >>> rsrs_not_by_tilting().agrees
+    True
+    """
+    w = allen_wrench()
+    cone = mode_wrench_cone(w.planar_body("corner"), "rsrs")
+    moments = cone.about_com()[:, 2]
+    tilt = tilt_mode_map(w, "corner").modes
+    ok = cone.generators.shape[0] == 3 and bool(np.all(moments > 0)) and "rsrs" not in tilt
+    return TourResult(
+        "allen wrench mode rsrs: force-dual triangle",
+        "sections 8.10 and 10.1, figure 8.9",
+        f"{cone.generators.shape[0]} force duals, all on the + sheet: {bool(np.all(moments > 0))}; "
+        f"rsrs produced by tilting: {'rsrs' in tilt}",
+        "a triangle that misses the line at infinity: no tilt produces rsrs",
+        ok,
+    )
+
+
+def tray_tilting_corner_modes() -> TourResult:
+    """Only ssrr, llss, ssss and ffff can be produced by tilting the tray (figure 10.3).
+
+    Examples
+    --------
+    >>> tray_tilting_corner_modes().agrees
+    True
+    """
+    m = tilt_mode_map(allen_wrench(), "corner")
+    return TourResult(
+        "tray tilting: modes of the wrench in the corner",
+        "section 10.1, figure 10.3",
+        " ".join(m.modes),
+        "ffff llss ssrr ssss",
+        m.modes == ("ffff", "llss", "ssrr", "ssss"),
+    )
+
+
+def tray_tilt_plan() -> TourResult:
+    """A tilt range that brings the wrench into the corner from either start (figure 10.4).
+
+    Examples
+    --------
+    >>> tray_tilt_plan().agrees
+    True
+    """
+    w = allen_wrench()
+    plan = tilt_plan(w)
+    runs = [simulate_tilt(w, start, plan.direction) for start in ("corner", "wall")]
+    lo, hi = math.degrees(plan.start), math.degrees(plan.start + plan.width)
+    return TourResult(
+        "tray tilting plan, verified by Stewart-Trinkle simulation",
+        "section 10.1, figure 10.4 (combined map); tilt 0.2 rad, wrench 5 cm from the corner",
+        f"tilt directions ({lo:.2f}, {hi:.2f}) deg; at {math.degrees(plan.direction):.2f} deg "
+        f"in the corner from corner / wall: {runs[0].in_corner} / {runs[1].in_corner}",
+        "a range of tilt angles that reaches the corner from both starts",
+        plan.width > 0 and all(r.in_corner for r in runs),
+    )
+
+
 EXAMPLES: list[TourExample] = [
     lemke_nonunique_lcp,
     sliding_block_on_incline,
     sliding_box_stopping_distance,
     ball_bounce_height,
+    sliding_rod_inconsistency,
+    standing_rod_indeterminacy,
+    allen_wrench_contact_modes,
+    rsrs_not_by_tilting,
+    tray_tilting_corner_modes,
+    tray_tilt_plan,
 ]

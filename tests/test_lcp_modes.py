@@ -292,10 +292,10 @@ def test_figure_8_9_rsrs_is_a_triangle_of_force_duals_off_the_line_at_infinity()
 
 @pytest.mark.parametrize("mode", ["rsrs", "ssrr", "llss", "ssss", "lsss", "ffff", "sssf"])
 def test_wrench_cone_membership_agrees_with_solve_mode(mode: str) -> None:
+    """Independent: non-negative least squares on the generators against the linear programme."""
     body = allen_wrench().planar_body("corner")
     cone = mode_wrench_cone(body, mode)
     rng = np.random.default_rng(5)
-    c = body.com
     hits = 0
     for _ in range(60):
         w = rng.normal(size=3) * [1.0, 1.0, 0.03]
@@ -303,19 +303,9 @@ def test_wrench_cone_membership_agrees_with_solve_mode(mode: str) -> None:
             w = cone.generators.T @ rng.uniform(0, 1, cone.generators.shape[0])
             w += rng.normal(size=3) * 1e-3
         consistent = solve_mode(body, mode, w).consistent
-        assert consistent == cone.contains(w) or _near_boundary(cone, w)
+        assert consistent == cone.contains(w)
         hits += consistent
-    del c
-    assert hits > 0 or mode in ("rsrs", "sssf")
-
-
-def _near_boundary(cone: object, w: np.ndarray) -> bool:
-    from mechmanip.lcp.modes import ModeWrenchCone
-
-    assert isinstance(cone, ModeWrenchCone)
-    rng = np.random.default_rng(0)
-    probes = {cone.contains(w + 1e-6 * np.linalg.norm(w) * rng.normal(size=3)) for _ in range(20)}
-    return len(probes) == 2
+    assert 0 < hits < 60
 
 
 def test_wrench_cone_of_an_infeasible_mode_is_rejected() -> None:

@@ -1,0 +1,88 @@
+"""Plots of contact modes, force duals, the sliding rod and tray tilting (Agg backend)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from matplotlib.axes import Axes
+
+from mechmanip.errors import ValidationError
+from mechmanip.lcp.modes import mode_wrench_cone
+from mechmanip.lcp.plots import (
+    plot_allen_wrench,
+    plot_mode_arrangement,
+    plot_mode_wrench_cone,
+    plot_sliding_rod_consistency,
+    plot_tilt_map,
+    plot_tilt_simulation,
+)
+from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map
+
+WRENCH = allen_wrench()
+
+
+@pytest.fixture(autouse=True)
+def _close_figures() -> Iterator[None]:
+    yield
+    plt.close("all")
+
+
+def render(ax: Axes) -> None:
+    ax.figure.canvas.draw()
+
+
+def test_arrangement_labels_the_modes_of_figure_8_8() -> None:
+    ax = plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.07)
+    render(ax)
+    labels = {t.get_text() for t in ax.texts}
+    assert {"ssss", "lsss", "rsrs", "fsss"} <= labels  # regions, segments and points (+ sheet)
+    ax = plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.07, sheet=-1)
+    assert {"sssf", "sssr"} <= {t.get_text() for t in ax.texts}  # clockwise about contact 4
+    with pytest.raises(ValidationError):
+        plot_mode_arrangement(WRENCH.contacts("corner"), sheet=0)
+
+
+def test_wrench_cone_triangle_has_the_force_duals_as_corners() -> None:
+    cone = mode_wrench_cone(WRENCH.planar_body(), "rsrs")
+    ax = plot_mode_wrench_cone(cone)
+    render(ax)
+    (tri,) = ax.patches
+    corners = np.asarray(tri.get_xy())[:3]  # type: ignore[attr-defined]
+    expected = np.array([d.euclidean for d in cone.force_duals])
+    assert sorted(map(tuple, corners.round(9))) == sorted(map(tuple, expected.round(9)))
+
+
+def test_sliding_rod_plot_marks_the_book_case_inconsistent() -> None:
+    ax = plot_sliding_rod_consistency(n=5, mark=(30.0, 75.0))
+    render(ax)
+    bad = ax.lines[0]
+    assert bad.get_label() == "no consistent mode"
+    assert len(np.asarray(bad.get_xydata())) > 0
+
+
+def test_tilt_map_wedges_cover_the_circle() -> None:
+    m = tilt_mode_map(WRENCH, "corner")
+    ax = plot_tilt_map(m)
+    render(ax)
+    widths = [p.theta2 - p.theta1 for p in ax.patches]  # type: ignore[attr-defined]
+    assert sum(widths) == pytest.approx(360.0)
+
+
+def test_wrench_and_simulation_drawings() -> None:
+    ax = plot_allen_wrench(WRENCH, "wall")
+    assert [t.get_text() for t in ax.texts] == ["3", "4"]
+    run = simulate_tilt(WRENCH, "wall", 1.2 * math.pi, duration=0.3)
+    ax = plot_tilt_simulation(WRENCH, run, frames=4)
+    render(ax)
+    assert len(ax.patches) == 4
+    np.testing.assert_allclose(np.asarray(ax.lines[0].get_xydata())[-1], run.final_pose[:2])
+    with pytest.raises(ValidationError):
+        plot_allen_wrench(WRENCH, "ceiling")
