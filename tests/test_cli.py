@@ -253,6 +253,53 @@ def test_allen_wrench_slides_into_the_corner(
     assert sorted(p.name for p in tmp_path.iterdir()) == ["wrench.csv", "wrench.png"]
 
 
+def test_box_on_incline_slides_iff_tan_above_mu(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    path = EXAMPLES / "box_slides_down_incline.toml"
+    final = run_json(capsys, "simulate", path)["final"]["box"]
+    speed = math.hypot(*final["velocity"][:2])
+    assert speed == pytest.approx(9.81 * (math.sin(0.5) - 0.3 * math.cos(0.5)) * 0.5, rel=1e-6)
+    assert final["pose"][2] == pytest.approx(0.5, abs=1e-9) and final["velocity"][2] == 0.0
+    sticky = tmp_path / "sticky.toml"
+    sticky.write_text(path.read_text().replace("mu = 0.3", "mu = 0.6"))
+    final = run_json(capsys, "simulate", sticky)["final"]["box"]
+    assert math.hypot(*final["velocity"]) < 1e-9
+
+
+def test_box_rests_on_a_fixed_box(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    f = tmp_path / "stack.toml"
+    f.write_text(
+        "[[bodies]]\nname = 'table'\nshape = 'box'\nsize = [2.0, 0.5]\nmass = 1.0\nfixed = true\n"
+        "[[bodies]]\nname = 'block'\nshape = 'box'\nsize = [0.4, 0.2]\nmass = 1.0\nmu = 0.5\n"
+        "[[initial]]\nbody = 'block'\npose = [0.3, 0.35, 0.0]\n"
+        "[simulation]\nh = 0.01\nduration = 0.3\ngravity = [0.0, -9.81]\n"
+    )
+    final = run_json(capsys, "simulate", f)["final"]
+    np.testing.assert_allclose(final["table"]["pose"], [0, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(final["block"]["pose"], [0.3, 0.35, 0.0], atol=1e-6)
+
+
+def test_spatial_soft_fingers_with_exact_cones(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """Two soft fingers squeezing a sphere: closure with torsion, not without (Clarabel cones)."""
+    f = tmp_path / "pinch.toml"
+    base = (
+        "[analysis]\nfriction = 'cone'\n"
+        "[[contacts]]\npoint = [1, 0, 0]\nnormal = [-1, 0, 0]\nmu = 0.5\nMODEL\n"
+        "[[contacts]]\npoint = [-1, 0, 0]\nnormal = [1, 0, 0]\nmu = 0.5\nMODEL\n"
+    )
+    f.write_text(base.replace("MODEL", "model = 'soft_finger'\ntorsion = 0.1"))
+    data = run_json(capsys, "closure", f, "--no-quality")
+    assert data["force_closure"]["holds"] and data["force_closure"]["solver"] == "clarabel"
+    assert not data["form_closure"]["holds"]
+    f.write_text(base.replace("MODEL", ""))
+    hard = run_json(capsys, "closure", f, "--no-quality")["force_closure"]
+    t = np.array(hard["escape_twist"])  # (omega, v0): the rotation about the finger axis
+    assert not hard["holds"] and abs(t[0]) == pytest.approx(np.linalg.norm(t), rel=1e-6)
+
+
 def test_trajectory_plot_draws_paths_walls_and_outlines() -> None:
     from mechmanip.cli import _plot_trajectory
     from mechmanip.scene import load_scene
