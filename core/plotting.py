@@ -827,7 +827,7 @@ def plot_reuleaux(
         w = c.normal_wrench()
         cov = np.array([-w[1], w[0], w[2]])
         if normal_labels:
-            _draw_labeled_line(ax, cov, c.point + 0.6 * c.normal, region.box)
+            _draw_labeled_line(ax, cov, c.point - 0.8 * c.normal, region.box)
     plot_cone_region(region, ax)
     _finish_box(ax, region.box)
     return ax
@@ -894,7 +894,7 @@ def plot_moment_labels(
             continue  # a pure couple: its line is at infinity
         if anchors is not None:
             f = w[:2] / float(np.linalg.norm(w[:2]))
-            anchor = anchors[i] + 0.9 * f
+            anchor = anchors[i] - 0.8 * f
         else:
             line = cov / float(np.hypot(cov[0], cov[1]))
             anchor = -line[2] * line[:2]
