@@ -962,6 +962,8 @@ def minimum_power_motion(
         )
     forces = np.stack([lam, tau], axis=1)
     modes, residual = _check_push(support, cts, m, q, forces, scale_u, atol)
+    if set(modes) == {"s"}:  # the pusher does not push: the slider stays at rest
+        q, forces = np.zeros(3), np.zeros_like(forces)
     return PushedMotion(
         frozen_copy(q + 0.0),
         frozen_copy(forces + 0.0),
@@ -1008,7 +1010,8 @@ def _check_push(
         residual = 0.0
         from mechmanip.convex.limit_surface import limit_surface_gauge
 
-        if np.any(wrench) and limit_surface_gauge(support, wrench) > 1.0 + 1e2 * atol:
+        big = float(np.linalg.norm(wrench)) > 1e2 * atol * fscale
+        if big and limit_surface_gauge(support, wrench) > 1.0 + 1e2 * atol:
             raise CertificateError("The slider is at rest but the pusher load exceeds friction")
         return "".join(modes), residual
     loads = frictional_load(support, q, atol=1e-7)
@@ -1222,11 +1225,12 @@ def simulate_pushing(
         motion = minimum_power_motion(ws, cts, m)
         q = motion.twist
         new_pose = _integrate(pose, q, dt)
-        # remove penetration left by the finite step
+        # remove penetration left by the finite step; keep loaded contacts closed
+        loaded = any(mode != "s" for mode in motion.modes)
         new_poly = _apply(new_pose, poly)
         pusher_pose = path[k + 1]
         if face is None:
-            depth_fix = _point_penetration(new_poly, pusher_pose[:2])
+            depth_fix = _point_penetration(new_poly, pusher_pose[:2], close=loaded)
         else:
             ends = _apply(pusher_pose, face)
             e = ends[1] - ends[0]
@@ -1235,7 +1239,7 @@ def simulate_pushing(
             s = (new_poly - ends[0]) @ e / float(e @ e)
             inside = (s >= -1e-9) & (s <= 1 + 1e-9)
             depth = float(-np.min(gaps[inside])) if np.any(inside) else 0.0
-            depth_fix = nrm * depth if depth > 0 else np.zeros(2)
+            depth_fix = nrm * depth if (depth > 0 or loaded) else np.zeros(2)
         new_pose[:2] += depth_fix
         twists.append(q)
         modes.append(motion.modes)
@@ -1251,10 +1255,10 @@ def simulate_pushing(
     )
 
 
-def _point_penetration(poly: FloatArray, pt: FloatArray) -> FloatArray:
-    found = _point_contacts(poly, pt, 0.0)
+def _point_penetration(poly: FloatArray, pt: FloatArray, *, close: bool) -> FloatArray:
+    found = _point_contacts(poly, pt, math.inf if close else 0.0)
     if not found:
         return np.zeros(2)
     p, nrm = found[0]
     depth = float((pt - p) @ nrm)
-    return np.asarray(nrm * depth, dtype=np.float64) if depth > 0 else np.zeros(2)
+    return np.asarray(nrm * depth, dtype=np.float64) if (depth > 0 or close) else np.zeros(2)

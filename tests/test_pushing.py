@@ -1,0 +1,312 @@
+"""Quasistatic pushing (Mason 2001, sections 7.2-7.3)."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+from matplotlib.path import Path
+from scipy.optimize import brentq
+
+from mechmanip.convex.limit_surface import (
+    SupportDistribution,
+    center_of_friction,
+    frictional_load,
+    point_supports,
+    polygon_support,
+    ring_support,
+)
+from mechmanip.convex.pushing import (
+    DirectedLine,
+    PusherContact,
+    friction_cone_edges,
+    ic_satisfies_bounds,
+    line_of_motion,
+    minimum_power_motion,
+    push_bounds,
+    simulate_pushing,
+    stable_pushing_region,
+    vertical_strip_bound,
+    voting_theorem,
+)
+from mechmanip.errors import ShapeError, ValidationError
+from mechmanip.planar import OrientedPoint, twist_from_center
+
+SQUARE = np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])
+RECT = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
+BROST = np.array([[0.0, -4.0], [6.0, -4.0], [-6.0, 8.0]])  # centroid at the origin
+BROST_LITERAL = np.array([[0.0, 4.0], [6.0, 4.0], [6.0, 8.0]])  # as extracted
+
+
+def _velocity(q: np.ndarray, p: np.ndarray) -> np.ndarray:
+    return np.array([q[0] - q[2] * p[1], q[1] + q[2] * p[0]])
+
+
+def _support_in(
+    region: np.ndarray, center: np.ndarray, rng: np.random.Generator, count: int
+) -> SupportDistribution:
+    """Random point supports inside a convex region with their centroid at ``center``."""
+    path = Path(region)
+    lo, hi = region.min(0), region.max(0)
+    pts: list[np.ndarray] = []
+    while len(pts) < count:
+        x = rng.uniform(lo, hi)
+        if path.contains_point(x):
+            pts.append(x)
+    p = np.array(pts)
+    w = rng.uniform(0.05, 1.0, count)
+    g = w @ p / w.sum()
+    edges = np.roll(region, -1, axis=0) - region
+    dist = np.abs(
+        edges[:, 0] * (center - region)[:, 1] - edges[:, 1] * (center - region)[:, 0]
+    ) / np.linalg.norm(edges, axis=1)
+    rho = 0.5 * float(dist.min())
+    off = float(np.linalg.norm(center - g))
+    if off > 1e-12:  # one compensating support, inside the region, fixes the centroid
+        p = np.vstack([p, center + (center - g) / off * rho])
+        w = np.append(w, w.sum() * off / rho)
+    s = point_supports(p, w, rng.uniform(0.2, 1.0))
+    assert np.allclose(center_of_friction(s), center)
+    return s
+
+
+def _intermediate_edge(tri: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    lengths = [np.linalg.norm(tri[(i + 1) % 3] - tri[i]) for i in range(3)]
+    i = int(np.argsort(lengths)[1])
+    a, b = tri[i], tri[(i + 1) % 3]
+    e = b - a
+    n = np.array([-e[1], e[0]]) / np.linalg.norm(e)
+    if float((tri.mean(0) - a) @ n) < 0:
+        n = -n
+    return np.array([a, b]), n
+
+
+# --- lines and the voting theorem -------------------------------------------
+
+
+def test_friction_cone_edges_and_lines() -> None:
+    left, right = friction_cone_edges([0, 0], [0, 1], math.tan(0.3))
+    assert math.atan2(left.direction[1], left.direction[0]) == pytest.approx(math.pi / 2 + 0.3)
+    assert math.atan2(right.direction[1], right.direction[0]) == pytest.approx(math.pi / 2 - 0.3)
+    assert DirectedLine([2, 0], [0, 1]).moment_about([0, 0]) == pytest.approx(2.0)
+    assert np.allclose(line_of_motion([0, 0], [1, 0, 0]).direction, [1, 0])
+    with pytest.raises(ValidationError):
+        DirectedLine([0, 0], [0, 0])
+    with pytest.raises(ValidationError):
+        voting_theorem([0, -1], [0, 1], 0.3, [0, -1], [0, 0])  # pulls away
+
+
+def test_voting_theorem_agrees_with_minimum_power() -> None:
+    rng = np.random.default_rng(7)
+    agree = decided = 0
+    for _ in range(150):
+        n = int(rng.integers(2, 9))
+        s = point_supports(rng.uniform(-1, 1, (n, 2)), rng.uniform(0.05, 1, n), 0.5)
+        c = center_of_friction(s)
+        p = np.array([rng.uniform(-1, 1), -1.0])
+        ang = rng.uniform(-1.3, 1.3)
+        v = np.array([math.sin(ang), math.cos(ang)])
+        mu = float(rng.uniform(0.0, 1.0))
+        m = minimum_power_motion(s, [PusherContact(p, [0, 1], v)], mu)
+        vote = voting_theorem(p, [0, 1], mu, v, c)
+        if vote.rotation != 0:
+            decided += 1
+            agree += int(np.sign(m.twist[2]) == vote.rotation)
+    assert decided == 150 and agree == 150
+
+
+def test_minimum_power_ic_within_peshkin_bisector_and_strip_bounds() -> None:
+    rng = np.random.default_rng(8)
+    counts = np.zeros(3, dtype=int)
+    for _ in range(150):
+        n = int(rng.integers(2, 9))
+        s = point_supports(rng.uniform(-1, 1, (n, 2)), rng.uniform(0.05, 1, n), 0.7)
+        c = center_of_friction(s)
+        p = np.array([rng.uniform(-1, 1), -1.0])
+        ang = rng.uniform(-1.3, 1.3)
+        v = np.array([math.sin(ang), math.cos(ang)])
+        mu = float(rng.uniform(0.0, 1.0))
+        m = minimum_power_motion(s, [PusherContact(p, [0, 1], v)], mu)
+        force = m.forces[0, 0] * np.array([0.0, 1.0]) + m.forces[0, 1] * np.array([-1.0, 0.0])
+        radius = float(np.max(np.linalg.norm(SQUARE - c, axis=1)))
+        ok = ic_satisfies_bounds(m.twist, p, force, SQUARE, center=c, radius=radius)
+        counts += np.array(ok, dtype=int)
+    assert counts.tolist() == [150, 150, 150]
+
+
+def test_bounds_are_not_vacuous() -> None:
+    strip = push_bounds([0, -1], [0, 0], 1.0)
+    assert strip.contains([3, 0]) and strip.contains([0, 0.6])
+    assert not strip.contains([0, -0.6]) and not strip.contains([0, 2])
+    assert not vertical_strip_bound(SQUARE, [0, 1]).contains([0, 1.5])
+    q = twist_from_center(OrientedPoint.finite(-9.0, 0.0, sign=1))  # too slow a turn
+    assert ic_satisfies_bounds(q, [0.5, -1], [0, 1], SQUARE)[0] is False
+
+
+# --- minimum power: independent checks ---------------------------------------
+
+
+def test_sticking_point_push_matches_moment_root_theorem_7_4() -> None:
+    """Independent: the IC on the line through the contact solves m_f(x_IC) = 0."""
+    s = polygon_support(SQUARE, 1.0, 0.6, subdivisions=6)
+    p = np.array([0.4, -1.0])
+    m = minimum_power_motion(s, [PusherContact(p, [0, 1], [0, 1])], 1.0)
+    assert m.modes == "f"
+
+    def moment(rho: float) -> float:
+        q = np.array([0.0, 1.0, 0.0]) + rho * np.array([p[1], -p[0], 1.0])  # + rotation about p
+        load = frictional_load(s, q).load
+        return float(load[2] - (p[0] * load[1] - p[1] * load[0]))
+
+    rho = brentq(moment, -5.0, 5.0, xtol=1e-14)
+    expected = np.array([0.0, 1.0, 0.0]) + rho * np.array([p[1], -p[0], 1.0])
+    assert np.allclose(m.twist, expected, atol=1e-6)
+
+
+def test_frictionless_pusher_and_separation() -> None:
+    s = polygon_support(SQUARE, 1.0, 0.5, subdivisions=4)
+    m = minimum_power_motion(s, [PusherContact([0.5, -1.0], [0, 1], [0.3, 1.0])], 0.0)
+    assert abs(m.forces[0, 1]) < 1e-9 and m.forces[0, 0] > 0
+    away = minimum_power_motion(s, [PusherContact([0.5, -1.0], [0, 1], [0.0, -1.0])], 0.5)
+    assert away.modes == "s" and np.allclose(away.twist, 0.0, atol=1e-9)
+    assert away.power == 0.0
+
+
+def test_minimum_power_is_fast() -> None:
+    s = polygon_support(SQUARE, 1.0, 0.5, subdivisions=3)
+    ct = [PusherContact([0.5, -1.0], [0, 1], [0.2, 1.0])]
+    minimum_power_motion(s, ct, 0.4)
+    start = time.perf_counter()
+    for _ in range(20):
+        minimum_power_motion(s, ct, 0.4)
+    assert (time.perf_counter() - start) / 20 < 0.05
+
+
+def test_friction_measuring_pusher_figure_7_33() -> None:
+    """Exercise 7.4: the slider's motion makes the friction angle with the contact normal."""
+    mu_c = 0.35
+    normal = np.array([math.sin(1.05), math.cos(1.05)])  # 60 degrees from the motion
+    for mu_s in (0.2, 0.9):
+        disc = ring_support(0.5, 1.0, mu_s, nodes=128)
+        p = -0.5 * normal  # the disc's point touching the face
+        m = minimum_power_motion(disc, [PusherContact(p, normal, [0.0, 1.0])], mu_c)
+        assert m.modes in ("l", "r")
+        v = m.twist[:2]  # velocity of the disc centre (the origin)
+        angle = math.acos(float(v @ normal) / float(np.linalg.norm(v)))
+        assert angle == pytest.approx(math.atan(mu_c), abs=2e-5)  # 128-node ring
+
+
+# --- stable edge-edge pushing ------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("name", "region", "edge"),
+    [
+        ("rectangle", RECT, (np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0]))),
+        ("brost", BROST, _intermediate_edge(BROST)),
+        ("brost-literal", BROST_LITERAL, _intermediate_edge(BROST_LITERAL)),
+    ],
+)
+def test_stable_region_keeps_edge_contact(name: str, region: np.ndarray, edge: tuple) -> None:
+    seg, normal = edge
+    mu = 0.5
+    reg = stable_pushing_region(seg, normal, mu, region)
+    c = region.mean(axis=0)
+    assert not reg.is_empty
+    # the straight push through the centre of friction is stable: along the normal
+    # when the centre projects inside the contact, else from the contact's midpoint
+    t = (c - seg[0]) @ (seg[1] - seg[0]) / float(np.sum((seg[1] - seg[0]) ** 2))
+    u = normal if 0.0 < t < 1.0 else (c - seg.mean(axis=0)) / np.linalg.norm(c - seg.mean(axis=0))
+    assert math.acos(float(u @ normal)) < math.atan(mu)
+    translation = OrientedPoint(np.array([-u[1], u[0], 0.0]))  # the IC of the twist (u, 0)
+    assert reg.contains(translation), name
+    # ... and so are turns both ways
+    assert {s for s, _ in reg.pieces} == {1, -1}
+    near = stable_pushing_region(seg, normal, mu, region, extent=6 * np.abs(region - c).max())
+    rng = np.random.default_rng(11)
+    centres = reg.sample(60, seed=1) + near.sample(60, seed=2)
+    stable = 0
+    for k, centre in enumerate(centres):
+        assert reg.contains(centre)
+        s = _support_in(region, c, rng, int(rng.integers(3, 8)))
+        qp = twist_from_center(centre)
+        cts = [PusherContact(p, normal, _velocity(qp, p)) for p in seg]
+        m = minimum_power_motion(s, cts, mu)
+        ok = m.modes == "ff" and np.allclose(m.twist, qp, atol=1e-6) and k >= 0
+        stable += int(ok and bool(np.all(m.forces[:, 0] > 0)))
+    assert stable == len(centres)
+
+
+def test_outside_the_stable_region_some_pushes_fail() -> None:
+    seg, normal = np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0])
+    reg = stable_pushing_region(seg, normal, 0.5, RECT)
+    s = polygon_support(RECT, 1.0, 0.5, subdivisions=3)
+    modes = set()
+    for x, y in ((-2.2, -1.0), (-2.1, -2.0), (-3.0, 2.0), (2.2, -1.0)):
+        centre = OrientedPoint.finite(x, y, sign=1 if x < 0 else -1)
+        assert not reg.contains(centre)
+        qp = twist_from_center(centre)
+        m = minimum_power_motion(s, [PusherContact(p, normal, _velocity(qp, p)) for p in seg], 0.5)
+        modes.add(m.modes)
+    assert len(modes - {"ff"}) >= 2  # slipping (rr, ll) near the ends of the contact
+
+
+def test_stable_push_simulated_along_a_path_keeps_contact() -> None:
+    seg, normal = np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0])
+    reg = stable_pushing_region(seg, normal, 0.5, RECT)
+    s = polygon_support(RECT, 1.0, 0.4, subdivisions=3)
+    for centre in reg.sample(3, seed=4):
+        sx, sy = centre.euclidean
+        sign = centre.sign
+        poses = []
+        for k in range(8):  # the pusher turns about the centre
+            th = sign * 0.01 * k
+            rot = np.array([[math.cos(th), -math.sin(th)], [math.sin(th), math.cos(th)]])
+            xy = rot @ (-np.array([sx, sy])) + np.array([sx, sy])
+            poses.append([xy[0], xy[1], th])
+        traj = simulate_pushing(RECT, s, poses, 0.5, pusher=seg)
+        assert all(mode == "ff" for mode in traj.modes)
+        # the slider stays fixed relative to the pusher
+        assert np.allclose(traj.slider_poses, traj.pusher_poses, atol=1e-6)
+
+
+def test_stable_region_bad_input() -> None:
+    with pytest.raises(ValidationError):
+        stable_pushing_region([[0, 0], [0, 0]], [0, 1], 0.5, RECT)
+    with pytest.raises(ShapeError):
+        stable_pushing_region([[0, 0]], [0, 1], 0.5, RECT)
+    with pytest.raises(ValidationError):
+        stable_pushing_region([[0, 0], [1, 0]], [0, 1], -1.0, RECT)
+    frictionless = stable_pushing_region([[-2, -1], [2, -1]], [0, 1], 0.0, RECT)
+    assert frictionless.translation_angles is None  # mu = 0: no open friction cone
+
+
+# --- simulation ----------------------------------------------------------------
+
+
+def test_centred_point_push_translates() -> None:
+    s = polygon_support(SQUARE, 1.0, 0.5, subdivisions=3)
+    path = [[0.0, -1.0 + 0.05 * k, 0.0] for k in range(11)]
+    traj = simulate_pushing(SQUARE, s, path, 0.3)
+    assert np.allclose(traj.slider_poses[-1], [0.0, 0.5, 0.0], atol=1e-7)
+    assert set(traj.modes) == {"f"}
+
+
+def test_offcentre_point_push_turns_with_the_vote() -> None:
+    s = polygon_support(SQUARE, 1.0, 0.5, subdivisions=3)
+    path = [[-0.6, -1.0 + 0.02 * k, 0.0] for k in range(21)]
+    traj = simulate_pushing(SQUARE, s, path, 0.3)
+    vote = voting_theorem([-0.6, -1.0], [0, 1], 0.3, [0, 1], [0, 0])
+    assert vote.rotation == -1
+    assert np.all(np.diff(traj.slider_poses[:, 2]) < 0)
+    assert all(c == 1 for c in traj.contact_counts)
+
+
+def test_simulation_without_contact_leaves_the_slider() -> None:
+    s = polygon_support(SQUARE, 1.0, 0.5, subdivisions=2)
+    traj = simulate_pushing(SQUARE, s, [[5.0, 5.0, 0.0], [5.0, 6.0, 0.0]], 0.3)
+    assert traj.modes == ("",) and np.allclose(traj.slider_poses, 0.0)
+    with pytest.raises(ShapeError):
+        simulate_pushing(SQUARE, s, [[0.0, 0.0, 0.0]], 0.3)
