@@ -148,8 +148,8 @@ def build_parser() -> argparse.ArgumentParser:
         description=(
             "Mechanics of robotic manipulation (after M. T. Mason, 2001): "
             "check grasps, balance loads, simulate contact and derive the book's "
-            "equations from the command line. Scene files (TOML or JSON) are "
-            "described in the mechmanip.scene module; see the examples/ folder."
+            "equations from the command line. The scene-file format (TOML or JSON) is "
+            "documented by `python -m pydoc mechmanip.scene`; see the examples/ folder."
         ),
         epilog=_EPILOG,
     )
@@ -290,6 +290,7 @@ def build_parser() -> argparse.ArgumentParser:
     impact.add_argument("--point", nargs=2, type=_rational, metavar=("RT", "RN"))
     impact.add_argument("--velocity", nargs=2, type=_rational, metavar=("CT", "CN"))
     for p in (euler, lie, impact):
+        p.epilog = _EPILOG
         _add_common(p)
         p.add_argument("--latex", action="store_true", help="print LaTeX instead of text")
     return parser

@@ -24,20 +24,27 @@ Format (every table optional; each command says what it needs)::
     model = "frictionless"       # "frictionless", "coulomb" (default), "soft_finger"
     torsion = 0.0                # soft fingers only (a length)
 
-    [[loads]]                    # equilibrium (summed); simulate (per body, about its centre)
+    [[loads]]                    # equilibrium: summed, moments about the origin;
+                                 # simulate: a constant wrench on one body, point
+                                 # relative to its centre of mass (world axes)
     force = [-1.0, 0.0]
     point = [0.0, 5.0]           # where the force acts (default: origin / centre of mass)
     torque = 0.0                 # planar moment, or a 3-vector in space
     # or: wrench = [fx, fy, n] / [fx, fy, fz, nx, ny, nz]
-    body = "block"               # simulate: the body it acts on (default: the first)
+    body = "wrench"              # simulate: the body it acts on (default: the first)
 
     [[bodies]]                   # simulate
-    name = "wrench"
-    shape = "polygon"            # "box", "disc", "sphere", "polygon" (planar), "points"
+    name = "wrench"              # unique
+    shape = "polygon"            # "box" (size = [w, h] or [a, b, c]), "disc" or
+                                 # "sphere" (radius = r), "polygon" (planar, simple;
+                                 # vertices in the file frame), "points" (points =
+                                 # [[x, y], ...], radius, mass and inertia required)
     vertices = [[0, 0], [3, 0], [3, 0.2], [0.2, 0.2], [0.2, 1], [0, 1]]
-    density = 1.0                # or mass = ...; inertia = ... overrides
-    mu = 0.0
-    fixed = false                # fixed geometry (boxes): others touch its faces
+    density = 1.0                # or mass = ... (uniform bodies)
+    # inertia = 0.74             # overrides: planar moment about the centre of mass,
+                                 # or a 3 x 3 symmetric positive-definite matrix
+    mu = 0.0                     # surface friction (bodies touching use the geometric mean)
+    fixed = false                # boxes only: fixed geometry whose faces others touch
 
     [[fixed]]                    # fixed half-spaces n . x >= offset
     normal = [0.0, 1.0]
@@ -51,10 +58,13 @@ Format (every table optional; each command says what it needs)::
     velocity = [0.0, 0.0, 0.0]
 
     [simulation]
-    h = 0.005
-    duration = 1.5
-    gravity = [-4.7, -8.6]
+    h = 0.005                    # time step, 1e-9 <= h <= 1 (default 0.001)
+    duration = 1.5               # at most MAX_STEPS steps (default 1)
+    gravity = [-4.7, -8.6]       # default zero
     method = "stewart-trinkle"   # or "anitescu-qp", "anitescu-socp"
+    edges = 4                    # friction-pyramid edges of spatial contacts
+    activation = 0.001           # contacts with a smaller gap enter a step
+    impact_speed = 0.001         # faster approaches use Newton restitution
 
     [analysis]                   # closure and equilibrium settings
     friction = "pyramid"         # or "cone"
@@ -123,7 +133,7 @@ __all__ = [
 #: Largest absolute value of any number in a scene file.
 MAX_MAGNITUDE = 1e9
 #: Largest number of items in any list (contacts, bodies, vertices, ...).
-MAX_ITEMS = 10_000
+MAX_ITEMS = 1000
 #: Largest scene file, in bytes.
 MAX_BYTES = 2_000_000
 #: Largest number of simulation steps (``duration / h``).
@@ -755,7 +765,7 @@ class _Reader:
         )
         bodies = tuple(
             self.body(b, f"bodies[{i}]", dims)
-            for i, b in enumerate(self.items(top.get("bodies", []), "bodies", max_items=1000))
+            for i, b in enumerate(self.items(top.get("bodies", []), "bodies", max_items=100))
         )
         fixed = tuple(
             self.halfspace(f, f"fixed[{i}]", dims)

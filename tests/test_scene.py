@@ -332,3 +332,23 @@ def test_magnitude_bound_is_documented() -> None:
     parse_scene(GOOD.replace("[1.0, 0.0]", "[1e9, 0.0]"))
     with pytest.raises(SceneError):
         parse_scene(GOOD.replace("[1.0, 0.0]", "[1.0000001e9, 0.0]"))
+
+
+def test_the_documented_format_is_a_valid_scene() -> None:
+    import mechmanip.scene as module
+
+    doc = module.__doc__ or ""
+    text = "\n".join(_indented(doc.split("::\n\n", 1)[1]))
+    scene = parse_scene(text, source="docstring")
+    assert scene.dim == 2 and len(scene.contacts) == 1 and scene.bodies[0].name == "wrench"
+    assert scene.simulation.method == "stewart-trinkle" and scene.analysis.edges == 8
+    scene.simulator()
+
+
+def _indented(text: str) -> list[str]:
+    lines = []
+    for line in text.splitlines():
+        if line and not line.startswith("    "):
+            break
+        lines.append(line[4:])
+    return lines
