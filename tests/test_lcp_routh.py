@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mechmanip.errors import (
     FrictionError,
@@ -323,6 +325,41 @@ def test_body_impact_momentum_and_frame_invariance() -> None:
         vs = rng.uniform(-1, 1, 2)
         bm = body_impact(m, inertia, r, v + vs, w, e, mu, surface_velocity=vs)
         np.testing.assert_allclose(bm.velocity - vs, b.velocity, atol=1e-10)
+
+
+_pos = st.floats(0.05, 20.0)
+_vel = st.floats(-5.0, 5.0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    m=_pos,
+    rho=_pos,
+    rt=st.floats(-5.0, 5.0),
+    rn=st.floats(-5.0, 5.0),
+    ct=_vel,
+    cn=st.floats(-5.0, 0.0),
+    e=st.floats(0.0, 1.0),
+    mu=st.floats(0.0, 5.0),
+)
+def test_property_cone_energy_and_scaling(
+    m: float, rho: float, rt: float, rn: float, ct: float, cn: float, e: float, mu: float
+) -> None:
+    r = routh_impact(m, rho, (rt, rn), (ct, cn), e, mu)  # certificates re-checked inside
+    if r.status is not ImpactStatus.IMPACT:
+        assert cn >= -1e-12 * max(1.0, abs(ct))  # only a (numerically) tangential contact
+        return
+    It, In = r.impulse
+    assert abs(It) <= mu * In * (1 + 1e-9) + 1e-12
+    assert r.energy_change <= 1e-9 * max(1.0, ct * ct + cn * cn)
+    assert len(r.stages) <= 4
+    # impulses are linear in the velocity and in the mass
+    r2 = routh_impact(2 * m, rho, (rt, rn), (3 * ct, 3 * cn), e, mu)
+    np.testing.assert_allclose(r2.impulse, 6 * r.impulse, rtol=1e-7, atol=1e-9 * max(1.0, In))
+    # mirror symmetry: reflecting t flips It and the sliding direction
+    rm = routh_impact(m, rho, (-rt, rn), (-ct, cn), e, mu)
+    np.testing.assert_allclose(rm.impulse, [-It, In], rtol=1e-7, atol=1e-9 * max(1.0, In))
+    assert rm.modes == r.modes.translate(str.maketrans("lr", "rl"))
 
 
 # ---------------------------------------------------------------- edge cases
