@@ -1,0 +1,221 @@
+"""Assembly (7.5): peg-in-hole wedging and jamming, Simunovic's point, RCC; and/or graphs."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+
+from mechmanip import Contact
+from mechmanip.contact import wrench_matrix
+from mechmanip.convex.assembly import (
+    PegStatus,
+    analyse_peg,
+    compliance_centre_jams,
+    jamming_strip,
+    nguyen_wedged,
+    peg_in_hole,
+    rcc_axis_interval,
+    simunovic_point,
+)
+from mechmanip.convex.closure import force_closure
+from mechmanip.convex.cones import cone_contains
+from mechmanip.errors import FrictionError, ValidationError
+from mechmanip.planning.assembly import and_or_graph, dressing_separable, egg_separable
+
+
+def _random_peg(rng: np.random.Generator):  # type: ignore[no-untyped-def]
+    d = 1.0
+    big = d * (1.0 + rng.uniform(0.002, 0.15))
+    ell_min = math.sqrt(max(big**2 - d**2, 0.0))
+    ell = ell_min + rng.uniform(0.005, 1.0)
+    return peg_in_hole(d, big, ell, rng.uniform(0.0, 1.0))
+
+
+def _lp_balanced(contacts: list[Contact], w: np.ndarray) -> bool:
+    """Independent check: is there lambda >= 0 with W lambda = -w (scipy linprog)?"""
+    W, _ = wrench_matrix(contacts)
+    res = linprog(np.zeros(W.shape[1]), A_eq=W, b_eq=-w, bounds=(0, None), method="highs")
+    return bool(res.status == 0)
+
+
+def test_two_point_geometry() -> None:
+    peg = peg_in_hole(1.0, 1.3, 1.2, mu=0.3)
+    a, b = peg.contacts
+    assert a.point[0] == pytest.approx(0.65) and b.point.tolist() == [-0.65, 0.0]
+    # d cos psi + l sin psi = D, and the mouth corner is on the peg's left side at depth l
+    psi = peg.tilt
+    assert math.cos(psi) + 1.2 * math.sin(psi) == pytest.approx(1.3)
+    left_corner = peg.tip + 0.5 * np.array([-math.cos(psi), -math.sin(psi)])
+    np.testing.assert_allclose(left_corner + 1.2 * peg.axis, b.point, atol=1e-12)
+    # the peg's outline stays inside the hole below the mouth
+    corners = peg.peg_corners(3.0)
+    assert np.all(np.abs(corners[:2, 0]) <= 0.65 + 1e-12)
+
+
+def test_wedging_is_force_closure_and_nguyen() -> None:
+    rng = np.random.default_rng(0)
+    wedged = 0
+    for _ in range(300):
+        peg = _random_peg(rng)
+        r = analyse_peg(peg, [0.0, -1.0, 0.0])
+        assert r.wedged == force_closure(list(peg.contacts)).holds
+        assert r.wedged == nguyen_wedged(peg)
+        wedged += r.wedged
+        if r.wedged:
+            assert r.status is PegStatus.WEDGED and r.jammed
+    assert 15 < wedged < 285  # both cases are exercised
+
+
+def test_shallow_insertion_wedges_and_deep_does_not() -> None:
+    """Section 7.5: avoid two-point contact at shallow depth; beyond l = mu d it cannot wedge."""
+    mu = 0.3
+    assert analyse_peg(peg_in_hole(1.0, 1.02, 0.25, mu), [0, -1, 0]).wedged
+    assert not analyse_peg(peg_in_hole(1.0, 1.02, 0.31, mu), [0, -1, 0]).wedged
+    assert not analyse_peg(peg_in_hole(1.0, 1.02, 0.25, 0.0), [0, -1, 0]).wedged  # frictionless
+
+
+def test_jamming_is_negated_cone_membership() -> None:
+    rng = np.random.default_rng(1)
+    jams = 0
+    for _ in range(200):
+        peg = _random_peg(rng)
+        w = rng.normal(size=3)
+        r = analyse_peg(peg, w)
+        W, _ = wrench_matrix(list(peg.contacts))
+        assert r.jammed == cone_contains(W.T, -w).holds
+        assert r.jammed == _lp_balanced(list(peg.contacts), w)
+        jams += r.jammed
+        if r.jammed:
+            # exercise 7.18: the contact forces are in their cones and balance w
+            f = r.contact_forces
+            assert f is not None
+            total = np.zeros(3)
+            for c, fc in zip(peg.contacts, f, strict=True):
+                fn = float(fc @ c.normal)
+                ft = abs(float(fc @ np.array([-c.normal[1], c.normal[0]])))
+                assert fn >= -1e-9 and ft <= c.mu * fn + 1e-9
+                total += c.force_wrench(fc)
+            np.testing.assert_allclose(total, -w, atol=1e-8)
+    assert 10 < jams < 190
+
+
+def test_jamming_strip_matches_cone_membership() -> None:
+    rng = np.random.default_rng(2)
+    for _ in range(30):
+        peg = _random_peg(rng)
+        if nguyen_wedged(peg):
+            continue
+        f = np.array([rng.normal(), -1.0])
+        strip = jamming_strip(peg, f)
+        u = strip.direction
+        W, _ = wrench_matrix(list(peg.contacts))
+        for p in rng.uniform(-5, 5, (20, 2)):
+            m = p[0] * u[1] - p[1] * u[0]
+            if min(abs(m - strip.moment_low), abs(m - strip.moment_high)) < 1e-7:
+                continue  # on a bounding line
+            member = cone_contains(W.T, -np.array([u[0], u[1], m])).holds
+            assert strip.contains_line(p) == member
+        # each bounded side is the line through its vertex
+        for v, bound in zip(strip.vertices, (strip.moment_low, strip.moment_high), strict=True):
+            if math.isfinite(bound):
+                assert v[0] * u[1] - v[1] * u[0] == pytest.approx(bound, abs=1e-9)
+            else:
+                assert np.all(np.isnan(v))
+
+
+def test_simunovic_point_bounds_the_jamming_lines() -> None:
+    peg = peg_in_hole(1.0, 1.3, 1.2, mu=0.3)
+    p = simunovic_point(peg)
+    for f in ([-0.5, -1.0], [0.0, -1.0], [0.3, -1.0]):
+        strip = jamming_strip(peg, f)
+        u = strip.direction
+        m_p = p[0] * u[1] - p[1] * u[0]
+        # the one bounded side of the strip is the line through P (the other is a couple)
+        assert math.isfinite(strip.moment_low) != math.isfinite(strip.moment_high)
+        bound = strip.moment_low if math.isfinite(strip.moment_low) else strip.moment_high
+        assert m_p == pytest.approx(bound, abs=1e-9)
+        normal = np.array([-u[1], u[0]])
+        sides = compliance_centre_jams(peg, f, [p + 1e-3 * normal, p - 1e-3 * normal])
+        assert sides[0] != sides[1]  # the wrong side of P jams, the other does not
+
+
+def test_rcc_compliance_centre_near_the_tip_avoids_jamming() -> None:
+    """Figures 7.29-7.30: a compliance centre at the top jams; near the tip it does not."""
+    peg = peg_in_hole(1.0, 1.3, 1.2, mu=0.3)
+    f = [-0.5, -1.0]
+    top, tip, mouth = peg.tip + 3.0 * peg.axis, peg.tip, peg.tip + 1.2 * peg.axis
+    assert compliance_centre_jams(peg, f, [top, tip, mouth]).tolist() == [True, False, False]
+    lo, hi = rcc_axis_interval(peg, f)
+    s = np.linspace(-3, 6, 181)
+    jams = compliance_centre_jams(peg, f, peg.tip + s[:, None] * peg.axis)
+    inside = (s >= lo) & (s <= hi)
+    assert np.array_equal(jams[np.abs(s - lo) > 1e-6], inside[np.abs(s - lo) > 1e-6])
+    assert 1.2 < lo < 3.0 and hi == math.inf
+
+
+def test_peg_bad_input() -> None:
+    with pytest.raises(ValidationError):
+        peg_in_hole(1.0, 0.9, 1.0, 0.3)  # no clearance
+    with pytest.raises(ValidationError):
+        peg_in_hole(1.0, 1.5, 0.5, 0.3)  # too shallow to touch both walls
+    with pytest.raises(FrictionError):
+        peg_in_hole(1.0, 1.1, 1.0, -0.1)
+    with pytest.raises(ValidationError):
+        jamming_strip(peg_in_hole(1.0, 1.1, 1.0, 0.3), [0.0, 0.0])
+    with pytest.raises(ValidationError):
+        analyse_peg([Contact([0, 0, 0], [0, 0, 1])], [0, 0, 0])
+
+
+def test_egg_has_two_sequences() -> None:
+    """Figure 7.26: just two two-handed ways to (un)scramble an egg."""
+    g = and_or_graph(["shell", "white", "yolk"], egg_separable)
+    trees = list(g.sequences())
+    assert len(trees) == g.count_sequences() == 2
+    assert len(g.nodes) == 6  # the egg, {white, yolk}, {shell, white} and the three parts
+    assert all(len(g.arcs[n]) == 0 for n in g.nodes if len(n) == 1)
+
+
+def test_counts_without_constraints_are_double_factorials() -> None:
+    for n in range(1, 7):
+        g = and_or_graph(range(n), lambda a, b: True)
+        expected = math.prod(range(1, 2 * n - 2, 2)) if n > 1 else 1  # (2n - 3)!!
+        assert g.count_sequences() == expected
+        if n <= 5:
+            assert len(list(g.sequences())) == expected
+
+
+def test_every_enumerated_join_is_separable() -> None:
+    parts = ["you", "shorts", "pants", "socks", "shoes", "shirt"]
+    g = and_or_graph(parts, dressing_separable)
+    trees = list(g.sequences())
+    assert len(trees) == g.count_sequences() > 0
+    for tree in trees:
+        joined = frozenset()
+        for a, b in g.assembly_order(tree):
+            assert dressing_separable(a, b)
+            joined = a | b
+        assert joined == frozenset(parts)
+        # no sequence puts shorts on under long pants that are already on
+        for a, b in g.assembly_order(tree):
+            for x, y in ((a, b), (b, a)):
+                assert not ("pants" in x and "you" in x and "shorts" in y)
+
+
+def test_stable_predicate_and_bad_input() -> None:
+    # a chain a-b-c-d: only connected subassemblies are stable
+    order = "abcd"
+
+    def connected(s: frozenset) -> bool:  # type: ignore[type-arg]
+        idx = sorted(order.index(p) for p in s)
+        return idx == list(range(idx[0], idx[0] + len(idx)))
+
+    g = and_or_graph(order, lambda a, b: True, stable=connected)
+    assert all(connected(n) for n in g.nodes)
+    assert g.count_sequences() == 5  # Catalan number C_3
+    with pytest.raises(ValidationError):
+        and_or_graph([], egg_separable)
+    with pytest.raises(ValidationError):
+        and_or_graph(["a", "a"], egg_separable)
