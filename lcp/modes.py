@@ -16,6 +16,11 @@ convention of :mod:`mechmanip.lcp.dynamics` and
 :mod:`mechmanip.symbolic.contact_dynamics` (where left sliding has friction
 ``+mu fn`` along ``x``).
 
+Contacts are body points (corners of a polygon, the end of a rod) on fixed
+flat surfaces, as in the book's analysis: the contact point's acceleration is
+that body point's (eq. 8.114, with the centripetal ``-omega^2 r``); the rolling
+of curved bodies, whose contact point moves over the body, is not modelled.
+
 Twists ``(vx, vy, omega)`` are about the world origin (the velocity of the body
 point at the origin), wrenches ``(fx, fy, n)`` have their moment about the
 origin (the package conventions). A contact's normal and tangent wrenches

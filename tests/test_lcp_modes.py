@@ -236,6 +236,40 @@ def test_random_sliding_contacts_agree_with_the_symbolic_engine() -> None:
     assert len(answers) >= 3
 
 
+def test_spinning_bodies_with_a_contact_at_rest_agree_with_the_symbolic_engine() -> None:
+    """A corner at rest on the floor while the body spins about it (centripetal terms)."""
+    rng = np.random.default_rng(13)
+    answers = set()
+    for _ in range(12):
+        r = np.array([rng.normal(), -abs(rng.normal()) - 0.1])
+        m, inertia, mu = rng.uniform(0.3, 2), rng.uniform(0.05, 2), rng.uniform(0, 2)
+        omega = rng.normal() * 2
+        fa, na = rng.normal(size=2) * 5, rng.normal()
+        body = PlanarBody(m, inertia, [Contact(r, [0.0, 1.0], mu=mu)])
+        vc = -omega * np.array([-r[1], r[0]])  # the contact point is at rest
+        ours = set(mode_dynamics(body, [*fa, na], velocity=[*vc, omega]).modes)
+        theirs = {
+            mode
+            for mode in "slrf"
+            if single_contact_mode(
+                mode, m, inertia, list(r), omega, mu, applied_force=list(fa), applied_moment=na,
+                at_rest=True,
+            ).consistent
+        }  # fmt: skip
+        assert ours == theirs
+        answers.add(tuple(sorted(ours)))
+    assert len(answers) >= 2
+
+
+def test_translations_are_cells_at_infinity() -> None:
+    arr = contact_mode_arrangement(allen_wrench().contacts("corner"))
+    (up,) = arr.cells_of("llss")  # sliding up the left wall: a translation
+    assert up.dimension == 0 and up.center.is_at_infinity()
+    np.testing.assert_allclose(up.center.direction, [-1.0, 0.0], atol=1e-12)
+    (right,) = arr.cells_of("ssrr")
+    assert right.center.is_at_infinity()
+
+
 # -- dynamics: several contacts --------------------------------------------------
 
 
