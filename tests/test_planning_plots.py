@@ -99,3 +99,52 @@ def test_nhp_and_slices() -> None:
     ax = plot_cspace_slices(s)
     assert len(ax.lines) == 12
     ax.figure.canvas.draw()
+
+
+def test_orienting_plots_draw_the_functions() -> None:
+    from mechmanip.planning.orienting import (
+        diameter,
+        plan_pushes,
+        push_function,
+        radius,
+        squeeze_function,
+    )
+    from mechmanip.planning.plots import (
+        plot_diameter_function,
+        plot_push_function,
+        plot_radius_function,
+        plot_squeeze_function,
+    )
+
+    rect = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
+    ax = plot_radius_function(rect)
+    x, y = ax.lines[4].get_data()
+    np.testing.assert_allclose(y, radius(rect, x), atol=1e-12)  # the maximum of the sinusoids
+    assert all(np.all(line.get_ydata() <= y + 1e-12) for line in ax.lines[:4])
+    ax = plot_push_function(rect, plan=plan_pushes(rect))
+    levels = {round(float(line.get_ydata()[0]), 9) for line in ax.lines}
+    assert {round(float(d) % (2 * math.pi), 9) for d in push_function(rect).stable} <= levels | {
+        0.0
+    }
+    assert len(ax.patches) == 1  # one interval narrower than the period (the widest step)
+    brost = np.array([[0.0, -4.0], [-6.0, -4.0], [6.0, 8.0]])
+    ax = plot_diameter_function(brost)
+    x, y = ax.lines[0].get_data()
+    np.testing.assert_allclose(y, diameter(brost, x), atol=1e-12)
+    ax = plot_squeeze_function(brost)
+    assert len(ax.lines) >= 3 * squeeze_function(brost).starts.size
+    ax.figure.canvas.draw()
+
+
+def test_peg_plot_marks_simunovic_point() -> None:
+    from mechmanip.convex.assembly import peg_in_hole, simunovic_point
+    from mechmanip.planning.plots import plot_peg_in_hole
+
+    peg = peg_in_hole(1.0, 1.3, 1.2, 0.3)
+    ax = plot_peg_in_hole(peg, insertion=[-0.5, -1.0])
+    assert len(ax.patches) == 1
+    marks = [line for line in ax.lines if line.get_marker() == "s"]
+    np.testing.assert_allclose(np.ravel(marks[0].get_data()), simunovic_point(peg, [-0.5, -1.0]))
+    thick = [line for line in ax.lines if line.get_linewidth() == 4]
+    assert len(thick) == 1  # the stretch of the axis where a compliance centre jams
+    ax.figure.canvas.draw()

@@ -22,6 +22,15 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from mechmanip.planning.cspace import CSpaceSlices, Geometry, OccupancyGrid
+from mechmanip.planning.orienting import (
+    OrientingPlan,
+    PiecewiseSinusoid,
+    TransferFunction,
+    diameter_function,
+    push_function,
+    radius_function,
+    squeeze_function,
+)
 from mechmanip.planning.search import BFPResult, NHPResult
 from mechmanip.planning.visibility import VisibilityGraph
 from mechmanip.typing import ArrayLike
@@ -29,13 +38,20 @@ from mechmanip.typing import ArrayLike
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
+    from mechmanip.convex.assembly import PegInHole
+
 __all__ = [
     "plot_bfp",
     "plot_cspace_slices",
+    "plot_diameter_function",
     "plot_nhp",
     "plot_occupancy_grid",
     "plot_path",
+    "plot_peg_in_hole",
     "plot_polygons",
+    "plot_push_function",
+    "plot_radius_function",
+    "plot_squeeze_function",
     "plot_visibility_graph",
 ]
 
@@ -333,4 +349,191 @@ def plot_cspace_slices(
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("theta (deg)" if degrees else "theta")  # type: ignore[attr-defined]
+    return ax
+
+
+def _sinusoid_plot(
+    f: PiecewiseSinusoid, ax: Axes | None, samples: int, show_vertices: bool, label: str
+) -> Axes:
+    ax = _axes(ax)
+    t = np.linspace(0.0, 2 * np.pi, samples)
+    if show_vertices:
+        # the individual sinusoids whose maximum is the function (figure 7.22)
+        for w in np.unique(np.round(f.vectors, 12), axis=0):
+            ax.plot(t, w[0] * np.sin(t) - w[1] * np.cos(t), color="0.75", lw=0.8)
+    ax.plot(t, f(t), color="C0", lw=2, label=label)
+    ax.set_xlim(0.0, 2 * np.pi)
+    ax.set_xlabel("theta (pusher relative to part)")
+    ax.set_ylabel(label)
+    return ax
+
+
+def plot_radius_function(
+    polygon: ArrayLike,
+    centre: ArrayLike = (0.0, 0.0),
+    ax: Axes | None = None,
+    *,
+    samples: int = 721,
+    show_sinusoids: bool = True,
+) -> Axes:
+    """Draw the radius function and the vertex sinusoids it is the maximum of (figure 7.22).
+
+    Stable orientations (minima) are marked with dots, unstable ones (maxima)
+    with crosses.
+
+    Examples
+    --------
+    >>> ax = plot_radius_function([[-2, -1], [2, -1], [2, 1], [-2, 1]])
+    >>> len(ax.lines)  # 4 sinusoids, the function, the stable and unstable marks
+    7
+    """
+    f = radius_function(polygon, centre)
+    ax = _sinusoid_plot(f, ax, samples, show_sinusoids, "radius")
+    tf = push_function(polygon, centre)
+    ax.plot(tf.stable, f(tf.stable), "o", color="C2", label="stable")
+    ax.plot(tf.unstable, f(tf.unstable), "x", color="C3", label="unstable")
+    return ax
+
+
+def plot_diameter_function(
+    polygon: ArrayLike, ax: Axes | None = None, *, samples: int = 721
+) -> Axes:
+    """Draw the diameter function with its stable (dots) and unstable (crosses) orientations.
+
+    Examples
+    --------
+    >>> ax = plot_diameter_function([[0, -4], [-6, -4], [6, 8]])
+    >>> len(ax.lines)
+    3
+    """
+    f = diameter_function(polygon)
+    ax = _sinusoid_plot(f, ax, samples, False, "diameter")
+    tf = squeeze_function(polygon)
+    ax.plot(tf.stable, f(tf.stable), "o", color="C2", label="stable")
+    ax.plot(tf.unstable, f(tf.unstable), "x", color="C3", label="unstable")
+    return ax
+
+
+def _steps(tf: TransferFunction, ax: Axes | None, plan: OrientingPlan | None, label: str) -> Axes:
+    ax = _axes(ax)
+    two_pi = 2 * np.pi
+    for s, e, d, ident in zip(tf.starts, tf.ends, tf.destinations, tf.identity, strict=True):
+        for shift in (-two_pi, 0.0, two_pi):
+            a, b = s + shift, e + shift
+            if b < 0.0 or a > two_pi:
+                continue
+            if ident:
+                ax.plot([a, b], [a, b], color="C1", lw=2)
+            else:
+                ax.plot([a, b], [d + shift, d + shift], color="C0", lw=2)
+                ax.plot([a], [d + shift], "o", color="C0", ms=4)  # closed left end
+                ax.plot([b], [d + shift], "o", mfc="white", color="C0", ms=4)  # open right
+    if plan is not None:
+        for i, (lo, hi) in enumerate(plan.intervals):
+            if hi - lo < plan.period - 1e-9:
+                lo_w = lo % two_pi
+                ax.axvspan(lo_w, lo_w + (hi - lo), alpha=0.15, color=f"C{2 + i % 6}")
+    ax.set_xlim(0.0, two_pi)
+    ax.set_ylim(0.0, two_pi)
+    ax.set_xlabel("theta before")
+    ax.set_ylabel(label)
+    ax.set_aspect("equal")
+    return ax
+
+
+def plot_push_function(
+    polygon: ArrayLike,
+    centre: ArrayLike = (0.0, 0.0),
+    ax: Axes | None = None,
+    *,
+    plan: OrientingPlan | None = None,
+) -> Axes:
+    """Draw the push function as steps (figure 7.23); optionally shade a plan's intervals.
+
+    Steps are drawn closed on the left (filled dot) and open on the right
+    (hollow dot); identity pieces (flats of the radius function) are
+    diagonal segments. With ``plan``, the intervals ``Theta_i`` narrower than
+    a period are shaded (figures 7.24-7.25).
+
+    Examples
+    --------
+    >>> from mechmanip.planning.orienting import plan_pushes
+    >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
+    >>> ax = plot_push_function(rect, plan=plan_pushes(rect))
+    >>> len(ax.patches) >= 1
+    True
+    """
+    return _steps(push_function(polygon, centre), ax, plan, "push(theta)")
+
+
+def plot_squeeze_function(
+    polygon: ArrayLike, ax: Axes | None = None, *, plan: OrientingPlan | None = None
+) -> Axes:
+    """Draw the squeeze function of a frictionless parallel-jaw gripper (exercise 7.14).
+
+    Examples
+    --------
+    >>> ax = plot_squeeze_function([[0, -4], [-6, -4], [6, 8]])
+    >>> len(ax.lines) > 0
+    True
+    """
+    return _steps(squeeze_function(polygon), ax, plan, "squeeze(theta)")
+
+
+def plot_peg_in_hole(
+    peg: PegInHole,
+    ax: Axes | None = None,
+    *,
+    length: float = 3.0,
+    insertion: ArrayLike | None = None,
+    cone_length: float = 1.0,
+) -> Axes:
+    """Draw a peg in two-point contact with its friction cones and Simunovic's point (7.27-7.29).
+
+    With ``insertion`` (a force direction), the line of action through the
+    top of the peg, the strip boundary through P, and the stretch of the peg's
+    axis where a compliance centre would jam (red) are drawn (figure 7.30).
+
+    Examples
+    --------
+    >>> from mechmanip.convex.assembly import peg_in_hole
+    >>> ax = plot_peg_in_hole(peg_in_hole(1.0, 1.3, 1.2, 0.3), insertion=[-0.5, -1.0])
+    >>> len(ax.patches)
+    1
+    """
+    from matplotlib.patches import Polygon as MplPolygon
+
+    from mechmanip.convex.assembly import rcc_axis_interval, simunovic_point
+
+    ax = _axes(ax)
+    half = 0.5 * peg.hole_width
+    depth = 1.5 * length
+    wall = 0.6 * peg.hole_width
+    for sx in (-1.0, 1.0):
+        ax.plot(
+            [sx * (half + wall), sx * half, sx * half],
+            [0.0, 0.0, -depth],
+            color="k",
+            lw=2,
+        )
+    ax.add_patch(MplPolygon(peg.peg_corners(length), closed=True, fc="C0", alpha=0.4, ec="C0"))
+    for c in peg.contacts:
+        for g in c.wrench_generators():
+            e = g[:2] / np.linalg.norm(g[:2])
+            ax.plot(*np.c_[c.point, c.point + cone_length * e], color="C1")
+    p = simunovic_point(peg) if insertion is None else simunovic_point(peg, insertion)
+    ax.plot([p[0]], [p[1]], "s", color="C3", label="P")
+    ax.annotate("P", (float(p[0]), float(p[1])), textcoords="offset points", xytext=(4, 4))
+    if insertion is not None:
+        f = np.asarray(insertion, dtype=float)
+        f = f / np.linalg.norm(f)
+        top = peg.tip + length * peg.axis
+        ax.plot(*np.c_[top - length * f, top + length * f], "--", color="C4", label="force at top")
+        ax.plot(*np.c_[p - 2 * length * f, p + 2 * length * f], ":", color="C3")
+        lo, hi = rcc_axis_interval(peg, f)
+        lo, hi = max(lo, 0.0), min(hi, length)
+        if lo < hi:
+            ax.plot(*np.c_[peg.tip + lo * peg.axis, peg.tip + hi * peg.axis], color="C3", lw=4)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
     return ax
