@@ -13,7 +13,14 @@ The main entry points, importable from here or from their modules:
 * :func:`grasp_synthesis`, :func:`closure_exists_on_polygon`
   (:mod:`mechmanip.convex.synthesis`);
 * the cvxpy models :func:`closure_problem`, :func:`equilibrium_problem`
-  (:mod:`mechmanip.convex.modeling`).
+  (:mod:`mechmanip.convex.modeling`);
+* support distributions :func:`point_supports`, :func:`polygon_support`,
+  :func:`ring_support`, :func:`center_of_friction`, the limit surface's
+  :func:`frictional_load` and :func:`twist_from_load`, and :func:`fit_ellipsoid`
+  (:mod:`mechmanip.convex.limit_surface`);
+* pushing: :func:`voting_theorem`, :func:`stable_pushing_region`,
+  :func:`minimum_power_motion`, :func:`simulate_pushing`
+  (:mod:`mechmanip.convex.pushing`; plots in :mod:`mechmanip.convex.plots`).
 
 Examples
 --------
@@ -28,11 +35,27 @@ from __future__ import annotations
 from mechmanip.convex.closure import force_closure, force_closure_batch, form_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
 from mechmanip.convex.duality import cone_edges, cone_faces, supplementary_cone, twist_cone
+from mechmanip.convex.limit_surface import (
+    center_of_friction,
+    fit_ellipsoid,
+    frictional_load,
+    point_supports,
+    polygon_support,
+    ring_support,
+    twist_from_load,
+)
 from mechmanip.convex.modeling import closure_problem, equilibrium_problem
+from mechmanip.convex.pushing import (
+    minimum_power_motion,
+    simulate_pushing,
+    stable_pushing_region,
+    voting_theorem,
+)
 from mechmanip.convex.quality import ferrari_canny
 from mechmanip.convex.synthesis import closure_exists_on_polygon, grasp_synthesis
 
 __all__ = [
+    "center_of_friction",
     "closure_exists_on_polygon",
     "closure_problem",
     "cone_contains",
@@ -41,10 +64,20 @@ __all__ = [
     "cone_is_full_space",
     "equilibrium_problem",
     "ferrari_canny",
+    "fit_ellipsoid",
     "force_closure",
     "force_closure_batch",
     "form_closure",
+    "frictional_load",
     "grasp_synthesis",
+    "minimum_power_motion",
+    "point_supports",
+    "polygon_support",
+    "ring_support",
+    "simulate_pushing",
+    "stable_pushing_region",
     "supplementary_cone",
     "twist_cone",
+    "twist_from_load",
+    "voting_theorem",
 ]

@@ -28,8 +28,12 @@ from mechmanip.tour import TourExample, TourResult
 
 __all__ = [
     "EXAMPLES",
+    "barbell_limit_surface",
     "beam_in_the_chasm",
     "block_on_the_incline",
+    "brost_triangle_stable_pushing",
+    "dinner_plate_section",
+    "friction_measuring_pusher",
     "grasp_synthesis_on_a_polygon",
     "minimum_frictionless_fingers",
     "pipe_clamp_distance",
@@ -238,6 +242,191 @@ def grasp_synthesis_on_a_polygon() -> TourResult:
     )
 
 
+def barbell_limit_surface() -> TourResult:
+    """Figure 6.15 and exercise 6.7: the barbell's limit surface and four load sets.
+
+    Examples
+    --------
+    >>> barbell_limit_surface().agrees
+    True
+    """
+    from mechmanip.convex.limit_surface import (
+        barbell,
+        dissipated_power,
+        frictional_load,
+        limit_surface_facets,
+        limit_surface_vertices,
+    )
+
+    bar = barbell(2.0, 1.0)  # supports (0, -1), (0, 1): LS_a in the plane n - fx = 0
+    extremes = [dissipated_power(bar, e) for e in np.eye(3)]
+    sets = [frictional_load(bar, q) for q in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1])]
+    facet = sets[3]
+    on_facet = all(facet.contains([1 + u, v, 1 - u]) for u, v in [(1, 0), (0, -1), (0.6, 0.8)])
+    counts = (len(limit_surface_facets(bar)), len(limit_surface_vertices(bar)))
+    x_bar = barbell(2.0, 1.0, axis="x")
+    x_extremes = [dissipated_power(x_bar, e) for e in np.eye(3)]
+    ok = (
+        np.allclose(extremes, 2.0)
+        and np.allclose(x_extremes, 2.0)
+        and np.allclose(sets[0].load, [2, 0, 0])
+        and np.allclose(sets[1].load, [0, 2, 0])
+        and np.allclose(sets[2].load, [0, 0, 2])
+        and not facet.unique
+        and on_facet
+        and counts == (4, 4)
+    )
+    return TourResult(
+        "barbell limit surface (2 N over two supports, mu = 1)",
+        "section 6.6, figure 6.15, exercise 6.7",
+        "max |fx|, |fy|, |n| = "
+        + ", ".join(f"{v:g}" for v in extremes)
+        + f"; loads (2,0,0), (0,2,0), (0,0,2) for (a)-(c); (d) the facet "
+        f"(1+u, v, 1-u), u^2+v^2 <= 1; {counts[0]} facets, {counts[1]} vertices",
+        "max 2 on each axis; (d) rotates about a support: a flat elliptical facet; "
+        "4 facets, 4 vertices",
+        bool(ok),
+    )
+
+
+def dinner_plate_section() -> TourResult:
+    """Exercise 6.8: the dinner plate's ring of support, mu = 0.25.
+
+    Examples
+    --------
+    >>> dinner_plate_section().agrees
+    True
+    """
+    from mechmanip.convex.limit_surface import frictional_load, ring_support
+
+    plate = ring_support(1.0, 1.0, 0.25, nodes=512)
+    fx = frictional_load(plate, [1.0, 0.0, 0.0]).load[0]
+    n = frictional_load(plate, [0.0, 0.0, 1.0]).load[2]
+    ratios = np.linspace(-4.0, 4.0, 33)
+    section = np.array([frictional_load(plate, [r, 0.0, 1.0]).load for r in ratios])
+    inside = bool(np.all(np.maximum(np.abs(section[:, 0]), np.abs(section[:, 2])) <= 0.25 + 1e-12))
+    bulge = float(np.min(np.hypot(section[:, 0], section[:, 2])))
+    return TourResult(
+        "dinner plate: ring of support at radius 1, weight 1",
+        "section 6.6, exercise 6.8",
+        f"max fx = {fx:.6f} w, max n = {n:.6f} w; the fx-n section (vy = 0) lies in the "
+        f"square of side 0.5, nearest the origin at {bulge:.4f} w",
+        "max fx = mu w = 0.25 w (translation), max n = mu w r = 0.25 w (rotation about the centre)",
+        abs(fx - 0.25) < 1e-9 and abs(n - 0.25) < 1e-9 and inside and bulge > 0.25 / math.sqrt(2),
+    )
+
+
+def _intermediate_edge(tri: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    lengths = [float(np.linalg.norm(tri[(i + 1) % 3] - tri[i])) for i in range(3)]
+    i = int(np.argsort(lengths)[1])
+    a, b = tri[i], tri[(i + 1) % 3]
+    e = b - a
+    n = np.array([-e[1], e[0]]) / np.linalg.norm(e)
+    if float((tri.mean(axis=0) - a) @ n) < 0:
+        n = -n
+    return np.array([a, b]), n
+
+
+def brost_triangle_stable_pushing() -> TourResult:
+    """Exercise 7.8: stable pushing of the Brost triangle on its intermediate edge.
+
+    The extracted vertices ``(0, 4), (6, 4), (6, 8)`` lost their minus signs;
+    the book puts the centre of friction at the origin, which fixes them (up
+    to reflection) as ``(0, -4), (6, -4), (-6, 8)``. Pusher friction 0.5.
+
+    Examples
+    --------
+    >>> brost_triangle_stable_pushing().agrees
+    True
+    """
+    from mechmanip.convex.limit_surface import point_supports
+    from mechmanip.convex.pushing import (
+        PusherContact,
+        minimum_power_motion,
+        stable_pushing_region,
+    )
+    from mechmanip.planar import OrientedPoint, twist_from_center
+
+    tri = np.array([[0.0, -4.0], [6.0, -4.0], [-6.0, 8.0]])
+    seg, normal = _intermediate_edge(tri)
+    region = stable_pushing_region(seg, normal, 0.5, tri)
+    straight = OrientedPoint(np.array([-normal[1], normal[0], 0.0]))
+    t = float((-seg[0]) @ (seg[1] - seg[0]) / ((seg[1] - seg[0]) @ (seg[1] - seg[0])))
+    rng = np.random.default_rng(0)
+    stable = 0
+    centres = region.sample(20, seed=1)
+    edges = np.roll(tri, -1, axis=0) - tri
+    cross = edges[:, 0] * -tri[:, 1] - edges[:, 1] * -tri[:, 0]
+    inradius = float(np.min(np.abs(cross) / np.linalg.norm(edges, axis=1)))
+    for centre in centres:  # random supports in the triangle, centroid at the origin
+        pts = rng.dirichlet(np.ones(3), size=6) @ tri
+        wts = rng.uniform(0.1, 1.0, 6)
+        g = wts @ pts
+        # one compensating support within half the inradius keeps the centroid at 0
+        w_last = max(1.0, float(np.linalg.norm(g)) / (0.5 * inradius))
+        supp = point_supports(np.vstack([pts, -g / w_last]), np.append(wts, w_last), 0.6)
+        qp = twist_from_center(centre)
+        cts = [
+            PusherContact(p, normal, np.array([qp[0] - qp[2] * p[1], qp[1] + qp[2] * p[0]]))
+            for p in seg
+        ]
+        stable += minimum_power_motion(supp, cts, 0.5).modes == "ff"
+    signs = sorted({s for s, _ in region.pieces})
+    return TourResult(
+        "Brost triangle pushed on its intermediate edge",
+        "section 7.3, exercise 7.8, figure 7.19",
+        f"edge {seg[0].tolist()}-{seg[1].tolist()}: {len(region.pieces)} regions of centres "
+        f"(senses {signs}), straight push along the normal stable: "
+        f"{region.contains(straight)}; {stable}/{len(centres)} sampled centres kept the edge "
+        "contact (random supports)",
+        "non-empty, includes the straight push through the centre of friction and turns both ways",
+        bool(
+            not region.is_empty
+            and 0.0 < t < 1.0
+            and region.contains(straight)
+            and signs == [-1, 1]
+            and stable == len(centres)
+        ),
+    )
+
+
+def friction_measuring_pusher() -> TourResult:
+    """Figure 7.33 and exercise 7.4: pushing measures the pusher-slider friction angle.
+
+    A disc with a ring of support is pushed by a face inclined 60 degrees to
+    its motion, so it slips; the angle between the disc centre's velocity and
+    the contact normal is the friction angle, whatever the support friction.
+
+    Examples
+    --------
+    >>> friction_measuring_pusher().agrees
+    True
+    """
+    from mechmanip.convex.limit_surface import ring_support
+    from mechmanip.convex.pushing import PusherContact, minimum_power_motion
+
+    mu_c = 0.35
+    normal = np.array([math.sin(math.radians(60)), math.cos(math.radians(60))])
+    angles = []
+    for mu_s in (0.2, 0.5, 1.0):
+        disc = ring_support(0.5, 1.0, mu_s, nodes=128)
+        m = minimum_power_motion(
+            disc, [PusherContact(-0.5 * normal, normal, np.array([0.0, 1.0]))], mu_c
+        )
+        v = m.twist[:2]
+        angles.append(math.degrees(math.acos(float(v @ normal) / float(np.linalg.norm(v)))))
+    expected = math.degrees(math.atan(mu_c))
+    return TourResult(
+        "friction-measuring pusher",
+        "section 7.2, figure 7.33, exercise 7.4",
+        "slider motion vs contact normal: "
+        + ", ".join(f"{a:.4f}" for a in angles)
+        + " deg for support friction 0.2, 0.5, 1",
+        f"atan(0.35) = {expected:.4f} deg, independent of the support friction",
+        all(abs(a - expected) < 1e-3 for a in angles),
+    )
+
+
 EXAMPLES: list[TourExample] = [
     square_and_pinwheel,
     minimum_frictionless_fingers,
@@ -247,4 +436,8 @@ EXAMPLES: list[TourExample] = [
     triangle_with_friction,
     square_grasp_quality,
     grasp_synthesis_on_a_polygon,
+    barbell_limit_surface,
+    dinner_plate_section,
+    brost_triangle_stable_pushing,
+    friction_measuring_pusher,
 ]
