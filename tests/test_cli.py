@@ -204,6 +204,30 @@ def test_equilibrium_examples(capsys: pytest.CaptureFixture[str], name: str, hol
     assert code == (EXIT_OK if holds else EXIT_CHECK_FAILED)
 
 
+def test_spatial_equilibrium_of_a_table_on_three_legs(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    legs = [[1.0, 0.0, 0.0], [-0.5, 0.8, 0.0], [-0.5, -0.8, 0.0]]
+    contacts = "".join(
+        f"[[contacts]]\npoint = {p}\nnormal = [0.0, 0.0, 1.0]\nmu = 0.4\n" for p in legs
+    )
+    f = tmp_path / "table.toml"
+    for force, holds in (([0.5, 0.0, -3.0], True), ([2.0, 0.0, -3.0], False), ([0, 0, 1.0], False)):
+        f.write_text(contacts + f"[[loads]]\nforce = {force}\npoint = [0.1, 0.0, 0.5]\n")
+        data = run_json(capsys, "equilibrium", f)
+        assert data["holds"] is holds
+        if holds:
+            forces = np.array(data["contact_forces"])
+            assert np.all(np.hypot(forces[:, 0], forces[:, 1]) <= 0.4 * forces[:, 2] + 1e-9)
+            np.testing.assert_allclose(forces.sum(axis=0) + force, 0.0, atol=1e-9)
+            moment = sum(np.cross(p, q) for p, q in zip(legs, forces, strict=True))
+            np.testing.assert_allclose(moment + np.cross([0.1, 0, 0.5], force), 0, atol=1e-9)
+        else:  # twist (omega, v0): power of a wrench (f, n0) is f . v0 + n0 . omega
+            t = np.array(data["twist"])
+            w = np.array(data["load"])
+            assert w[:3] @ t[3:] + w[3:] @ t[:3] > 0
+
+
 def test_pipe_clamp_jams_from_four(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     text = (EXAMPLES / "pipe_clamp_jams.toml").read_text()
     for d in (3.5, 3.99, 4.01, 4.5, 8.0):
@@ -251,6 +275,9 @@ def test_allen_wrench_slides_into_the_corner(
     assert max(float(r["penetration"]) for r in rows) < 1e-9
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["wrench.csv", "wrench.png"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # an ordinary new file, not 0600
 
 
 def test_box_on_incline_slides_iff_tan_above_mu(
