@@ -1,4 +1,4 @@
-"""Book examples of chapter 4 for ``mechmanip tour``.
+"""Book examples of chapters 4 and 7 (parts orienting, assembly) for ``mechmanip tour``.
 
 Examples
 --------
@@ -14,6 +14,7 @@ import math
 import numpy as np
 import shapely
 
+from mechmanip.planning.assembly import and_or_graph, egg_separable
 from mechmanip.planning.cspace import (
     cspace_obstacle,
     free_components,
@@ -26,6 +27,15 @@ from mechmanip.planning.mobility import (
     SOFT_FINGER,
     figure_4_7_hand,
     grasp_mobility,
+)
+from mechmanip.planning.orienting import (
+    diameter_function,
+    plan_pushes,
+    plan_squeezes,
+    push_function,
+    radius_function,
+    simulate_plan,
+    squeeze_function,
 )
 from mechmanip.planning.search import (
     PlanStatus,
@@ -41,9 +51,14 @@ from mechmanip.tour import TourExample, TourResult
 
 __all__ = [
     "EXAMPLES",
+    "brost_triangle_squeeze",
+    "egg_assembly_sequences",
+    "peg_wedging_and_jamming",
+    "rectangle_two_push_plan",
     "refrigerator_walk",
     "salisbury_three_fingers",
     "square_and_triangle",
+    "square_pushed_about_a_vertex",
     "translating_square_path",
     "two_link_torus",
     "unicycle_never_slides",
@@ -223,6 +238,180 @@ def salisbury_three_fingers() -> TourResult:
     )
 
 
+def _spread(phi: np.ndarray, period: float, target: float) -> float:
+    r = np.mod(phi - target + period / 2, period) - period / 2
+    return float(np.max(np.abs(r)))
+
+
+#: Initial orientations for the plan checks, offset from exact unstable equilibria.
+_PHIS = np.linspace(0.0, 2 * math.pi, 1440, endpoint=False) + 1e-4 * math.sqrt(2)
+
+
+def rectangle_two_push_plan() -> TourResult:
+    """Figures 7.22-7.25: the rectangle's push function and its two-push plan.
+
+    Examples
+    --------
+    >>> rectangle_two_push_plan().agrees
+    True
+    """
+    rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
+    p = push_function(rect)
+    plan = plan_pushes(rect)
+    turn = abs(math.remainder(float(plan.pusher_angles[1] - plan.pusher_angles[0]), 2 * math.pi))
+    widest = float(np.max(p.step_widths))
+    spread = _spread(simulate_plan(rect, plan, _PHIS), math.pi, plan.final_orientation)
+    alpha = math.atan(0.5)
+    ok = (
+        len(plan.pusher_angles) == 2
+        and math.isclose(turn, math.pi / 4, abs_tol=1e-12)
+        and math.isclose(widest, math.pi - 2 * alpha, abs_tol=1e-12)
+        and plan.period == math.pi
+        and spread < 1e-8
+    )
+    return TourResult(
+        "rectangle 4 x 2: push function and Goldberg plan",
+        "section 7.4, figures 7.22-7.25",
+        f"{p.stable.size} stable orientations, widest step {widest:.6f}; plan of "
+        f"{len(plan.pusher_angles)} pushes turning {turn / math.pi:.4f} pi; 1440 simulated "
+        f"starts end within {spread:.1e} of one orientation mod {plan.period / math.pi:g} pi",
+        "push, rotate the pusher by pi/4, push: oriented up to the 180-degree symmetry",
+        ok,
+    )
+
+
+def brost_triangle_squeeze() -> TourResult:
+    """Exercises 7.11 and 7.14: diameter and squeeze functions of the Brost triangle.
+
+    The vertices (0, -4), (-6, -4), (6, 8) (signs restored so that the centroid
+    is the origin, exercise 7.8).
+
+    Examples
+    --------
+    >>> brost_triangle_squeeze().agrees
+    True
+    """
+    tri = [[0, -4], [-6, -4], [6, 8]]
+    f = diameter_function(tri)
+    t = np.linspace(0, math.pi, 200_001)
+    values = f(t)
+    sq = squeeze_function(tri)
+    plan = plan_squeezes(tri)
+    spread = _spread(simulate_plan(tri, plan, _PHIS), math.pi, plan.final_orientation)
+    lo, hi = float(values.min()), float(values.max())
+    ok = (
+        math.isclose(lo, 3 * math.sqrt(2), abs_tol=1e-8)
+        and math.isclose(hi, 12 * math.sqrt(2), abs_tol=1e-6)
+        and sq.stable.size == 2
+        and len(plan.pusher_angles) == 1
+        and spread < 1e-8
+    )
+    return TourResult(
+        "Brost triangle: diameter and squeeze functions",
+        "exercises 7.8, 7.11, 7.14",
+        f"diameter in [{lo:.6f}, {hi:.6f}]; {sq.stable.size // 2} stable squeeze per half-turn; "
+        f"{len(plan.pusher_angles)} squeeze orients all 1440 starts (spread {spread:.1e})",
+        "min = altitude 3 sqrt(2) onto the longest edge, max = 12 sqrt(2); the obtuse "
+        "triangle settles only on its longest edge",
+        ok,
+    )
+
+
+def square_pushed_about_a_vertex() -> TourResult:
+    """Exercise 7.15: a square with its centre of friction at a vertex.
+
+    The radius function is zero on the quarter-turn where the pusher touches
+    the centre vertex: the part only translates (neutral equilibria). The
+    interval planner still orients it, by sliding part of that quarter-turn
+    into a step at each push.
+
+    Examples
+    --------
+    >>> square_pushed_about_a_vertex().agrees
+    True
+    """
+    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    f = radius_function(square, [0, 0])
+    flat = np.linspace(1.5 * math.pi + 1e-9, 2 * math.pi - 1e-9, 101)
+    p = push_function(square, [0, 0])
+    plan = plan_pushes(square, [0, 0])
+    spread = _spread(
+        simulate_plan(square, plan, _PHIS, [0, 0]), 2 * math.pi, plan.final_orientation
+    )
+    ok = bool(np.all(np.abs(f(flat)) <= 1e-15)) and int(p.identity.sum()) == 1 and plan.complete
+    ok = ok and spread < 1e-8
+    return TourResult(
+        "square pushed with its centre of friction at a vertex",
+        "exercise 7.15",
+        f"rad = 0 on [3pi/2, 2pi] (push = identity there); plan of {len(plan.pusher_angles)} "
+        f"pushes orients all 1440 starts (spread {spread:.1e})",
+        "a neutral quarter-turn; orientable (no symmetry), but not by the flat alone",
+        ok,
+    )
+
+
+def peg_wedging_and_jamming() -> TourResult:
+    """Section 7.5, figures 7.27-7.30: wedging, jamming and the remote centre of compliance.
+
+    Examples
+    --------
+    >>> peg_wedging_and_jamming().agrees
+    True
+    """
+    from mechmanip.convex.assembly import (
+        analyse_peg,
+        compliance_centre_jams,
+        nguyen_wedged,
+        peg_in_hole,
+    )
+
+    shallow = peg_in_hole(1.0, 1.02, 0.25, mu=0.3)  # l = 0.25 < mu d = 0.3
+    deep = peg_in_hole(1.0, 1.3, 1.2, mu=0.3)
+    f = np.array([-0.5, -1.0])
+    top = deep.tip + 3.0 * deep.axis
+    w = [f[0], f[1], float(top[0] * f[1] - top[1] * f[0])]
+    r_shallow = analyse_peg(shallow, [0.0, -1.0, 0.0])
+    r_deep = analyse_peg(deep, w)
+    top_jams, tip_jams = compliance_centre_jams(deep, f, [top, deep.tip]).tolist()
+    ok = (
+        r_shallow.wedged
+        and nguyen_wedged(shallow)
+        and not r_deep.wedged
+        and r_deep.jammed
+        and top_jams
+        and not tip_jams
+    )
+    return TourResult(
+        "peg in hole: wedged, jammed, and freed by a compliance centre at the tip",
+        "section 7.5, figures 7.27-7.30",
+        f"shallow (l = 0.25, mu d = 0.3): {r_shallow.status.name}; deep, force at the top: "
+        f"{r_deep.status.name}; compliance centre at the top jams: {top_jams}, at the tip: "
+        f"{tip_jams}",
+        "wedging iff force closure (l < mu d); a force far up the peg jams; an RCC near the tip "
+        "does not",
+        ok,
+    )
+
+
+def egg_assembly_sequences() -> TourResult:
+    """Figure 7.26: an and/or graph with just two two-handed ways to (un)scramble an egg.
+
+    Examples
+    --------
+    >>> egg_assembly_sequences().computed
+    "2 sequences: ('shell', ('white', 'yolk')); (('shell', 'white'), 'yolk')"
+    """
+    g = and_or_graph(["shell", "white", "yolk"], egg_separable)
+    trees = list(g.sequences())
+    return TourResult(
+        "egg and/or graph: two-handed assembly sequences",
+        "section 7.5, figure 7.26",
+        f"{len(trees)} sequences: " + "; ".join(map(str, trees)),
+        "just two",
+        len(trees) == 2 == g.count_sequences(),
+    )
+
+
 EXAMPLES: list[TourExample] = [
     square_and_triangle,
     translating_square_path,
@@ -230,4 +419,9 @@ EXAMPLES: list[TourExample] = [
     unicycle_never_slides,
     refrigerator_walk,
     salisbury_three_fingers,
+    rectangle_two_push_plan,
+    brost_triangle_squeeze,
+    square_pushed_about_a_vertex,
+    peg_wedging_and_jamming,
+    egg_assembly_sequences,
 ]
