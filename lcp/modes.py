@@ -1022,7 +1022,13 @@ class ModeWrenchCone(ArrayValue):
         return bool(resid <= 1e3 * atol * max(1.0, float(np.linalg.norm(w))))
 
 
-def mode_wrench_cone(body: PlanarBody, mode: str, *, atol: float = MODE_ATOL) -> ModeWrenchCone:
+def mode_wrench_cone(
+    body: PlanarBody,
+    mode: str,
+    *,
+    arrangement: ContactModeArrangement | None = None,
+    atol: float = MODE_ATOL,
+) -> ModeWrenchCone:
     """The cone of applied wrenches that produce ``mode`` for the body at rest (8.9-8.10).
 
     Newton's law ``D a = w + c`` (eq. 8.136, ``D`` = :meth:`PlanarBody.mass_matrix`)
@@ -1038,6 +1044,8 @@ def mode_wrench_cone(body: PlanarBody, mode: str, *, atol: float = MODE_ATOL) ->
     ----------
     body : PlanarBody
     mode : str
+    arrangement : ContactModeArrangement, optional
+        The body's :func:`contact_mode_arrangement`, if already computed.
     atol : float
 
     Returns
@@ -1059,7 +1067,11 @@ def mode_wrench_cone(body: PlanarBody, mode: str, *, atol: float = MODE_ATOL) ->
     """
     mode = _check_mode(body, mode)
     d = body.mass_matrix()
-    cells = contact_mode_arrangement(body.contacts, atol=atol).cells_of(mode)
+    if arrangement is None:
+        arrangement = contact_mode_arrangement(body.contacts, atol=atol)
+    elif arrangement.contacts != body.contacts:
+        raise ValidationError("Expected the arrangement of the body's own contacts")
+    cells = arrangement.cells_of(mode)
     if not cells and set(mode) != {"f"}:
         raise ValidationError(f"Expected a kinematically feasible mode, got {mode!r}")
     # the mode of rest adds the zero acceleration, which generates nothing

@@ -325,12 +325,11 @@ def tilt_mode_map(
     body = wrench.planar_body(start)
     c = body.com
     ell = np.array([c[1], -c[0], 1.0])  # moment about the centre of mass
-    modes = sorted(
-        {*contact_mode_arrangement(body.contacts, atol=atol).modes, "f" * len(body.contacts)}
-    )
+    arr = contact_mode_arrangement(body.contacts, atol=atol)
+    modes = sorted({*arr.modes, "f" * len(body.contacts)})
     arcs = []
     for mode in modes:
-        g = mode_wrench_cone(body, mode, atol=atol).generators
+        g = mode_wrench_cone(body, mode, arrangement=arr, atol=atol).generators
         g = g / np.linalg.norm(g, axis=1)[:, None]
         lv = g @ ell
         pos, neg = g[lv > atol], g[lv < -atol]

@@ -346,3 +346,11 @@ def test_wrench_cone_of_an_infeasible_mode_is_rejected() -> None:
     body = allen_wrench().planar_body("corner")
     with pytest.raises(ValidationError):
         mode_wrench_cone(body, "rrrr")
+    other = contact_mode_arrangement(allen_wrench().contacts("wall"))
+    with pytest.raises(ValidationError):
+        mode_wrench_cone(body, "ssss", arrangement=other)
+    same = contact_mode_arrangement(body.contacts)
+    np.testing.assert_array_equal(
+        mode_wrench_cone(body, "ssrr", arrangement=same).generators,
+        mode_wrench_cone(body, "ssrr").generators,
+    )
