@@ -558,9 +558,25 @@ def test_derive_impact_lines(capsys: pytest.CaptureFixture[str]) -> None:
     assert code == EXIT_USAGE
 
 
-def test_tour_still_runs(capsys: pytest.CaptureFixture[str]) -> None:
-    data = run_json(capsys, "tour")
-    assert data["failures"] == 0 and len(data["examples"]) >= 30
+def test_tour_exit_code_and_output(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The tour's printing and exit codes, on stand-in results (the doctest runs the real tour)."""
+    import mechmanip.tour as tour
+
+    good = tour.TourResult("good", "eq. 1", "1", "1", True)
+    bad = tour.TourResult("bad", "eq. 2", "2", "3", False)
+    monkeypatch.setattr(tour, "run_tour", lambda: [good, bad])
+    code, out, _ = run(capsys, "tour")
+    assert code == EXIT_CHECK_FAILED
+    assert "[ok  ] good (eq. 1)" in out and "[FAIL] bad (eq. 2)" in out and "1/2 book" in out
+    code, out, _ = run(capsys, "tour", "--quiet")
+    assert "good" not in out and "bad" in out
+    code, out, _ = run(capsys, "tour", "--json")
+    assert code == EXIT_CHECK_FAILED and json.loads(out)["failures"] == 1
+    monkeypatch.setattr(tour, "run_tour", lambda: [good])
+    code, out, _ = run(capsys, "tour", "--quiet")
+    assert code == EXIT_OK and out == ""
 
 
 # ----------------------------------------------------------------------------
