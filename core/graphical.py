@@ -123,8 +123,8 @@ CONE_ATOL: float = 1e-9
 
 Box = tuple[float, float, float, float]
 
-#: Relative singular value below which generators count as rank deficient.
-_RANK_RTOL = 1e-10
+#: Smallest ``|g_i x g_j|`` of a generator pair that defines a candidate facet.
+_PAIR_MIN = 1e-6
 
 PLUS, MINUS, BOTH = "+", "-", "+/-"
 
@@ -291,13 +291,15 @@ def _facets(generators: FloatArray, atol: float) -> FloatArray:
     if g.shape[0] == 0:
         return _pairs(np.eye(3))
     sv = np.linalg.svd(g, compute_uv=False)
-    rank = int(np.count_nonzero(sv > _RANK_RTOL * float(sv[0])))
-    merge = math.sqrt(atol)
+    # a cone thinner than the tolerance is flat: its facets could not be told apart
+    flat = max(10.0 * atol * math.sqrt(g.shape[0]), 1e-13)
+    rank = int(np.count_nonzero(sv > flat * float(sv[0])))
+    merge = 10.0 * atol
     if rank == 3:
         i, j = np.triu_indices(g.shape[0], 1)
         cand = np.cross(g[i], g[j])
         norms = np.linalg.norm(cand, axis=1)
-        ok = norms > merge
+        ok = norms > _PAIR_MIN
         cand = cand[ok] / norms[ok, None]
         cand = np.vstack([cand, -cand])
         valid = cand[(cand @ g.T).min(axis=1) >= -atol] if cand.size else cand
@@ -314,7 +316,7 @@ def _facets(generators: FloatArray, atol: float) -> FloatArray:
         return np.vstack([valid, _pairs(u[None, :])])
     # rank 1: a ray or a line
     d = g[0]
-    line = bool((g @ d).min() < -1.0 + merge)
+    line = bool((g @ d).min() < 0.0)
     comp = _complement(d[None, :])
     rows = [] if line else [d[None, :]]
     return np.vstack([*rows, _pairs(comp)])
@@ -335,7 +337,16 @@ def _cone(generators: FloatArray, atol: float) -> _Cone:
     facets = _facets(generators, atol)
     if facets.shape[0] == 0:  # all of R^3
         return _Cone(_pairs(np.eye(3)), facets.reshape(0, 3))
-    return _Cone(_clean(_facets(facets, atol)), _clean(facets))
+    gens = _facets(facets, atol)
+    # re-check: the given generators and the computed ones satisfy every facet
+    g = _unit_rows(generators, atol)
+    for rows in (g, gens):
+        if rows.shape[0] and float((rows @ facets.T).min()) < -100.0 * atol:
+            raise CertificateError(
+                "oriented-plane cone: a generator violates a computed facet (the cone is "
+                "degenerate at the scale of atol)"
+            )
+    return _Cone(_clean(gens), _clean(facets))
 
 
 def _dual_cone(c: _Cone) -> _Cone:
@@ -434,7 +445,9 @@ def _clip_polygon(facets: FloatArray, box: Box, atol: float) -> FloatArray:
         v = v[keep] if len(keep) >= 3 else v
     elif v.shape[0] == 2:
         v = v[np.lexsort((v[:, 1], v[:, 0]))]
-    return np.where(np.abs(v) < 1e-13, 0.0, v) + 0.0
+    # snap rounding noise (1e-16 relative) so that vertices print as the numbers they are
+    snapped = np.round(v, 12)
+    return np.asarray(np.where(np.abs(snapped) < 1e-13, 0.0, snapped) + 0.0, dtype=np.float64)
 
 
 def _ideal_arcs(facets: FloatArray, atol: float) -> FloatArray:

@@ -244,6 +244,22 @@ def test_force_dual_cover_agrees_with_force_closure() -> None:
     assert 40 < holds < len(sets) - 40
 
 
+def test_three_wrenches_never_cover_even_near_degenerate() -> None:
+    """Theorem 5.6: three planar wrenches never positively span R^3, however nearly
+    concurrent their lines (perturbations of 1e-14 to 1e-9 of a common point)."""
+    rng = np.random.default_rng(47)
+    for _ in range(200):
+        c = rng.normal(size=2)
+        contacts = []
+        for a in rng.uniform(0.0, 2.0 * math.pi, size=3):
+            n = np.array([math.cos(a), math.sin(a)])
+            jitter = rng.normal(size=2) * 10.0 ** float(rng.integers(-14, -8))
+            contacts.append(Contact(c - rng.uniform(0.5, 2.0) * n + jitter, n))
+        assert not force_dual_hull(contacts).covers_plane
+        assert not moment_labeling(contacts).is_empty
+        assert not reuleaux(contacts).is_empty
+
+
 def test_cover_certificates_check() -> None:
     rng = np.random.default_rng(17)
     for _ in range(100):
