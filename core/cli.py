@@ -216,7 +216,8 @@ def build_parser() -> argparse.ArgumentParser:
         description=(
             "Simulate the [[bodies]] of FILE against its [[fixed]] half-spaces with the "
             "[simulation] settings (time step h, duration, gravity, method). The trajectory "
-            "(time, each body's pose and velocity, energy, penetration) is written to "
+            "(time, each body's pose and velocity, energy, penetration; in JSON also each "
+            "step's contact modes) is written to "
             "--output atomically: to a temporary file in the same folder, renamed into place "
             "only when complete, and removed if the run is interrupted or fails. Planar poses "
             "are (x, y, theta) of the file's body frame."
@@ -588,6 +589,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
     start = time.perf_counter()
     rows = [state()]
+    modes = [""]  # per step, the contact modes of its active contacts (s, f, l, r)
     bar = tqdm(
         total=steps,
         unit="step",
@@ -600,7 +602,7 @@ def _simulate(args: argparse.Namespace) -> int:
     )
     with bar:
         for _ in range(steps):
-            sim.step()
+            modes.append(sim.step().modes)
             rows.append(state())
             bar.update(1)
     seconds = time.perf_counter() - start
@@ -635,6 +637,7 @@ def _simulate(args: argparse.Namespace) -> int:
                     },
                     "energy": data[:, -2].tolist(),
                     "penetration": data[:, -1].tolist(),
+                    "modes": modes,
                 }
                 json.dump(doc, f)
                 f.write("\n")

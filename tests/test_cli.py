@@ -274,6 +274,12 @@ def test_allen_wrench_slides_into_the_corner(
     assert np.abs(x[after]).max() < 1e-9  # restitution 0: it stops at the wall, no bounce
     assert max(float(r["penetration"]) for r in rows) < 1e-9
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    doc_path = tmp_path / "wrench.json"
+    run_json(capsys, "simulate", EXAMPLES / "allen_wrench_tray.toml", "-o", doc_path)
+    modes = json.loads(doc_path.read_text())["modes"]
+    doc_path.unlink()
+    # both floor contacts slide left until the wrench meets the wall, then all four stick
+    assert set(modes[1:300]) == {"ll"} and modes[-1] == "ffff"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["wrench.csv", "wrench.png"]
     umask = os.umask(0)
     os.umask(umask)
@@ -371,6 +377,7 @@ def test_simulate_json_trajectory(capsys: pytest.CaptureFixture[str], tmp_path: 
     np.testing.assert_allclose(vel[:, 1], -10 * 0.01 * k, atol=1e-12)
     np.testing.assert_allclose(pose[:, 1], 2 - 10 * 0.01**2 * k * (k + 1) / 2, atol=1e-12)
     np.testing.assert_allclose(pose[:, 0], 0.01 * k, atol=1e-12)
+    assert doc["modes"] == [""] * 6  # in free flight no contact is active
     energy = np.array(doc["energy"])
     assert energy[0] == pytest.approx(0.5 * 2 * 1 + 2 * 10 * 2)
 
