@@ -421,10 +421,10 @@ def jamming_strip(
                     best_lo, arg_lo = mom, (i, j)
                 if mom > best_hi:
                     best_hi, arg_hi = mom, (i, j)
-    # pure couples in the cone make a side unbounded
-    if cone_contains(g, [0.0, 0.0, 1.0]).holds:
+    # pure couples in the cone make a side unbounded (when any line can be balanced)
+    if math.isfinite(best_lo) and cone_contains(g, [0.0, 0.0, 1.0]).holds:
         best_hi, arg_hi = math.inf, (-1, -1)
-    if cone_contains(g, [0.0, 0.0, -1.0]).holds:
+    if math.isfinite(best_hi) and cone_contains(g, [0.0, 0.0, -1.0]).holds:
         best_lo, arg_lo = -math.inf, (-1, -1)
     verts = np.full((2, 2), np.nan)
     for row, (i, j) in enumerate((arg_hi, arg_lo)):

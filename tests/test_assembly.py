@@ -219,3 +219,15 @@ def test_stable_predicate_and_bad_input() -> None:
         and_or_graph([], egg_separable)
     with pytest.raises(ValidationError):
         and_or_graph(["a", "a"], egg_separable)
+
+
+def test_jamming_strip_empty_when_no_force_of_that_direction_balances() -> None:
+    # two frictionless walls pushing along x cannot balance any vertical force
+    walls = [Contact([1.0, 0.0], [-1.0, 0.0]), Contact([-1.0, 1.0], [1.0, 0.0])]
+    strip = jamming_strip(walls, [0.0, -1.0])
+    assert strip.empty and not strip.contains_line([0.0, 0.0])
+    for x in (-3.0, 0.0, 3.0):
+        assert not analyse_peg(walls, [0.0, -1.0, -x]).jammed
+    # but a horizontal force is balanced on one side (the walls resist one sense of torque)
+    strip = jamming_strip(walls, [1.0, 0.0])
+    assert not strip.empty and math.isinf(strip.moment_low) != math.isinf(strip.moment_high)
