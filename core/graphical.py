@@ -372,8 +372,15 @@ class RegionKind(enum.Enum):
     FORCE_DUAL = "force dual"
 
 
-def _as_box(box: ArrayLike | None, points: FloatArray | None = None) -> Box:
+#: Default viewing boxes leave out finite points farther than this from the origin (the
+#: duals of lines passing close to the origin), which would shrink the drawing to a dot.
+_FAR = 20.0
+
+
+def _as_box(box: ArrayLike | None, points: FloatArray | None = None, *, far: bool = False) -> Box:
     if box is None:
+        if points is not None and far and points.shape[0]:
+            points = points[np.linalg.norm(points, axis=1) <= _FAR]
         if points is None or points.shape[0] == 0:
             return (-3.0, 3.0, -3.0, 3.0)
         lo, hi = points.min(axis=0), points.max(axis=0)
@@ -997,7 +1004,7 @@ def oriented_hull(
         The points (homogeneous triples, any positive scale); may be empty.
     box : array_like of shape (4,), optional
         ``(xmin, xmax, ymin, ymax)`` for the polygons; default around the
-        finite points.
+        finite points within 20 of the origin.
     atol : float
         Tolerance on unit triples (default :data:`CONE_ATOL`).
 
@@ -1027,7 +1034,7 @@ def oriented_hull(
     h = _triples(points, "points")
     finite = h[np.abs(h[:, 2]) > tol] if h.shape[0] else h
     xy = finite[:, :2] / finite[:, 2:3] if finite.shape[0] else None
-    return _region(RegionKind.HULL, _cone(h, tol), _as_box(box, xy), tol)
+    return _region(RegionKind.HULL, _cone(h, tol), _as_box(box, xy, far=True), tol)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -1288,7 +1295,7 @@ def force_dual_hull(
     wrenches : sequence of Contact, or array_like of shape (k, 3)
         Planar contacts (friction-cone edges or normals) or wrench rows.
     box : array_like of shape (4,), optional
-        Viewing box; default around the finite duals.
+        Viewing box; default around the finite duals within 20 of the origin.
     atol : float
         Tolerance on unit triples (default :data:`CONE_ATOL`).
 
@@ -1315,7 +1322,7 @@ def force_dual_hull(
     d = _to_point_rows(_wrench_rows(wrenches, "wrenches"))
     finite = d[np.abs(d[:, 2]) > tol * np.linalg.norm(d, axis=1)] if d.shape[0] else d
     xy = finite[:, :2] / finite[:, 2:3] if finite.shape[0] else None
-    return _region(RegionKind.FORCE_DUAL, _cone(d, tol), _as_box(box, xy), tol)
+    return _region(RegionKind.FORCE_DUAL, _cone(d, tol), _as_box(box, xy, far=True), tol)
 
 
 def friction_cone_segment(
