@@ -274,3 +274,22 @@ def test_bad_input() -> None:
         simulate_push(RECT, [0.0], step=0.0)
     with pytest.raises(ShapeError):
         radius(RECT, 0.0, centre=[0, 0, 0])
+
+
+def test_push_and_squeeze_tables_agree_with_simulation_on_single_actions() -> None:
+    rng = np.random.default_rng(11)
+    for _ in range(8):
+        poly = _random_polygon(rng)
+        centre = rng.dirichlet(np.ones(len(poly))) @ poly
+        beta = float(rng.uniform(0, 2 * math.pi))
+        phi = rng.uniform(0, 2 * math.pi, 200)
+        p = push_function(poly, centre)
+        table = np.mod(beta - p(beta - phi), 2 * math.pi)
+        sim = simulate_push(poly, phi, beta, centre)
+        gap = np.abs(np.mod(sim - table + math.pi, 2 * math.pi) - math.pi)
+        assert np.max(gap) < 1e-8
+        s = squeeze_function(poly)
+        table = np.mod(beta - s(beta - phi), math.pi)
+        sim = np.mod(simulate_squeeze(poly, phi, beta), math.pi)
+        gap = np.abs(np.mod(sim - table + math.pi / 2, math.pi) - math.pi / 2)
+        assert np.max(gap) < 1e-8

@@ -633,6 +633,14 @@ def rotational_symmetry(
 class OrientingPlan(ArrayValue):
     """A Goldberg plan of square pushes or squeezes, with its interval reasoning.
 
+    To execute it on a part whose vertices are given in its own frame, placed
+    at an unknown world orientation ``phi`` (rotation about the centre of
+    friction): for each ``beta`` in :attr:`pusher_angles`, push with a flat
+    pusher along the world direction ``(cos beta, sin beta)``, moving along
+    ``(-sin beta, cos beta)``, until the part is stable (for squeezes, close
+    two parallel jaws of that direction). Afterwards ``phi`` equals
+    :attr:`final_orientation` modulo :attr:`period`, whatever it was before.
+
     Attributes
     ----------
     pusher_angles : numpy.ndarray, shape (n,)
