@@ -345,6 +345,23 @@ class JammingStrip(ArrayValue):
         m = _cross(p, self.direction)
         return bool(self.moment_low <= m <= self.moment_high)
 
+    def jams(self, points: ArrayLike) -> BoolArray:
+        """Vectorised :meth:`contains_line`: the compliance centres (rows) that jam.
+
+        The compliance centres that avoid jamming for this force direction are
+        the complement: one or two half-planes bounded by lines through
+        :attr:`vertices` parallel to :attr:`direction` (figure 7.30).
+
+        Examples
+        --------
+        >>> s = jamming_strip(peg_in_hole(1.0, 1.3, 1.2, mu=0.3), [-0.5, -1.0])
+        >>> s.jams([[0.0, 0.0], [-2.0, 2.0]]).tolist()
+        [False, True]
+        """
+        p = as_finite_array(points, name="points", shape=(None, 2))
+        m = p[:, 0] * self.direction[1] - p[:, 1] * self.direction[0]
+        return np.asarray((m >= self.moment_low) & (m <= self.moment_high), dtype=bool)
+
 
 def _line_intersection(p: FloatArray, u: FloatArray, q: FloatArray, v: FloatArray) -> FloatArray:
     den = _cross(u, v)

@@ -231,3 +231,12 @@ def test_jamming_strip_empty_when_no_force_of_that_direction_balances() -> None:
     # but a horizontal force is balanced on one side (the walls resist one sense of torque)
     strip = jamming_strip(walls, [1.0, 0.0])
     assert not strip.empty and math.isinf(strip.moment_low) != math.isinf(strip.moment_high)
+
+
+def test_strip_jams_vectorised_matches_compliance_centres() -> None:
+    peg = peg_in_hole(1.0, 1.3, 1.2, mu=0.3)
+    f = [-0.5, -1.0]
+    pts = np.random.default_rng(5).uniform(-4, 4, (100, 2))
+    np.testing.assert_array_equal(
+        jamming_strip(peg, f).jams(pts), compliance_centre_jams(peg, f, pts)
+    )

@@ -147,4 +147,18 @@ def test_peg_plot_marks_simunovic_point() -> None:
     np.testing.assert_allclose(np.ravel(marks[0].get_data()), simunovic_point(peg, [-0.5, -1.0]))
     thick = [line for line in ax.lines if line.get_linewidth() == 4]
     assert len(thick) == 1  # the stretch of the axis where a compliance centre jams
+    assert len(ax.texts) == 1  # the label P
     ax.figure.canvas.draw()
+    from mechmanip.convex.assembly import analyse_peg
+
+    top = peg.tip + 3.0 * peg.axis
+    r = analyse_peg(peg, [-0.5, -1.0, float(top[0] * -1.0 - top[1] * -0.5)])
+    ax = plot_peg_in_hole(peg, forces=r.contact_forces)
+    arrows = [t for t in ax.texts if t.get_text() == ""]
+    assert len(arrows) == 2
+    assert r.contact_forces is not None
+    tips = np.array([a.xy for a in arrows]) - np.array([c.point for c in peg.contacts])
+    cosines = np.sum(tips * r.contact_forces, axis=1) / (
+        np.linalg.norm(tips, axis=1) * np.linalg.norm(r.contact_forces, axis=1)
+    )
+    np.testing.assert_allclose(cosines, 1.0, atol=1e-12)  # arrows along the contact forces

@@ -487,12 +487,15 @@ def plot_peg_in_hole(
     length: float = 3.0,
     insertion: ArrayLike | None = None,
     cone_length: float = 1.0,
+    forces: ArrayLike | None = None,
 ) -> Axes:
     """Draw a peg in two-point contact with its friction cones and Simunovic's point (7.27-7.29).
 
     With ``insertion`` (a force direction), the line of action through the
     top of the peg, the strip boundary through P, and the stretch of the peg's
     axis where a compliance centre would jam (red) are drawn (figure 7.30).
+    With ``forces`` (shape ``(2, 2)``, e.g. ``PegAnalysis.contact_forces``),
+    the contact forces are drawn as arrows at the contacts (exercise 7.18).
 
     Examples
     --------
@@ -521,6 +524,16 @@ def plot_peg_in_hole(
         for g in c.wrench_generators():
             e = g[:2] / np.linalg.norm(g[:2])
             ax.plot(*np.c_[c.point, c.point + cone_length * e], color="C1")
+    if forces is not None:
+        fs = np.asarray(forces, dtype=float).reshape(2, 2)
+        scale = cone_length / max(float(np.max(np.linalg.norm(fs, axis=1))), 1e-300)
+        for c, fc in zip(peg.contacts, fs, strict=True):
+            ax.annotate(
+                "",
+                xy=(float(c.point[0] + scale * fc[0]), float(c.point[1] + scale * fc[1])),
+                xytext=(float(c.point[0]), float(c.point[1])),
+                arrowprops={"arrowstyle": "->", "color": "C2", "lw": 2},
+            )
     p = simunovic_point(peg) if insertion is None else simunovic_point(peg, insertion)
     ax.plot([p[0]], [p[1]], "s", color="C3", label="P")
     ax.annotate("P", (float(p[0]), float(p[1])), textcoords="offset points", xytext=(4, 4))
