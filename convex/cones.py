@@ -55,6 +55,10 @@ __all__ = [
 #: scale of the data (the largest generator norm).
 CERTIFICATE_ATOL: float = 1e-9
 
+# HiGHS's default feasibility tolerances (1e-7) are looser than the certificate checks;
+# near-degenerate cones (two nearly parallel generators) need the LPs solved tighter.
+_HIGHS_TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
 
 def generator_matrix(generators: ArrayLike, *, name: str = "generators") -> FloatArray:
     """Validate cone generators as a finite ``(k, d)`` array with ``k >= 1``, ``d >= 1``.
@@ -116,7 +120,7 @@ class FullSpaceTest(ArrayValue):
     margin : float
         ``min(k) * k.size`` (in ``(0, 1]``) when it holds; ``-|r| / |c|``, the
         relative residual of ``-c`` outside the cone, when it does not
-        (``-1`` when the rank is short).
+        (``-1`` when the rank is short or there are at most ``d`` generators).
     rank : int
         Numerical rank of ``G``.
 
@@ -190,7 +194,10 @@ def _contains_lp(g: FloatArray, target: FloatArray, tol: float) -> ConeMembershi
     from scipy.optimize import linprog
 
     k, d = g.shape
-    sep = linprog(-target, A_ub=g, b_ub=np.zeros(k), bounds=[(-1.0, 1.0)] * d, method="highs")
+    sep = linprog(
+        -target, A_ub=g, b_ub=np.zeros(k), bounds=[(-1.0, 1.0)] * d, method="highs",
+        options=_HIGHS_TIGHT,
+    )  # fmt: skip
     if sep.status != 0:
         raise SolverError(f"cone membership: HiGHS failed on the separation LP ({sep.message})")
     s = np.asarray(sep.x, dtype=np.float64)
@@ -202,7 +209,7 @@ def _contains_lp(g: FloatArray, target: FloatArray, tol: float) -> ConeMembershi
     cost = np.concatenate([np.zeros(k), np.ones(2 * d)])
     fit = linprog(
         cost, A_eq=np.hstack([g.T, np.eye(d), -np.eye(d)]), b_eq=target, bounds=(0.0, None),
-        method="highs",
+        method="highs", options=_HIGHS_TIGHT,
     )  # fmt: skip
     if fit.status != 0:
         raise SolverError(f"cone membership: HiGHS failed on the fitting LP ({fit.message})")
@@ -271,6 +278,25 @@ def _rank(g: FloatArray, rtol: float) -> int:
     return int(np.count_nonzero(sv > rtol * largest))
 
 
+def _too_few_generators(g: FloatArray, *, rtol: float, start: float) -> FullSpaceTest:
+    """At most ``d`` generators never positively span ``R^d``; the escape is exact.
+
+    A short rank gives a null twist (``G t = 0``). A full-rank square ``G``
+    gives ``t = G^-1 1``, with ``G t = 1 > 0``. Deciding this combinatorially
+    keeps nearly singular triples (three planar normals through nearly one
+    point) from passing the tolerance of the multiplier test.
+    """
+    d = int(g.shape[1])
+    rank = _rank(g, rtol)
+    full = rank == d
+    t = np.linalg.solve(g, np.ones(d)) if full else np.linalg.svd(g, full_matrices=True)[2][-1]
+    t = t / float(np.linalg.norm(t)) + 0.0
+    sv = np.linalg.svd(g, compute_uv=False)
+    if float((g @ t).min()) < -2.0 * rtol * float(sv[0]):
+        raise CertificateError("full-space test: the escape of a short generator set failed")
+    return FullSpaceTest(False, None, frozen_copy(t), -1.0, rank, time.perf_counter() - start)
+
+
 def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> FullSpaceTest:
     """Theorem 5.5 by one NNLS solve; both certificates are checked before returning.
 
@@ -278,6 +304,8 @@ def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> Ful
     is then not a KKT point), the slower reference BVLS solver is used instead.
     """
     k, d = g.shape
+    if k <= d:
+        return _too_few_generators(g, rtol=rtol, start=start)
     wt = g.T
     scale = max(float(g.max()), -float(g.min()), 1e-300)  # max-norm scale of the data
     tol = atol * scale * max(1.0, float(k))

@@ -267,3 +267,52 @@ def test_margin_is_invariant_under_rigid_motion_with_the_reference_point(rng) ->
         again = force_closure(moved)
         assert again.holds == base.holds
         assert again.margin == pytest.approx(base.margin, abs=1e-9)
+
+
+def test_three_nearly_concurrent_frictionless_normals_never_close(rng) -> None:
+    """Theorem 5.6: three planar wrenches never positively span the plane's wrench space,
+    however nearly their normals meet in a point (a near-singular triple once passed the
+    multiplier test within its tolerance)."""
+    for _ in range(300):
+        centre = rng.normal(size=2)
+        angles = rng.uniform(0.0, 2.0 * np.pi, 3)
+        contacts = []
+        for a in angles:
+            n = np.array([np.cos(a), np.sin(a)])
+            jitter = rng.normal(size=2) * 10.0 ** float(rng.integers(-14, -8))
+            contacts.append(Contact(centre - rng.uniform(0.5, 2.0) * n + jitter, n))
+        result = force_closure(contacts)
+        assert not result.holds
+        w = np.array([c.normal_wrench() for c in contacts])
+        assert float((w @ result.escape_twist).min()) >= -1e-9
+
+
+def test_at_most_d_generators_never_span(rng) -> None:
+    for d in (2, 3, 6):
+        for k in range(1, d + 1):
+            g = rng.normal(size=(k, d))
+            test = cone_is_full_space(g)
+            assert not test.holds
+            assert float((g @ test.escape).min()) >= -1e-12
+
+
+def test_membership_in_a_thin_cone_gives_a_checked_answer() -> None:
+    """Two nearly parallel generators (1e-7 apart) and one nearly opposite span a thin,
+    full-rank cone; v is inside it with multipliers near 1e7 (exact rational solve). The
+    LPs must be solved tighter than HiGHS's default 1e-7 feasibility (this once raised)."""
+    g = np.array(
+        [
+            [0.16334993500314796, 0.23627186819462, -0.9578582374413719],
+            [0.16334980693031778, 0.23627172921408512, -0.9578582935643529],
+            [-0.16334980521441034, -0.23627172404926106, 0.9578582951309678],
+        ]
+    )
+    v = np.array([0.2924279084679994, 0.33150532127887017, 0.896989487292256])
+    result = cone_contains(g, v)
+    assert result.holds
+    exact = [2985341.4706154116, 14403571.698614895, 17388913.902325694]
+    assert result.multipliers == pytest.approx(exact, rel=1e-5)
+    outside = cone_contains(g, -v)
+    assert not outside.holds
+    s = outside.separating
+    assert float((g @ s).max()) <= 1e-8 and float(s @ -v) > 0.0
