@@ -33,7 +33,7 @@ from mechmanip.planning.orienting import (
 )
 
 RECT = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
-BROST = np.array([[0.0, -4.0], [-6.0, -4.0], [6.0, 8.0]])  # exercise 7.8, centroid at 0
+BROST = np.array([[0.0, -4.0], [6.0, -4.0], [-6.0, 8.0]])  # exercise 7.8, centroid at 0
 # dense sample, shifted off the exact unstable orientations of symmetric parts
 PHIS = np.linspace(0.0, 2 * math.pi, 720, endpoint=False) + 1e-3 * math.sqrt(2)
 
@@ -173,7 +173,7 @@ def test_diameter_function_of_the_brost_triangle() -> None:
     assert float(np.min(f(np.linspace(0, math.pi, 200001)))) == pytest.approx(
         2 * area / longest, abs=1e-7
     )
-    # the maximum is the longest edge (6, 8) - (-6, -4)
+    # the maximum is the longest edge (-6, 8) - (6, -4)
     assert float(np.max(f(t))) == pytest.approx(longest, abs=1e-4)
 
 
@@ -196,7 +196,8 @@ def test_brost_triangle_radius_function_has_a_semi_stable_orientation() -> None:
     f = radius_function(BROST)
     # at theta = 0 the edge y = -4 lies on the pusher and the centre is above its end (0, -4)
     assert any(abs(math.remainder(d, 2 * math.pi)) < 1e-12 for d in p.stable)
-    assert float(f.derivative(0.0)) == pytest.approx(0.0, abs=1e-12)
+    assert float(f.derivative(-1e-12)) == pytest.approx(0.0, abs=1e-10)  # left derivative
+    assert float(f.derivative(0.0)) > 1.0  # the other vertex rises on the right
     plan = plan_pushes(BROST)
     assert plan.complete
     sim = simulate_plan(BROST, plan, PHIS)

@@ -127,7 +127,7 @@ def test_orienting_plots_draw_the_functions() -> None:
         0.0
     }
     assert len(ax.patches) == 1  # one interval narrower than the period (the widest step)
-    brost = np.array([[0.0, -4.0], [-6.0, -4.0], [6.0, 8.0]])
+    brost = np.array([[0.0, -4.0], [6.0, -4.0], [-6.0, 8.0]])
     ax = plot_diameter_function(brost)
     x, y = ax.lines[0].get_data()
     np.testing.assert_allclose(y, diameter(brost, x), atol=1e-12)

@@ -906,7 +906,7 @@ def plan_squeezes(polygon: ArrayLike, *, margin: float = PLAN_MARGIN) -> Orienti
 
     Examples
     --------
-    >>> plan = plan_squeezes([[0, -4], [-6, -4], [6, 8]])
+    >>> plan = plan_squeezes([[0, -4], [6, -4], [-6, 8]])
     >>> plan.complete, round(plan.period / np.pi, 12)
     (True, 1.0)
     """

@@ -402,7 +402,7 @@ def plot_diameter_function(
 
     Examples
     --------
-    >>> ax = plot_diameter_function([[0, -4], [-6, -4], [6, 8]])
+    >>> ax = plot_diameter_function([[0, -4], [6, -4], [-6, 8]])
     >>> len(ax.lines)
     3
     """
@@ -473,7 +473,7 @@ def plot_squeeze_function(
 
     Examples
     --------
-    >>> ax = plot_squeeze_function([[0, -4], [-6, -4], [6, 8]])
+    >>> ax = plot_squeeze_function([[0, -4], [6, -4], [-6, 8]])
     >>> len(ax.lines) > 0
     True
     """

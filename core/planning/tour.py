@@ -283,15 +283,15 @@ def rectangle_two_push_plan() -> TourResult:
 def brost_triangle_squeeze() -> TourResult:
     """Exercises 7.11 and 7.14: diameter and squeeze functions of the Brost triangle.
 
-    The vertices (0, -4), (-6, -4), (6, 8) (signs restored so that the centroid
-    is the origin, exercise 7.8).
+    The vertices (0, -4), (6, -4), (-6, 8) (signs restored so that the centroid
+    is the origin, exercise 7.8; the same triangle as ``mechmanip.convex.tour``).
 
     Examples
     --------
     >>> brost_triangle_squeeze().agrees
     True
     """
-    tri = [[0, -4], [-6, -4], [6, 8]]
+    tri = [[0, -4], [6, -4], [-6, 8]]
     f = diameter_function(tri)
     t = np.linspace(0, math.pi, 200_001)
     values = f(t)
