@@ -888,8 +888,10 @@ def minimum_power_motion(
     an SOCP (``h(q) = sum_i mu_s N_i |J_i q|``; Clarabel). Its multipliers are
     the contact forces: normal ``lambda_k`` and tangential ``|tau_k| <= g_k``
     opposing slip. Setting ``g_k = mu lambda_k`` and repeating until the
-    bounds stop changing turns these Tresca bounds into Coulomb's law. The
-    answer is re-checked by a force balance: the load of ``q`` from the limit
+    bounds stop changing (secant steps) turns these Tresca bounds into
+    Coulomb's law. Newton's method on the quasistatic equations, in the
+    contact modes of that solution, then polishes the interior-point answer.
+    The answer is re-checked by a force balance: the load of ``q`` from the limit
     surface (:func:`~mechmanip.convex.limit_surface.frictional_load`) equals
     the contact wrench ``sum_k J_k^T (lambda_k n_k + tau_k t_k)``, with
     Coulomb's conditions at every contact.
@@ -912,6 +914,10 @@ def minimum_power_motion(
 
     Raises
     ------
+    ValidationError
+        If the slider can turn without dissipation (all its support at one
+        point whose line to the contact leaves the friction cone, or
+        ``mu = 0`` at the support): there is no quasistatic motion.
     SolverError
         If the fixed point is not reached.
     CertificateError
@@ -929,7 +935,8 @@ def minimum_power_motion(
     if not cts:
         raise ValidationError("Expected at least one pusher contact")
     m = as_friction(mu)
-    bounds = np.zeros(len(cts))
+    # start above the answer: the support's friction bounds the pushing force's scale
+    bounds = np.full(len(cts), m * support.mu * support.total_force)
     scale_u = max(float(np.max([np.linalg.norm(c.velocity) for c in cts])), 1e-300)
     q = np.zeros(3)
     lam = np.zeros(len(cts))
@@ -961,8 +968,16 @@ def minimum_power_motion(
             f"(last change {change:.3g})"
         )
     forces = np.stack([lam, tau], axis=1)
+    q, forces = _polish_motion(support, cts, q, forces, m, scale_u)
     modes, residual = _check_push(support, cts, m, q, forces, scale_u, atol)
     if set(modes) == {"s"}:  # the pusher does not push: the slider stays at rest
+        pushes = [float(c.normal @ c.velocity) > 1e3 * atol * scale_u for c in cts]
+        if any(pushes):
+            raise ValidationError(
+                "Expected a slider that resists the push, got one that can turn without "
+                "dissipation (all its support at one point, whose line to the contact "
+                "leaves the friction cone, or mu = 0 at the support): no quasistatic motion"
+            )
         q, forces = np.zeros(3), np.zeros_like(forces)
     return PushedMotion(
         frozen_copy(q + 0.0),
@@ -972,6 +987,118 @@ def minimum_power_motion(
         residual,
         its,
     )
+
+
+def _polish_motion(
+    support: SupportDistribution,
+    cts: Sequence[PusherContact],
+    q0: FloatArray,
+    forces0: FloatArray,
+    mu: float,
+    scale_u: float,
+) -> tuple[FloatArray, FloatArray]:
+    """Newton's method on the quasistatic equations in the solver's contact modes.
+
+    Interior-point answers are accurate to about the square root of the
+    solver tolerance where support speeds are small. With the modes read off
+    the solution (a contact is loaded, and sticks or slides with the sense of
+    its friction), the unknowns are the twist and, per loaded contact, the
+    normal force (and the tangential force when it sticks); the equations are
+    the force balance ``load(q) = sum_k J_k^T f_k`` and the kinematic
+    conditions ``n . w = 0`` (and ``t . w = 0`` when sticking). The system is
+    square, and a few damped Newton steps restore full accuracy; the polished
+    answer is kept only if it reduces the residual.
+    """
+    keep = support.forces > 0.0
+    jac = load_jacobians(support.points[keep])
+    rad = support.radii[keep]
+    fscale = max(support.mu * support.total_force, float(np.abs(forces0).max()), 1e-300)
+    if float(np.linalg.norm(q0)) <= 1e-6 * scale_u:
+        return q0, forces0  # at rest: nothing to polish
+    # per loaded contact: (index, sticking?, sense of friction when sliding)
+    plan: list[tuple[int, bool, float]] = []
+    for k, (lam, tau) in enumerate(forces0):
+        if lam <= 1e-7 * fscale:
+            continue
+        sticking = abs(tau) < mu * lam * (1.0 - 1e-6)
+        plan.append((k, sticking, 1.0 if tau >= 0 else -1.0))
+
+    def unpack(x: FloatArray) -> FloatArray:
+        f = np.zeros_like(forces0)
+        i = 3
+        for k, sticking, sense in plan:
+            if sticking:
+                f[k] = x[i : i + 2]
+                i += 2
+            else:
+                f[k] = (x[i], sense * mu * x[i])
+                i += 1
+        return f
+
+    def system(x: FloatArray) -> tuple[FloatArray, FloatArray] | None:
+        q = x[:3]
+        v = jac @ q
+        sp = np.linalg.norm(v, axis=1)
+        if np.any(sp <= 1e-6 * max(1.0, float(np.linalg.norm(q)))):
+            return None
+        u = v / sp[:, None]
+        load = np.einsum("nij,ni->j", jac, u * rad[:, None])
+        proj = np.eye(2)[None] - u[:, :, None] * u[:, None, :]
+        dload = np.einsum("n,nki,nkl,nlj->ij", rad / sp, jac, proj, jac)
+        f = unpack(x)
+        res = [load / fscale]
+        jrows = [np.hstack([dload / fscale, np.zeros((3, x.size - 3))])]
+        col = 3
+        for k, sticking, sense in plan:
+            ct = cts[k]
+            t = _perp(ct.normal)
+            jk = load_jacobians(ct.point[None])[0]
+            gn = jk.T @ ct.normal  # wrench of a unit normal force
+            gt = jk.T @ t
+            res[0] = res[0] - (f[k, 0] * gn + f[k, 1] * gt) / fscale
+            w = jk @ q - ct.velocity
+            if sticking:
+                jrows[0][:, col] = -gn / fscale
+                jrows[0][:, col + 1] = -gt / fscale
+                col += 2
+                res.append(np.array([ct.normal @ w, t @ w]) / scale_u)
+                rows = np.zeros((2, x.size))
+                rows[0, :3] = ct.normal @ jk / scale_u
+                rows[1, :3] = t @ jk / scale_u
+            else:
+                jrows[0][:, col] = -(gn + sense * mu * gt) / fscale
+                col += 1
+                res.append(np.array([ct.normal @ w]) / scale_u)
+                rows = np.zeros((1, x.size))
+                rows[0, :3] = ct.normal @ jk / scale_u
+            jrows.append(rows)
+        return np.concatenate(res), np.vstack(jrows)
+
+    x0 = [q0]
+    for k, sticking, _ in plan:
+        x0.append(forces0[k] if sticking else forces0[k, :1])
+    x = np.concatenate(x0)
+    cur = system(x)
+    if cur is None or not plan:
+        return q0, forces0
+    start_norm = float(np.linalg.norm(cur[0]))
+    for _ in range(10):
+        res, jmat = cur
+        norm = float(np.linalg.norm(res))
+        if norm <= 1e-14:
+            break
+        step, *_ = np.linalg.lstsq(jmat, -res, rcond=None)
+        for _ in range(12):
+            nxt = system(x + step)
+            if nxt is not None and float(np.linalg.norm(nxt[0])) < norm:
+                x, cur = x + step, nxt
+                break
+            step = 0.5 * step
+        else:
+            break
+    if float(np.linalg.norm(cur[0])) >= start_norm:
+        return q0, forces0
+    return x[:3].copy(), unpack(x)
 
 
 def _check_push(
@@ -1014,7 +1141,9 @@ def _check_push(
         if big and limit_surface_gauge(support, wrench) > 1.0 + 1e2 * atol:
             raise CertificateError("The slider is at rest but the pusher load exceeds friction")
         return "".join(modes), residual
-    loads = frictional_load(support, q, atol=1e-7)
+    # supports slower than 1e-4 |q| count as at rest: near a facet (rotation about a
+    # support) interior-point twists are accurate to about sqrt(tol) only
+    loads = frictional_load(support, q, atol=1e-4)
     if loads.unique:
         residual = float(np.linalg.norm(loads.load - wrench))
         if residual > 1e2 * atol * fscale:

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from matplotlib.path import Path
 from scipy.optimize import brentq
+from scipy.spatial import ConvexHull
 
 from mechmanip.convex.limit_surface import (
     SupportDistribution,
@@ -98,42 +99,59 @@ def test_friction_cone_edges_and_lines() -> None:
         voting_theorem([0, -1], [0, 1], 0.3, [0, -1], [0, 0])  # pulls away
 
 
-def test_voting_theorem_agrees_with_minimum_power() -> None:
+def _random_push(
+    rng: np.random.Generator,
+) -> tuple[np.ndarray, SupportDistribution, np.ndarray, np.ndarray, np.ndarray, float]:
+    """A random convex slider, supports inside it, and a push on a random edge."""
+    pts = rng.normal(size=(8, 2)) * rng.uniform(0.5, 2.0, 2)
+    hull = pts[ConvexHull(pts).vertices]  # counter-clockwise
+    i = int(rng.integers(len(hull)))
+    a, b = hull[i], hull[(i + 1) % len(hull)]
+    e = b - a
+    normal = np.array([-e[1], e[0]]) / np.linalg.norm(e)  # inward
+    p = a + rng.uniform(0.05, 0.95) * e
+    ang = rng.uniform(-1.4, 1.4)
+    v = np.array([[math.cos(ang), -math.sin(ang)], [math.sin(ang), math.cos(ang)]]) @ normal
+    if rng.uniform() < 0.3:
+        s = polygon_support(hull, 1.0, rng.uniform(0.1, 1.0), subdivisions=3)
+    else:
+        path = Path(hull)
+        lo, hi = hull.min(0), hull.max(0)
+        inside: list[np.ndarray] = []
+        count = int(rng.integers(2, 10))
+        while len(inside) < count:
+            x = rng.uniform(lo, hi)
+            if path.contains_point(x):
+                inside.append(x)
+        s = point_supports(np.array(inside), rng.uniform(0.05, 1, count), rng.uniform(0.1, 1))
+    return hull, s, p, normal, v, float(rng.uniform(0.0, 1.2))
+
+
+def test_voting_theorem_and_ic_bounds_agree_with_minimum_power() -> None:
     rng = np.random.default_rng(7)
-    agree = decided = 0
-    for _ in range(150):
-        n = int(rng.integers(2, 9))
-        s = point_supports(rng.uniform(-1, 1, (n, 2)), rng.uniform(0.05, 1, n), 0.5)
+    votes = bounds = 0
+    trials = 200
+    for _ in range(trials):
+        hull, s, p, normal, v, mu = _random_push(rng)
         c = center_of_friction(s)
-        p = np.array([rng.uniform(-1, 1), -1.0])
-        ang = rng.uniform(-1.3, 1.3)
-        v = np.array([math.sin(ang), math.cos(ang)])
-        mu = float(rng.uniform(0.0, 1.0))
-        m = minimum_power_motion(s, [PusherContact(p, [0, 1], v)], mu)
-        vote = voting_theorem(p, [0, 1], mu, v, c)
-        if vote.rotation != 0:
-            decided += 1
-            agree += int(np.sign(m.twist[2]) == vote.rotation)
-    assert decided == 150 and agree == 150
+        m = minimum_power_motion(s, [PusherContact(p, normal, v)], mu)
+        vote = voting_theorem(p, normal, mu, v, c)
+        assert vote.rotation != 0
+        votes += int(np.sign(m.twist[2]) == vote.rotation)
+        force = m.forces[0, 0] * normal + m.forces[0, 1] * np.array([-normal[1], normal[0]])
+        radius = float(np.max(np.linalg.norm(hull - c, axis=1)))  # circumscribing disc
+        ok = ic_satisfies_bounds(m.twist, p, force, hull, center=c, radius=radius)
+        bounds += int(all(ok))
+    assert votes == trials and bounds == trials
 
 
-def test_minimum_power_ic_within_peshkin_bisector_and_strip_bounds() -> None:
-    rng = np.random.default_rng(8)
-    counts = np.zeros(3, dtype=int)
-    for _ in range(150):
-        n = int(rng.integers(2, 9))
-        s = point_supports(rng.uniform(-1, 1, (n, 2)), rng.uniform(0.05, 1, n), 0.7)
-        c = center_of_friction(s)
-        p = np.array([rng.uniform(-1, 1), -1.0])
-        ang = rng.uniform(-1.3, 1.3)
-        v = np.array([math.sin(ang), math.cos(ang)])
-        mu = float(rng.uniform(0.0, 1.0))
-        m = minimum_power_motion(s, [PusherContact(p, [0, 1], v)], mu)
-        force = m.forces[0, 0] * np.array([0.0, 1.0]) + m.forces[0, 1] * np.array([-1.0, 0.0])
-        radius = float(np.max(np.linalg.norm(SQUARE - c, axis=1)))
-        ok = ic_satisfies_bounds(m.twist, p, force, SQUARE, center=c, radius=radius)
-        counts += np.array(ok, dtype=int)
-    assert counts.tolist() == [150, 150, 150]
+def test_single_support_outside_the_friction_cone_has_no_quasistatic_motion() -> None:
+    s = point_supports([[-1.0, 1.0]], [1.0], 0.5)
+    with pytest.raises(ValidationError):  # the line to the support is 45 deg off the normal
+        minimum_power_motion(s, [PusherContact([0.0, 0.0], [0, 1], [0, 1])], 0.3)
+    m = minimum_power_motion(s, [PusherContact([0.0, 0.0], [0, 1], [0, 1])], 1.5)
+    assert m.modes == "f"  # inside the cone: the force points at the support
+    assert abs(m.forces[0, 1] / m.forces[0, 0] - 1.0) < 1e-6  # along (-1, 1)
 
 
 def test_bounds_are_not_vacuous() -> None:
