@@ -586,6 +586,9 @@ class NormalCone(ArrayValue):
         half-plane, at the rim of the flat limit set of a single support).
     forces : numpy.ndarray, shape (n, 2)
         A decomposition ``load = sum_i J_i^T f_i``, ``|f_i| <= mu N_i``.
+    resting : tuple of int
+        Loaded supports whose force is below its limit: they are at rest in
+        every normal twist, so the load is on a facet (rotation about one).
 
     Examples
     --------
@@ -600,11 +603,17 @@ class NormalCone(ArrayValue):
     twist: FloatArray
     generators: FloatArray
     forces: FloatArray
+    resting: tuple[int, ...] = ()
 
     @property
     def is_vertex(self) -> bool:
         """True when several twists (a 2-D cone) give this load."""
         return int(self.generators.shape[0]) > 1
+
+    @property
+    def on_facet(self) -> bool:
+        """True when the load lies on a flat facet (some support at rest)."""
+        return bool(self.resting)
 
 
 def _gauge_solve(
@@ -794,8 +803,8 @@ def twist_from_load(
     Examples
     --------
     >>> cone = twist_from_load(barbell(), [1.0, 0.0, 1.0])   # the centre of a facet
-    >>> round(cone.gauge, 6), np.round(cone.twist * math.sqrt(2), 6)
-    (1.0, array([1., 0., 1.]))
+    >>> round(cone.gauge, 6), np.round(cone.twist * math.sqrt(2), 6), cone.resting
+    (1.0, array([1., 0., 1.]), (1,))
     """
     p_in = as_vector(load, 3, name="load (fx, fy, n)")
     if not np.any(p_in):
@@ -810,6 +819,7 @@ def twist_from_load(
     mags = np.linalg.norm(f, axis=1)
     e_rows: list[FloatArray] = []
     g_rows: list[FloatArray] = []
+    resting: list[int] = []
     for i in range(support.points.shape[0]):
         if rad[i] <= 0.0:
             continue
@@ -819,6 +829,7 @@ def twist_from_load(
             g_rows.append(u @ jac[i])
         else:
             e_rows.extend(jac[i])
+            resting.append(i)
     hint = dual / max(float(np.linalg.norm(dual)), 1e-300)
     if float(hint @ p) < 0:
         hint = -hint
@@ -842,6 +853,7 @@ def twist_from_load(
         frozen_copy(hint + 0.0),
         frozen_copy(gens + 0.0),
         frozen_copy(f + 0.0),
+        tuple(resting),
     )
 
 

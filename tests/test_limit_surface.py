@@ -163,6 +163,7 @@ def test_random_loads_on_surface_max_power_and_inverse() -> None:
         assert np.all((p - others) @ q >= -1e-12)
         # the load -> twist map inverts it
         cone = twist_from_load(s, p)
+        assert not cone.on_facet  # a generic twist moves every support
         qn = q / np.linalg.norm(q)
         if cone.is_vertex:
             _coef, res = nnls(cone.generators.T, qn)
@@ -184,6 +185,7 @@ def test_facet_loads_invert_to_the_rotation_about_the_support() -> None:
             cone = twist_from_load(s, p)
             assert cone.gauge == pytest.approx(1.0, abs=1e-7)
             assert np.allclose(cone.twist, facet.twist / np.linalg.norm(facet.twist), atol=1e-5)
+            assert cone.on_facet and cone.resting == (facet.index,) and not cone.is_vertex
 
 
 def test_non_collinear_supports_have_no_vertices_and_quadrature_no_facets() -> None:
