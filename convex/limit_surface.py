@@ -40,7 +40,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -993,13 +993,11 @@ def limit_surface_section(
     axes: tuple[int, int] = (0, 2),
     *,
     count: int = 90,
-    offset_load: Sequence[float] | None = None,
 ) -> FloatArray:
     """Boundary of a plane section of the limit set through the origin, shape ``(count, 3)``.
 
     For each direction ``d`` in the plane spanned by the coordinate ``axes``
-    (0 = fx, 1 = fy, 2 = n), the point ``d / gauge(d)``. ``offset_load`` is
-    not supported (sections pass through the origin) and must be None.
+    (0 = fx, 1 = fy, 2 = n), the point ``d / gauge(d)`` (one SOCP each).
 
     Examples
     --------
@@ -1009,8 +1007,6 @@ def limit_surface_section(
            [1., 0., 1.],
            [0., 0., 2.]])
     """
-    if offset_load is not None:
-        raise ValidationError("Expected offset_load None: sections pass through the origin")
     i, j = axes
     if {i, j} - {0, 1, 2} or i == j:
         raise ValidationError(f"Expected two distinct axes among 0, 1, 2, got {axes!r}")

@@ -330,7 +330,10 @@ def peshkin_bound(contact_point: ArrayLike, center: ArrayLike, radius: float) ->
     of radius ``a`` about the centre of friction ``c`` that circumscribes the
     slider (figures 7.10-7.11); it lies ``a^2/|p - c|`` from ``c``, opposite
     ``p``. Returns the bound's value ``-a^2`` of the coordinate along
-    ``p - c``.
+    ``p - c``. The bound rests on Peshkin's (unproven) conjecture that
+    dipods give the extreme centres, and the book notes the true locus
+    bulges slightly past the line; the randomized tests here found no
+    violation.
 
     Examples
     --------
@@ -344,11 +347,12 @@ def peshkin_bound(contact_point: ArrayLike, center: ArrayLike, radius: float) ->
 
 
 def bisector_bound(contact_point: ArrayLike, center: ArrayLike) -> float:
-    """The bisector bound: the IC is no farther from ``p`` than from ``c`` is false;
+    """The bisector bound: ``(x - c).(p - c) <= |p - c|^2 / 2`` for the IC ``x``.
 
-    precisely, the IC is at least as close to the centre of friction ``c`` as
-    to the contact ``p``: ``(x - c).(p - c) <= |p - c|^2 / 2`` (figure 7.12,
-    exercise 7.6). Returns that upper value.
+    The IC is at least as close to the centre of friction ``c`` as to the
+    contact ``p``: it lies on ``c``'s side of their perpendicular bisector
+    (figure 7.12; a proof is sketched in exercise 7.6). Returns the upper
+    value of the coordinate along ``p - c``.
 
     Examples
     --------
