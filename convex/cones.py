@@ -289,8 +289,8 @@ def _too_few_generators(g: FloatArray, *, rtol: float, start: float) -> FullSpac
     d = int(g.shape[1])
     rank = _rank(g, rtol)
     full = rank == d
-    t = np.linalg.solve(g, np.ones(d)) if full else np.linalg.svd(g, full_matrices=True)[2][-1]
-    t = t / float(np.linalg.norm(t)) + 0.0
+    raw = np.linalg.solve(g, np.ones(d)) if full else np.linalg.svd(g, full_matrices=True)[2][-1]
+    t: FloatArray = np.asarray(raw, dtype=np.float64) / float(np.linalg.norm(raw)) + 0.0
     sv = np.linalg.svd(g, compute_uv=False)
     if float((g @ t).min()) < -2.0 * rtol * float(sv[0]):
         raise CertificateError("full-space test: the escape of a short generator set failed")
