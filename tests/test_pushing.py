@@ -271,20 +271,29 @@ def test_outside_the_stable_region_some_pushes_fail() -> None:
     assert len(modes - {"ff"}) >= 2  # slipping (rr, ll) near the ends of the contact
 
 
-def test_stable_push_simulated_along_a_path_keeps_contact() -> None:
-    seg, normal = np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0])
-    reg = stable_pushing_region(seg, normal, 0.5, RECT)
-    s = polygon_support(RECT, 1.0, 0.4, subdivisions=3)
+@pytest.mark.parametrize(
+    ("region", "edge"),
+    [
+        (RECT, (np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0]))),
+        (BROST, _intermediate_edge(BROST)),
+    ],
+)
+def test_stable_push_simulated_along_a_path_keeps_contact(region: np.ndarray, edge: tuple) -> None:
+    seg, normal = edge
+    e = seg[1] - seg[0]
+    face = seg if float(np.array([-e[1], e[0]]) @ normal) > 0 else seg[::-1]
+    reg = stable_pushing_region(seg, normal, 0.5, region)
+    s = polygon_support(region, 1.0, 0.4, subdivisions=3)  # uniform: centroid at c
     for centre in reg.sample(3, seed=4):
         sx, sy = centre.euclidean
-        sign = centre.sign
+        step = 0.2 / max(1.0, float(np.hypot(sx, sy)))  # about 0.2 of travel per step
         poses = []
         for k in range(8):  # the pusher turns about the centre
-            th = sign * 0.01 * k
+            th = centre.sign * step * k
             rot = np.array([[math.cos(th), -math.sin(th)], [math.sin(th), math.cos(th)]])
             xy = rot @ (-np.array([sx, sy])) + np.array([sx, sy])
             poses.append([xy[0], xy[1], th])
-        traj = simulate_pushing(RECT, s, poses, 0.5, pusher=seg)
+        traj = simulate_pushing(region, s, poses, 0.5, pusher=face)
         assert all(mode == "ff" for mode in traj.modes)
         # the slider stays fixed relative to the pusher
         assert np.allclose(traj.slider_poses, traj.pusher_poses, atol=1e-6)
