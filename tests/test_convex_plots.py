@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -27,12 +25,6 @@ from mechmanip.errors import ValidationError
 
 SQUARE = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
 RECT = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
-
-
-@pytest.fixture(autouse=True)
-def _close_figures() -> Iterator[None]:
-    yield
-    plt.close("all")
 
 
 def render(ax: Axes) -> None:

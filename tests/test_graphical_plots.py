@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -41,12 +39,6 @@ def edge_contact(i: int, mu: float = 0.0) -> Contact:
     a, b = TRIANGLE[i], TRIANGLE[(i + 1) % 3]
     e = b - a
     return Contact(a + 0.6 * e, np.array([-e[1], e[0]]) / np.linalg.norm(e), mu=mu)
-
-
-@pytest.fixture(autouse=True)
-def _close_figures() -> Iterator[None]:
-    yield
-    plt.close("all")
 
 
 def render(ax: Axes) -> None:

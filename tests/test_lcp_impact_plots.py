@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -22,12 +20,6 @@ from mechmanip.lcp.impact_plots import (
 )
 from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
 from mechmanip.lcp.routh import particle_impact, routh_impact
-
-
-@pytest.fixture(autouse=True)
-def _close_figures() -> Iterator[None]:
-    yield
-    plt.close("all")
 
 
 def render(ax: Axes) -> None:

@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 
 import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.axes import Axes
@@ -27,12 +25,6 @@ from mechmanip.lcp.plots import (
 from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map
 
 WRENCH = allen_wrench()
-
-
-@pytest.fixture(autouse=True)
-def _close_figures() -> Iterator[None]:
-    yield
-    plt.close("all")
 
 
 def render(ax: Axes) -> None:

@@ -42,12 +42,6 @@ TRI = np.array([[0, 0], [1, 0], [0.5, math.sqrt(3) / 2]])
 TRI3 = TRI + np.array([3.0, 0.0])
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
-
-
 def test_polygons_and_cobstacles_compose_on_one_axes() -> None:
     fig, ax = plt.subplots()
     out = plot_polygons([TRI3], ax)

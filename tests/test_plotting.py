@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 
 import matplotlib
 
@@ -26,12 +25,6 @@ from mechmanip.planar import (
 from mechmanip.plotting import plot_centrodes, plot_four_bar, plot_oriented_points
 
 FOUR_BAR = ((0.0, 0.0), (3.0, 0.5), 1.0, 3.5, 2.5)
-
-
-@pytest.fixture(autouse=True)
-def _close_figures() -> Iterator[None]:
-    yield
-    plt.close("all")
 
 
 def render(ax: Axes) -> None:
