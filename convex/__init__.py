@@ -20,7 +20,9 @@ The main entry points, importable from here or from their modules:
   (:mod:`mechmanip.convex.limit_surface`);
 * pushing: :func:`voting_theorem`, :func:`stable_pushing_region`,
   :func:`minimum_power_motion`, :func:`simulate_pushing`
-  (:mod:`mechmanip.convex.pushing`; plots in :mod:`mechmanip.convex.plots`).
+  (:mod:`mechmanip.convex.pushing`; plots in :mod:`mechmanip.convex.plots`);
+* peg-in-hole wedging and jamming: :func:`peg_in_hole`, :func:`analyse_peg`,
+  :class:`PegStatus` (:mod:`mechmanip.convex.assembly`).
 
 Examples
 --------
@@ -32,6 +34,7 @@ True
 
 from __future__ import annotations
 
+from mechmanip.convex.assembly import PegStatus, analyse_peg, peg_in_hole
 from mechmanip.convex.closure import force_closure, force_closure_batch, form_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
 from mechmanip.convex.duality import cone_edges, cone_faces, supplementary_cone, twist_cone
@@ -55,6 +58,8 @@ from mechmanip.convex.quality import ferrari_canny
 from mechmanip.convex.synthesis import closure_exists_on_polygon, grasp_synthesis
 
 __all__ = [
+    "PegStatus",
+    "analyse_peg",
     "center_of_friction",
     "closure_exists_on_polygon",
     "closure_problem",
@@ -71,6 +76,7 @@ __all__ = [
     "frictional_load",
     "grasp_synthesis",
     "minimum_power_motion",
+    "peg_in_hole",
     "point_supports",
     "polygon_support",
     "ring_support",

@@ -7,7 +7,12 @@
   :class:`PlanarBody`, :func:`solve_mode`, :func:`mode_dynamics`,
   :func:`mode_wrench_cone`;
 * tray tilting (:mod:`mechmanip.lcp.tray`): :func:`allen_wrench`,
-  :func:`tilt_mode_map`, :func:`tilt_plan`, :func:`simulate_tilt`.
+  :func:`tilt_mode_map`, :func:`tilt_plan`, :func:`simulate_tilt`;
+* impact by Routh's method (:mod:`mechmanip.lcp.routh`): :func:`routh_impact`,
+  :func:`body_impact`, :func:`particle_impact`, :class:`RouthImpact`,
+  :class:`ImpactStatus`; plots in :mod:`mechmanip.lcp.impact_plots`;
+* the mirror-law juggler (:mod:`mechmanip.lcp.juggling`): :func:`juggle`,
+  :class:`MirrorLaw`, :class:`Puck`.
 
 Examples
 --------
@@ -19,6 +24,7 @@ array([2.])
 from __future__ import annotations
 
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
 from mechmanip.lcp.lemke import all_lcp_solutions, solve_lcp
 from mechmanip.lcp.modes import (
     DynamicsStatus,
@@ -29,20 +35,35 @@ from mechmanip.lcp.modes import (
     mode_wrench_cone,
     solve_mode,
 )
+from mechmanip.lcp.routh import (
+    ImpactStatus,
+    RouthImpact,
+    body_impact,
+    particle_impact,
+    routh_impact,
+)
 from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tilt_plan
 
 __all__ = [
     "Body",
     "DynamicsStatus",
     "HalfSpace",
+    "ImpactStatus",
+    "MirrorLaw",
     "PlanarBody",
+    "Puck",
+    "RouthImpact",
     "Simulator",
     "all_lcp_solutions",
     "allen_wrench",
+    "body_impact",
     "contact_mode_arrangement",
+    "juggle",
     "mode_dynamics",
     "mode_of_twist",
     "mode_wrench_cone",
+    "particle_impact",
+    "routh_impact",
     "simulate_tilt",
     "solve_lcp",
     "solve_mode",
