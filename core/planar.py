@@ -27,6 +27,21 @@ Conventions
 * A pose ``(x, y, theta)`` places a moving frame in the fixed frame: a point
   with moving coordinates ``m`` is at ``(x, y) + R(theta) m``.
 
+Graphical methods
+-----------------
+Mason's graphical methods (sections 2.5, 5.5-5.9, 6.4, 7.5) live in
+:mod:`mechmanip.graphical` and are also reachable here, loaded on first use
+(PEP 562): the oriented-plane geometry (:class:`OrientedLine`,
+``line_through``, ``line_of_action``, ``dual_point``, ``dual_line``,
+``oriented_hull``, ``covers_oriented_plane`` and :class:`PlaneCover`), the
+regions as data (:class:`ConeRegion`, :class:`RegionKind`, ``CONE_ATOL``),
+Reuleaux's method (``reuleaux``), moment labeling (``moment_labeling``,
+``moment_label``), the force dual (``force_dual_hull``,
+``friction_cone_segment``, ``zigzag_locus`` and :class:`ZigzagLocus`,
+``closure_arrangements``) and the conversions (``supplementary_region``,
+``twist_of_center``, ``wrench_of_dual``). The plots are the ``plot_*``
+functions of :mod:`mechmanip.plotting`.
+
 Examples
 --------
 >>> import numpy as np
@@ -48,6 +63,7 @@ import math
 import operator
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -58,25 +74,114 @@ from mechmanip.tolerances import GEOMETRY_ATOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, BoolArray, FloatArray
 from mechmanip.validation import as_finite_array, as_positive, as_real, as_vector, frozen_copy
 
+#: Names of :mod:`mechmanip.graphical` reachable as ``mechmanip.planar.<name>`` (PEP 562).
+_GRAPHICAL_NAMES = (
+    "CONE_ATOL",
+    "ConeRegion",
+    "OrientedLine",
+    "PlaneCover",
+    "RegionKind",
+    "ZigzagLocus",
+    "closure_arrangements",
+    "covers_oriented_plane",
+    "dual_line",
+    "dual_point",
+    "force_dual_hull",
+    "friction_cone_segment",
+    "line_of_action",
+    "line_through",
+    "moment_label",
+    "moment_labeling",
+    "oriented_hull",
+    "reuleaux",
+    "supplementary_region",
+    "twist_of_center",
+    "wrench_of_dual",
+    "zigzag_locus",
+)
+
+if TYPE_CHECKING:  # pragma: no cover - the runtime path is __getattr__ below
+    from mechmanip.graphical import (
+        CONE_ATOL,
+        ConeRegion,
+        OrientedLine,
+        PlaneCover,
+        RegionKind,
+        ZigzagLocus,
+        closure_arrangements,
+        covers_oriented_plane,
+        dual_line,
+        dual_point,
+        force_dual_hull,
+        friction_cone_segment,
+        line_of_action,
+        line_through,
+        moment_label,
+        moment_labeling,
+        oriented_hull,
+        reuleaux,
+        supplementary_region,
+        twist_of_center,
+        wrench_of_dual,
+        zigzag_locus,
+    )
+else:
+
+    def __getattr__(name: str) -> object:
+        """Load the graphical methods on first use (they import this module)."""
+        if name in _GRAPHICAL_NAMES:
+            import importlib
+
+            value = getattr(importlib.import_module("mechmanip.graphical"), name)
+            globals()[name] = value
+            return value
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+    def __dir__() -> list[str]:
+        return sorted({*globals(), *_GRAPHICAL_NAMES})
+
+
 __all__ = [
+    "CONE_ATOL",
     "Centrodes",
+    "ConeRegion",
+    "OrientedLine",
     "OrientedPoint",
+    "PlaneCover",
+    "RegionKind",
+    "ZigzagLocus",
     "centrodes",
     "centrodes_from_derivatives",
+    "closure_arrangements",
+    "covers_oriented_plane",
     "displacement_from_points",
+    "dual_line",
+    "dual_point",
     "elliptic_trammel_poses",
     "force_dual",
+    "force_dual_hull",
     "four_bar_instantaneous_center",
     "four_bar_joints",
     "four_bar_poses",
+    "friction_cone_segment",
     "grubler",
     "grubler_loops",
     "instantaneous_center",
+    "line_of_action",
+    "line_through",
+    "moment_label",
+    "moment_labeling",
+    "oriented_hull",
+    "reuleaux",
     "rotation_center",
     "rotation_center_of_displacement",
     "same_point",
+    "supplementary_region",
     "twist_from_center",
+    "twist_of_center",
     "wrench_from_dual",
+    "wrench_of_dual",
+    "zigzag_locus",
 ]
 
 

@@ -744,3 +744,23 @@ def test_grubler_bad_inputs() -> None:
     with pytest.raises(ValidationError, match="n_loops >= 0"):
         grubler_loops([1], -1)
     assert grubler(4, np.array([1, 1, 1, 1])) == 1  # numpy integers are fine
+
+
+def test_graphical_methods_are_reachable_from_planar_lazily() -> None:
+    """Issue 4 asks for the graphical methods in ``mechmanip.planar``: loaded on first use."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, mechmanip.planar as p\n"
+        "assert 'mechmanip.graphical' not in sys.modules\n"
+        "import mechmanip.graphical as g\n"
+        "assert all(getattr(p, n) is getattr(g, n) for n in g.__all__)\n"
+        "assert set(g.__all__) <= set(p.__all__) and 'reuleaux' in dir(p)\n"
+        "assert not any(m in sys.modules for m in ('mechmanip.convex', 'cvxpy', 'sympy'))\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
+    import mechmanip.planar as planar
+
+    with pytest.raises(AttributeError, match="no attribute 'not_a_name'"):
+        _ = planar.not_a_name  # type: ignore[attr-defined]
