@@ -310,7 +310,9 @@ def _trace(
         cn = cn0 + k01 * It + k11 * In
         if abs(ct) <= vtol:
             if abs(slope_stick) <= mu + atol:
-                mode, dt = "f", slope_stick
+                # within atol of the cone edge the sticking line is clipped onto it, so that
+                # the impulse never leaves the cone (mu = 0 with a near-zero K_tn)
+                mode, dt = "f", min(mu, max(-mu, slope_stick))
             elif slope_stick > 0.0:
                 mode, dt = "l", mu
             else:

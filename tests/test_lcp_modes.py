@@ -354,3 +354,60 @@ def test_wrench_cone_of_an_infeasible_mode_is_rejected() -> None:
         mode_wrench_cone(body, "ssrr", arrangement=same).generators,
         mode_wrench_cone(body, "ssrr").generators,
     )
+
+
+def test_allen_wrench_ffff_and_rsrs_both_consistent_is_a_real_indeterminacy() -> None:
+    """Loads in both the static cone and the rsrs cone: each solution is re-derived here from
+    scratch (a static LP over the friction cones; rsrs as five linear equations), so the
+    indeterminacy is Coulomb's rigid-body model, not a bug of the mode programme."""
+    from scipy.optimize import linprog
+
+    body = allen_wrench().planar_body("corner")
+    cs, com, mu = body.contacts, body.com, body.contacts[0].mu
+    cone = mode_wrench_cone(body, "rsrs")
+    rng = np.random.default_rng(3)
+
+    def cross(a: np.ndarray, b: np.ndarray) -> float:
+        return float(a[0] * b[1] - a[1] * b[0])
+
+    both = 0
+    for _ in range(40):
+        w = rng.exponential(size=3) @ cone.generators
+        modes = mode_dynamics(body, w, candidates=["rsrs", "ffff"]).modes
+        f, n_c = w[:2], w[2] - cross(com, w[:2])
+        # static: sum of forces in the cones balances the load
+        a_eq = np.zeros((3, 8))
+        for i, c in enumerate(cs):
+            t = np.array([c.normal[1], -c.normal[0]])
+            for j, d in enumerate((c.normal, t)):
+                a_eq[:2, 2 * i + j] = d
+                a_eq[2, 2 * i + j] = cross(c.point - com, d)
+        a_ub = [np.eye(8)[2 * i + 1] * s - mu * np.eye(8)[2 * i] for i in range(4) for s in (1, -1)]
+        lp = linprog(np.zeros(8), A_ub=a_ub, b_ub=np.zeros(8), A_eq=a_eq, b_eq=-np.r_[f, n_c],
+                     bounds=[(0, None), (None, None)] * 4)  # fmt: skip
+        static = lp.status == 0
+        # rsrs: unknowns (a_c, alpha, l1, l3); Newton and zero normal accelerations at 1 and 3
+        m = np.zeros((5, 5))
+        m[:2, :2], m[2, 2] = body.mass * np.eye(2), body.inertia
+        for col, i in ((3, 0), (4, 2)):
+            n, r = cs[i].normal, cs[i].point - com
+            d = n - mu * np.array([n[1], -n[0]])  # right sliding: friction on the left edge
+            m[:2, col], m[2, col] = -d, -cross(r, d)
+            m[col, :3] = [n[0], n[1], n[1] * r[0] - n[0] * r[1]]
+        x = np.linalg.solve(m, np.r_[f, n_c, 0.0, 0.0])
+
+        def acc(i: int, x: np.ndarray = x) -> np.ndarray:
+            r = cs[i].point - com
+            return np.asarray(x[:2] + x[2] * np.array([-r[1], r[0]]))
+
+        right = [np.array([c.normal[1], -c.normal[0]]) for c in cs]
+        rsrs = bool(
+            min(x[3], x[4]) >= 0
+            and acc(0) @ right[0] > 0
+            and acc(2) @ right[2] > 0
+            and acc(1) @ cs[1].normal > 0
+            and acc(3) @ cs[3].normal > 0
+        )
+        assert set(modes) == {m_ for m_, ok in (("ffff", static), ("rsrs", rsrs)) if ok}
+        both += static and rsrs
+    assert both > 5  # the overlap is large, not a boundary effect

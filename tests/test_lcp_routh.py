@@ -183,6 +183,17 @@ def test_agrees_with_symbolic_routh_on_random_cases() -> None:
     assert n > 40
 
 
+def _newton_euler_matrix(m: float, rho: float, r: tuple[float, float]) -> np.ndarray:
+    """Contact-velocity change per unit impulse, column by column, from ``dv = P/m`` and
+    ``d omega = (r x P)/(m rho^2)`` with ``c = v + omega x r`` (in ``(t, n)`` coordinates)."""
+    rt, rn = r
+    cols = []
+    for pt, pn in ((1.0, 0.0), (0.0, 1.0)):
+        dw = (rt * pn - rn * pt) / (m * rho * rho)
+        cols.append([pt / m - dw * rn, pn / m + dw * rt])
+    return np.array(cols).T
+
+
 def _fine_step(
     K: np.ndarray, c0: np.ndarray, mu: np.ndarray, e: np.ndarray, law: str, steps: int = 4000
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -257,7 +268,9 @@ def test_agrees_with_independent_fine_step_integration(law: str) -> None:
     rng = np.random.default_rng(2026 if law == "poisson" else 7)
     cases = [_random_case(rng) for _ in range(300)]
     results = [routh_impact(*c, law=law) for c in cases]
-    K = np.array([res.matrix for res in results])
+    # the reference's contact matrix comes from the impulse-momentum equations, not from K
+    K = np.array([_newton_euler_matrix(c[0], c[1], c[2]) for c in cases])
+    np.testing.assert_allclose([res.matrix for res in results], K, rtol=1e-12, atol=1e-12)
     c0 = np.array([c[3] for c in cases])
     e = np.array([c[4] for c in cases])
     mu = np.array([c[5] for c in cases])
@@ -381,6 +394,16 @@ def test_zero_friction_and_restitution_extremes() -> None:
         assert particle_impact(2.0, [0.5, -1.0], 0.5, law=law).velocity.tolist() == pytest.approx(
             [0.5, 0.5]
         )
+
+
+def test_frictionless_sticking_line_stays_in_the_cone() -> None:
+    # mu = 0 and a contact almost below the centre of mass (K_tn ~ 1e-12): the sticking
+    # slope is within the tolerance of the (degenerate) cone, and the impulse must still be
+    # purely normal (found by hypothesis: the slope used to leak It = 1.5e-12)
+    r = routh_impact(3.0, 1.0, (1.0, 1e-12), (0.0, -1.0), 0.0, 0.0)
+    assert r.impulse[0] == 0.0
+    assert all(s.end[0] == 0.0 for s in r.stages)
+    assert r.impulse[1] == pytest.approx(1.0 / r.matrix[1, 1])
 
 
 def test_no_impact_results() -> None:
