@@ -77,7 +77,8 @@ def plot_oriented_points(
 
     Finite points are drawn at their Euclidean position, filled for the
     positive plane and hollow for the negative plane, each with a ``+`` or
-    ``−`` label beside it (Mason 2001, figures 2.18-2.19 and section 5.5).
+    ``−`` label beside it, or one ``±`` for an antipodal pair (Mason 2001,
+    figures 2.18-2.19, 5.19 and section 5.5).
     Ideal points are drawn as outward arrows on a dashed circle of radius
     ``radius`` that stands for the line at infinity (section 5.5: an ideal
     point is drawn on a circle in its direction).
@@ -150,10 +151,13 @@ def plot_oriented_points(
         if labels:
             offset = 0.04 * extent
             for q in arr:
+                antipode = any(float(np.max(np.abs(q - o))) <= 1e-9 * extent for o in xy[-sign])
+                if antipode and sign < 0:
+                    continue  # an antipodal pair: one label, written with the + point
                 ax.text(
                     q[0] + offset,
                     q[1] + offset,
-                    PLUS if sign > 0 else MINUS,
+                    "±" if antipode else PLUS if sign > 0 else MINUS,
                     color=color,
                     fontsize="large",
                     fontweight="bold",
@@ -767,6 +771,16 @@ def _draw_labeled_line(
     _label_text(ax, anchor - d * left, MINUS, "0.3")
 
 
+def _in_box(xy: FloatArray, box: tuple[float, float, float, float]) -> bool:
+    return bool(box[0] <= xy[0] <= box[1] and box[2] <= xy[1] <= box[3])
+
+
+def _draw_origin(ax: Axes) -> None:
+    """Mark the origin of the dual map by ``x`` and ``O`` (a ``+`` would read as a label)."""
+    ax.plot([0.0], [0.0], linestyle="none", marker="x", color="0.25", markersize=6, label="origin")
+    ax.text(0.0, 0.0, " O", ha="left", va="top", color="0.25")
+
+
 def _finish_box(ax: Axes, box: tuple[float, float, float, float]) -> None:
     centre, r = _box_circle(box)
     lim = 1.08 * r
@@ -881,6 +895,7 @@ def plot_moment_labels(
     region = moment_labeling(wrenches, box=box)
     ax = _axes(ax)
     rows, anchors = _generator_rows(wrenches)
+    size = max(region.box[1] - region.box[0], region.box[3] - region.box[2])
     if anchors is not None:
         plot_contacts(_contacts_list(wrenches), ax, outline=outline)
     elif outline is not None:
@@ -893,8 +908,11 @@ def plot_moment_labels(
         if float(np.hypot(cov[0], cov[1])) <= GEOMETRY_ATOL:
             continue  # a pure couple: its line is at infinity
         if anchors is not None:
+            # behind the contact, far enough that the two edges of a friction cone separate
             f = w[:2] / float(np.linalg.norm(w[:2]))
-            anchor = anchors[i] - 0.8 * f
+            anchor = anchors[i] - max(0.8, 0.25 * size) * f
+            if not _in_box(anchor, region.box):
+                anchor = anchors[i] - 0.8 * f
         else:
             line = cov / float(np.hypot(cov[0], cov[1]))
             anchor = -line[2] * line[:2]
@@ -969,8 +987,7 @@ def plot_force_dual(
     region = force_dual_hull(wrenches, box=box)
     ax = _axes(ax)
     rows, anchors = _generator_rows(wrenches)
-    ax.plot([0.0], [0.0], linestyle="none", marker="+", color="k", markersize=10, label="origin")
-    ax.text(0.0, 0.0, " O", ha="left", va="top")
+    _draw_origin(ax)
     if anchors is not None and show_contacts:
         plot_contacts(_contacts_list(wrenches), ax, outline=outline)
     duals = [OrientedPoint(np.array([-w[1], w[0], w[2]])) for w in rows if np.any(w)]
@@ -1068,6 +1085,6 @@ def plot_zigzag(
                 linewidth=2,
                 label="zigzag +" if sign > 0 else f"zigzag {MINUS}",
             )
-    ax.plot([0.0], [0.0], linestyle="none", marker="+", color="k", markersize=10, label="origin")
+    _draw_origin(ax)
     _finish_box(ax, b)
     return ax

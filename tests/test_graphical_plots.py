@@ -144,3 +144,55 @@ def test_plot_contacts_arrows_point_along_normals() -> None:
     assert np.allclose(arrow.xy, [0.0, 0.0]) and np.allclose(arrow.xyann, [0.0, -1.0])
     with pytest.raises(ValidationError):
         plot_contacts([Contact([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])])
+
+
+def _line_label_texts(ax: Axes) -> list[tuple[str, np.ndarray]]:
+    """The ``+``/``−`` labels written beside lines of action (grey), with their positions."""
+    return [
+        (t.get_text(), np.array(t.get_position(), dtype=float))
+        for t in ax.texts
+        if t.get_text() in ("+", "−") and t.get_color() == "0.3"
+    ]
+
+
+def test_line_labels_are_the_moment_signs_figures_2_18_6_7() -> None:
+    """Every + drawn beside a line is where that wrench's moment is positive (CCW), − negative."""
+    from mechmanip.graphical import moment_label
+
+    rng = np.random.default_rng(5)
+    for _ in range(12):
+        a = rng.uniform(0.0, 2.0 * np.pi)
+        c = Contact(rng.uniform(-1, 1, 2), [np.cos(a), np.sin(a)], mu=float(rng.choice([0, 0.5])))
+        drawn = (
+            (plot_reuleaux([c], box=(-3, 3, -3, 3)), c.normal_wrench()[None, :]),
+            (plot_moment_labels([c]), c.wrench_generators()),
+        )
+        for ax, lines in drawn:
+            texts = _line_label_texts(ax)
+            assert len(texts) == 2 * len(lines)
+            for text, xy in texts:
+                # the label belongs to the nearest line of action
+                dist = np.abs(lines[:, :2] @ [-xy[1], xy[0]] - lines[:, 2])
+                w = lines[int(np.argmin(dist / np.linalg.norm(lines[:, :2], axis=1)))]
+                # the sign from scratch: the moment (p - xy) x f of the force f at p about xy
+                p, f = c.point, w[:2]
+                moment = (p[0] - xy[0]) * f[1] - (p[1] - xy[1]) * f[0]
+                assert text == ("+" if moment > 0 else "−")
+                assert moment_label(w, xy) == ("+" if moment > 0 else "-")
+            plt.close(ax.figure)
+
+
+def test_antipodal_pairs_get_one_plus_minus_label_and_origin_is_not_a_plus() -> None:
+    from mechmanip.planar import OrientedPoint
+    from mechmanip.plotting import plot_oriented_points
+
+    pts = [
+        OrientedPoint.finite(1, 1),
+        OrientedPoint.finite(1, 1, sign=-1),
+        OrientedPoint.finite(0, 2),
+    ]
+    ax = plot_oriented_points(pts)
+    assert sorted(t.get_text() for t in ax.texts) == ["+", "±"]
+    ax = plot_force_dual(ANTIPARALLEL)
+    (origin,) = labelled(ax, "origin")
+    assert origin.get_marker() != "+"  # a + marker would read as a label of the oriented plane
