@@ -373,6 +373,8 @@ def _closure_json(r: Any, n: int) -> dict[str, Any]:
         if r.multipliers is None
         else _per_contact(r.multipliers, r.owner, n),
         "owner": [int(i) for i in r.owner],
+        # the columns of W, so that scripts can re-check W k = 0 or W^T t >= 0 themselves
+        "wrenches": [_floats(w) for w in np.asarray(r.wrenches).T],
         "escape_twist": None if r.escape_twist is None else _floats(r.escape_twist),
     }
 

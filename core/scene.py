@@ -97,6 +97,7 @@ from __future__ import annotations
 import json
 import math
 import tomllib
+import unicodedata
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -409,17 +410,27 @@ class Scene:
                 return i
         raise SceneError(f"{self.source}: expected a body named {name!r}")
 
-    def simulator(self) -> Simulator:
+    def simulator(self, *, penetration_tol: float = 1e-6) -> Simulator:
         """A :class:`mechmanip.lcp.dynamics.Simulator` placed in the initial state.
 
         Bodies are built in their centre-of-mass frames; each initial pose (of
-        the file's body frame) is converted to the centre of mass. Loads with
-        a ``body`` (default: the first body) are applied as constant wrenches.
+        the file's body frame; bodies without an ``[[initial]]`` entry have
+        pose zero) is converted to the centre of mass, and each initial
+        velocity is that of the centre of mass. Loads with a ``body``
+        (default: the first body) are applied as constant wrenches.
+
+        Parameters
+        ----------
+        penetration_tol : float
+            Largest initial penetration of a body into a fixed half-space,
+            relative to the body's size (its largest point distance from the
+            centre of mass plus its radius).
 
         Raises
         ------
         SceneError
-            If the scene has no bodies, or the engine rejects a value.
+            If the scene has no bodies, a body starts inside fixed geometry
+            (deeper than ``penetration_tol``), or the engine rejects a value.
 
         Examples
         --------
@@ -461,17 +472,22 @@ class Scene:
                 activation=settings.activation,
                 impact_speed=settings.impact_speed,
             )
-            for state in self.initial:
-                i = self.body_index(state.body)
+            states = {state.body: state for state in self.initial}
+            n = 3 if self.dim == 2 else 6
+            for i, b in enumerate(self.bodies):
+                # bodies without an [[initial]] entry start with their file frame at the origin
+                state = states.get(b.name, InitialState(b.name, (0.0,) * n, (0.0,) * n))
                 pose = np.asarray(state.pose, dtype=np.float64)
                 if self.dim == 2:
                     c, s = math.cos(pose[2]), math.sin(pose[2])
-                    cx, cy = self.bodies[i].centroid
+                    cx, cy = b.centroid
                     pose = pose + np.array([c * cx - s * cy, s * cx + c * cy, 0.0])
                 sim.place(i, pose, state.velocity)
             for i, b in enumerate(self.bodies):
                 if b.fixed:
                     sim.fix(i)
+            if self.fixed:
+                _check_penetration(self, sim.gaps(), penetration_tol)
             for load in self.loads:
                 i = 0 if load.body is None else self.body_index(load.body)
                 sim.apply(i, np.asarray(sim.applied[i]) + np.asarray(load.wrench))
@@ -480,6 +496,24 @@ class Scene:
         except MechmanipError as exc:
             raise SceneError(f"{self.source}: {_one_line(str(exc))}") from None
         return sim
+
+
+def _check_penetration(scene: Scene, gaps: FloatArray, tol: float) -> None:
+    """Reject an initial state with a body inside a fixed half-space (gaps: body, point, plane)."""
+    for i, b in enumerate(scene.bodies):
+        if b.fixed:
+            continue
+        size = float(np.abs(np.asarray(b.points)).max(initial=0.0)) + b.radius
+        depth = -float(np.min(gaps[i][np.isfinite(gaps[i])], initial=0.0))
+        if depth > tol * max(size, 1e-300):
+            j = int(np.unravel_index(np.argmin(np.where(np.isfinite(gaps[i]), gaps[i], np.inf)),
+                                     gaps[i].shape)[1])  # fmt: skip
+            states = [k for k, s in enumerate(scene.initial) if s.body == b.name]
+            where = f"initial[{states[0]}].pose" if states else f"bodies[{i}] (no [[initial]] pose)"
+            raise SceneError(
+                f"{scene.source}: {where}: expected body {b.name!r} outside the fixed "
+                f"geometry, got it {depth:.3g} deep inside fixed[{j}]"
+            )
 
 
 def _engine_body(body_cls: Any, b: BodySpec) -> Any:
@@ -710,13 +744,24 @@ class _Reader:
             self.fail(path, f"an integer in [{lo}, {hi}]", value)
         return int(value)
 
-    def text(self, value: Any, path: str, *, max_len: int = 10_000) -> str:
+    def text(self, value: Any, path: str, *, max_len: int = 10_000, multiline: bool = False) -> str:
         if not isinstance(value, str):
             self.fail(path, "a string", _type_name(value))
         if len(value) > max_len:
             self.fail(
                 path, f"a string of at most {max_len} characters", _Raw(f"{len(value)} characters")
             )
+        allowed = "\n\t" if multiline else ""
+        for i, ch in enumerate(value):
+            # control and format characters (NUL, ESC, newlines, bidi overrides) would corrupt
+            # the one-line output of the commands or a terminal
+            if ch not in allowed and unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp"):
+                where = "a single line of " if not multiline else ""
+                self.fail(
+                    path,
+                    f"{where}printable text",
+                    _Raw(f"control character U+{ord(ch):04X} at position {i}"),
+                )
         return value
 
     def choice(self, value: Any, path: str, options: Sequence[str]) -> str:
@@ -825,7 +870,7 @@ class _Reader:
             SceneInfo(
                 self.text(t.get("name", ""), "scene.name"),
                 self.text(t.get("reference", ""), "scene.reference"),
-                self.text(t.get("description", ""), "scene.description"),
+                self.text(t.get("description", ""), "scene.description", multiline=True),
             ),
             dim,
         )

@@ -27,9 +27,8 @@ from mechmanip.cli import (
     EXIT_USAGE,
     main,
 )
-from mechmanip.contact import Contact
 from mechmanip.convex import examples as book
-from mechmanip.convex.closure import force_closure, form_closure
+from mechmanip.convex.closure import force_closure
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -72,14 +71,15 @@ def test_closure_examples_give_the_book_answer(
     assert ("force closure: yes" in out) is force
 
 
-def _generators(data: dict[str, Any], path: Path) -> list[np.ndarray]:
+def _generators(data: dict[str, Any], path: Path, *, mu: float | None = None) -> list[np.ndarray]:
     """Each contact's generator wrenches, computed here from the file (not from the CLI)."""
-    raw = tomllib.loads(path.read_text())["contacts"]
+    text = path.read_text()
+    raw = (json.loads(text) if path.suffix == ".json" else tomllib.loads(text))["contacts"]
     out = []
     for c in raw:
         p, n = np.array(c["point"], float), np.array(c["normal"], float)
         n /= np.linalg.norm(n)
-        mu = c.get("mu", 0.0)
+        mu = c.get("mu", 0.0) if mu is None else mu
         if p.size == 2:
             t = np.array([-n[1], n[0]])
             forces = [n] if mu == 0 else [n + mu * t, n - mu * t]
@@ -110,6 +110,20 @@ def test_closure_certificates_hold(
     if not force:
         t = np.array(data["force_closure"]["escape_twist"])
         assert all(np.all(g @ t >= -1e-9) for g in gens)
+    # the printed wrench matrix is the file's generators (in some order), so scripts can
+    # re-check the certificate W k = 0, k > 0 from the JSON alone
+    r = data["force_closure"]
+    w = np.array(r["wrenches"])
+    mine = np.vstack(gens)
+    assert w.shape == mine.shape
+    for row in mine:
+        assert np.min(np.abs(w - row).max(axis=1)) < 1e-9
+    for i, g in enumerate(gens):
+        assert np.array(r["owner"]).tolist().count(i) == g.shape[0]
+    if force:
+        k = np.array(r["multipliers"])
+        assert np.all(k > 0)
+        np.testing.assert_allclose(w.T @ k, 0.0, atol=1e-9)
 
 
 def test_pinwheel_escape_is_a_clockwise_rotation(capsys: pytest.CaptureFixture[str]) -> None:
@@ -142,27 +156,41 @@ def test_triangle_closure_threshold_through_the_cli(
     assert 0.10 < hi < 0.12
 
 
-def test_random_grasps_agree_with_the_library(
+def _positively_spans(wrenches: np.ndarray) -> bool:
+    """Independent test (SciPy's LP, not mechmanip): rank 3 and some k >= 1 with W k = 0."""
+    from scipy.optimize import linprog
+
+    w = wrenches.T
+    if np.linalg.matrix_rank(w, tol=1e-9) < w.shape[0]:
+        return False
+    lp = linprog(np.zeros(w.shape[1]), A_eq=w, b_eq=np.zeros(w.shape[0]),
+                 bounds=[(1, None)] * w.shape[1], method="highs")  # fmt: skip
+    return bool(lp.status == 0)
+
+
+def test_random_grasps_agree_with_an_independent_lp(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     rng = np.random.default_rng(11)
-    agree = 0
-    for trial in range(25):
+    verdicts = {True: 0, False: 0}
+    for trial in range(40):
         n = int(rng.integers(2, 6))
         angles = rng.uniform(0, 2 * np.pi, n)
         pts = np.column_stack((np.cos(angles), np.sin(angles)))
         normals = -pts + rng.normal(0, 0.3, pts.shape)
         mu = float(rng.choice([0.0, 0.2, 0.6]))
-        contacts = [Contact.from_direction(p, d, mu=mu) for p, d in zip(pts, normals, strict=True)]
         doc = {"contacts": [{"point": p.tolist(), "normal": d.tolist(), "mu": mu}
                             for p, d in zip(pts, normals, strict=True)]}  # fmt: skip
         f = tmp_path / f"g{trial}.json"
         f.write_text(json.dumps(doc))
         data = run_json(capsys, "closure", f, "--no-quality")
-        assert data["force_closure"]["holds"] is force_closure(contacts).holds
-        assert data["form_closure"]["holds"] is form_closure(contacts).holds
-        agree += 1
-    assert agree == 25
+        gens = np.vstack(_generators(data, f))
+        frictionless = np.vstack(_generators(data, f, mu=0.0))
+        expected = _positively_spans(gens)
+        assert data["force_closure"]["holds"] is expected, trial
+        assert data["form_closure"]["holds"] is _positively_spans(frictionless), trial
+        verdicts[expected] += 1
+    assert min(verdicts.values()) >= 5  # both answers occur
 
 
 # ----------------------------------------------------------------------------

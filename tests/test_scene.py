@@ -204,6 +204,74 @@ def test_initial_pose_is_of_the_file_frame_and_loads_apply() -> None:
     np.testing.assert_allclose(sim.applied[0], [3.0, 0.0, -3.0])
 
 
+def test_a_body_without_initial_state_starts_with_its_file_frame_at_the_origin() -> None:
+    # the L of the allen wrench, centroid (0.8, 0.3) by hand: arm 3 x 0.2 (area 0.6, centroid
+    # (1.5, 0.1)) plus leg 0.2 x 0.8 (area 0.16, centroid (0.1, 0.6))
+    cx = (0.6 * 1.5 + 0.16 * 0.1) / 0.76
+    cy = (0.6 * 0.1 + 0.16 * 0.6) / 0.76
+    scene = parse_scene(
+        """
+        [[bodies]]
+        name = "wrench"
+        shape = "polygon"
+        vertices = [[0, 0], [3, 0], [3, 0.2], [0.2, 0.2], [0.2, 1], [0, 1]]
+        density = 1.0
+        [[fixed]]
+        normal = [0.0, 1.0]
+        """
+    )
+    sim = scene.simulator()
+    np.testing.assert_allclose(sim.position[0], [cx, cy], atol=1e-12)
+    assert float(sim.gaps().min()) == pytest.approx(0.0, abs=1e-12)  # resting on y = 0
+
+
+@pytest.mark.parametrize(
+    ("initial", "where"),
+    [("[[initial]]\nbody = \"box\"\npose = [0.0, 0.3, 0.0]", "initial[0].pose"),
+     ("", "bodies[0] (no [[initial]] pose)")],
+)  # fmt: skip
+def test_a_body_starting_inside_fixed_geometry_is_a_scene_error(initial: str, where: str) -> None:
+    text = (
+        '[[bodies]]\nname = "box"\nshape = "box"\nsize = [2.0, 1.0]\nmass = 1.0\n'
+        "[[fixed]]\nnormal = [0.0, 1.0]\noffset = 0.4\n" + initial
+    )
+    with pytest.raises(SceneError) as info:
+        parse_scene(text, source="deep.toml").simulator()
+    # the box's lowest face is at y = 0.3 - 0.5 = -0.2 (or -0.5 at the origin): 0.6 or 0.9 deep
+    depth = "0.6" if initial else "0.9"
+    assert str(info.value) == (
+        f"deep.toml: {where}: expected body 'box' outside the fixed geometry, "
+        f"got it {depth} deep inside fixed[0]"
+    )
+
+
+@pytest.mark.parametrize("char", ["\u001b", "\u0000", "\n", "\u202e", "\u2028"])
+@pytest.mark.parametrize("field", ["scene.name", "scene.reference", "bodies[0].name"])
+def test_text_fields_reject_control_characters(char: str, field: str) -> None:
+    def doc(name: str, reference: str, body: str) -> str:
+        body_table = {"name": body, "shape": "disc", "radius": 1, "mass": 1}
+        return json.dumps({"scene": {"name": name, "reference": reference}, "bodies": [body_table]})
+
+    bad = "a" + char + "b"
+    text = {
+        "scene.name": doc(bad, "r", "b"),
+        "scene.reference": doc("n", bad, "b"),
+        "bodies[0].name": doc("n", "r", bad),
+    }[field]
+    expected = (
+        f"s.json: {field}: expected a single line of printable text, "
+        f"got control character U+{ord(char):04X} at position 1"
+    )
+    with pytest.raises(SceneError, match=re.escape(expected)):
+        parse_scene(text, source="s.json", format="json")
+    # any printable unicode is fine in names, and a description may span lines
+    assert parse_scene(doc("caf\u00e9 \U0001f600", "r", "b"), format="json").info.name == (
+        "caf\u00e9 \U0001f600"
+    )
+    multi = json.dumps({"scene": {"description": "line 1\nline 2\ttab"}})
+    assert parse_scene(multi, format="json").info.description == "line 1\nline 2\ttab"
+
+
 def test_loads_are_wrenches_about_the_origin() -> None:
     s = parse_scene("[[loads]]\nforce = [1, 2, 3]\npoint = [0, 0, 1]\ntorque = [0, 0, 1]")
     np.testing.assert_allclose(s.load_wrench(), [1, 2, 3, -2, 1, 1])
