@@ -201,11 +201,21 @@ def _triples(points: Sequence[OrientedPoint] | ArrayLike, name: str) -> FloatArr
                 rows.append(p.homogeneous)
             else:
                 rows.append(as_vector(p, 3, name=f"{name}[{i}]"))
-        return np.array(rows, dtype=np.float64).reshape(-1, 3)
+        return _nonzero_rows(np.array(rows, dtype=np.float64).reshape(-1, 3), name)
     a = as_finite_array(points, name=name)
     if a.size == 0:
         return np.zeros((0, 3))
-    return as_finite_array(a, name=name, shape=(None, 3))
+    return _nonzero_rows(as_finite_array(a, name=name, shape=(None, 3)), name)
+
+
+def _nonzero_rows(rows: FloatArray, name: str) -> FloatArray:
+    """The triples of oriented points: ``(0, 0, 0)`` is no point (a zero wrench is fine)."""
+    zero = np.flatnonzero(~rows.any(axis=1))
+    if zero.size:
+        raise ValidationError(
+            f"Expected {name} to be non-zero homogeneous triples, got (0, 0, 0) at row {zero[0]}"
+        )
+    return rows
 
 
 def _wrench_rows(wrenches: Any, name: str) -> FloatArray:
@@ -1423,9 +1433,10 @@ class ZigzagLocus(ArrayValue):
     """The force duals of all contact normals of a convex polygon (figure 5.18).
 
     A finger on edge ``i`` pushes along the edge's inward normal ``n_i`` from
-    a point ``p``; its dual ``(-n_y, n_x, p x n)`` moves along the ray
-    perpendicular to the edge as ``p`` runs along it (through infinity when the
-    normal line passes the origin). A finger on a vertex ``v`` pushes along
+    a point ``p``; its dual ``(-n_y, n_x, p x n)`` moves along the line
+    through the origin parallel to the edge (perpendicular to the normal) as
+    ``p`` runs along it, through infinity and changing sign where the normal
+    line passes the origin. A finger on a vertex ``v`` pushes along
     any normal between those of the two edges; its duals run along the line
     ``v*`` dual to the vertex. The locus is the closed chain of these oriented
     segments, alternating edge and vertex pieces: the zigzag.

@@ -642,3 +642,41 @@ def test_bad_input_is_rejected() -> None:
         supplementary_region("region")  # type: ignore[arg-type]
     with pytest.raises(NormalError):
         Contact([0.0, 0.0], [0.0, 2.0])
+    with pytest.raises(ValidationError, match=r"non-zero homogeneous triples.*row 1"):
+        oriented_hull([[1, 0, 1], [0, 0, 0]])  # (0, 0, 0) is no point of the oriented plane
+    with pytest.raises(ValidationError, match="non-zero homogeneous triples"):
+        covers_oriented_plane([OrientedPoint.finite(1, 0), [0.0, 0.0, 0.0]])
+    assert moment_labeling([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).contains_wrench([0.0, 2.0, 0.0])
+
+
+def test_reuleaux_labels_from_contact_velocities_on_a_grid() -> None:
+    """Independent of any cone code: a ``+`` centre is one whose counter-clockwise rotation
+    moves no contact point into its finger, ``v(p) = omega k x (p - c)``, ``n . v >= 0``.
+
+    Contacts, normals and centres on a coarse grid put many centres exactly on normals and
+    many normals through one point: the closed region must hold those boundary centres.
+    """
+    rng = np.random.default_rng(61)
+    checked = boundary = 0
+    for _ in range(150):
+        contacts = []
+        for _ in range(int(rng.integers(1, 6))):
+            a = float(rng.integers(0, 8)) * math.pi / 4.0
+            contacts.append(
+                Contact(rng.integers(-2, 3, 2).astype(float), [math.cos(a), math.sin(a)])
+            )
+        region = reuleaux(contacts)
+        for c in rng.integers(-6, 7, size=(8, 2)) / 2.0:
+            expected = ""
+            for sign, text in ((1.0, "+"), (-1.0, "-")):
+                speeds = []
+                for k in contacts:
+                    r = k.point - c
+                    v = sign * np.array([-r[1], r[0]])  # omega k x r
+                    speeds.append(float(k.normal @ v))
+                if min(speeds) >= -1e-12:
+                    expected = "+/-" if expected else text
+                boundary += abs(min(speeds)) <= 1e-12
+            assert region.label(c) == expected, (contacts, c)
+            checked += 1
+    assert checked == 1200 and boundary > 50
