@@ -18,11 +18,17 @@ contact, two-point contact means ``d cos psi + l sin psi = D``.
   the contacts balance it, ``-w`` in the contact wrench cone
   (:func:`mechmanip.convex.cones.cone_contains`; figure 7.29).
 * For a force of fixed direction, the lines of action that jam form a strip
-  of parallel lines; its two boundaries pass through intersections of the
-  friction-cone edge lines (vertices of the moment-labelling construction).
-  **Simunovic's point P** is the intersection of the two friction-cone edges
-  that most oppose the insertion direction; an insertion force passing on the
-  wrong side of P can be balanced.
+  of parallel lines (:func:`jamming_strip`); its boundaries pass through
+  intersections of the friction-cone edge lines (vertices of the
+  moment-labelling construction). **Simunovic's point P** is the intersection
+  of the two friction-cone edges that most oppose the insertion direction (the
+  friction of a peg sliding in). Its line of action always lies in the strip,
+  so a force passing through P or beyond it on the strip's unbounded side can
+  be balanced (Simunovic's wrong side of P). P is usually the strip's
+  bounded edge, but not always: when a mouth-contact cone edge points below
+  the horizontal (larger friction), the edge can pass through another vertex
+  such as the intersection of the tip's upward edge with the mouth's other
+  edge. :func:`jamming_strip` gives the exact boundary.
 * A compliance centre ``c`` makes the insertion force act through ``c``
   (figure 7.30): :func:`compliance_centre_jams` decides each location, and
   :func:`rcc_axis_interval` gives the stretch of the peg's axis where a
@@ -461,10 +467,29 @@ def simunovic_point(peg: PegInHole, insertion: ArrayLike = (0.0, -1.0)) -> Float
     """Simunovic's point P: where the friction-cone edges most opposing the insertion meet.
 
     At each contact take the friction-cone edge with the largest component
-    against the insertion direction; P is the intersection of their lines
-    (figure 7.29: a vertex of the moment-labelling construction). For an
-    insertion force with a lateral component, lines of action on one side of
-    P are balanced by the contacts.
+    against the insertion direction (the friction on a peg sliding in); P is
+    the intersection of their lines (figure 7.29: a vertex of the
+    moment-labelling construction). The line of action of an insertion force
+    through P can be balanced by the contacts, and so can every line beyond P
+    on the unbounded side of the :func:`jamming_strip`; the strip's bounded
+    edge passes through P in most geometries but can pass through another
+    vertex of the construction (see the module notes).
+
+    Parameters
+    ----------
+    peg : PegInHole
+    insertion : array_like, shape (2,)
+        Direction of the insertion force.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2,)
+
+    Raises
+    ------
+    ValidationError
+        A zero insertion direction, or the two edges are parallel (P is at
+        infinity).
 
     Examples
     --------
@@ -480,6 +505,10 @@ def simunovic_point(peg: PegInHole, insertion: ArrayLike = (0.0, -1.0)) -> Float
         gens = c.wrench_generators()[:, :2]
         edges.append((c.point, gens[int(np.argmin(gens @ f / np.linalg.norm(gens, axis=1)))]))
     (p, u), (q, v) = edges
+    if abs(_cross(u, v)) <= GEOMETRY_ATOL * float(np.linalg.norm(u) * np.linalg.norm(v)):
+        raise ValidationError(
+            "Expected non-parallel friction-cone edges: Simunovic's point is at infinity"
+        )
     return frozen_copy(_line_intersection(p, u, q, v))
 
 

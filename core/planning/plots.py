@@ -363,9 +363,26 @@ def _sinusoid_plot(
             ax.plot(t, w[0] * np.sin(t) - w[1] * np.cos(t), color="0.75", lw=0.8)
     ax.plot(t, f(t), color="C0", lw=2, label=label)
     ax.set_xlim(0.0, 2 * np.pi)
+    _pi_ticks(ax, "x")
     ax.set_xlabel("theta (pusher relative to part)")
     ax.set_ylabel(label)
     return ax
+
+
+def _pi_ticks(ax: Axes, which: str) -> None:
+    """Ticks at multiples of pi / 2 on ``[0, 2 pi]``, labelled in units of pi."""
+    ticks = np.arange(5) * 0.5 * np.pi
+    labels = ["0", "pi/2", "pi", "3pi/2", "2pi"]
+    if which == "x":
+        ax.set_xticks(ticks, labels)
+    else:
+        ax.set_yticks(ticks, labels)
+
+
+def _mark_equilibria(ax: Axes, f: PiecewiseSinusoid, tf: TransferFunction) -> None:
+    ax.plot(tf.stable, f(tf.stable), "o", color="C2", label="stable (minimum)")
+    ax.plot(tf.unstable, f(tf.unstable), "x", color="C3", mew=2, label="unstable (maximum)")
+    ax.legend(loc="best", fontsize="small")
 
 
 def plot_radius_function(
@@ -389,9 +406,7 @@ def plot_radius_function(
     """
     f = radius_function(polygon, centre)
     ax = _sinusoid_plot(f, ax, samples, show_sinusoids, "radius")
-    tf = push_function(polygon, centre)
-    ax.plot(tf.stable, f(tf.stable), "o", color="C2", label="stable")
-    ax.plot(tf.unstable, f(tf.unstable), "x", color="C3", label="unstable")
+    _mark_equilibria(ax, f, push_function(polygon, centre))
     return ax
 
 
@@ -408,9 +423,7 @@ def plot_diameter_function(
     """
     f = diameter_function(polygon)
     ax = _sinusoid_plot(f, ax, samples, False, "diameter")
-    tf = squeeze_function(polygon)
-    ax.plot(tf.stable, f(tf.stable), "o", color="C2", label="stable")
-    ax.plot(tf.unstable, f(tf.unstable), "x", color="C3", label="unstable")
+    _mark_equilibria(ax, f, squeeze_function(polygon))
     return ax
 
 
@@ -434,7 +447,10 @@ def _steps(tf: TransferFunction, ax: Axes | None, plan: OrientingPlan | None, la
                 lo_w = lo % two_pi
                 ax.axvspan(lo_w, lo_w + (hi - lo), alpha=0.15, color=f"C{2 + i % 6}")
     ax.set_xlim(0.0, two_pi)
-    ax.set_ylim(0.0, two_pi)
+    ax.set_ylim(-0.05 * two_pi, 1.05 * two_pi)  # steps at 0 and 2 pi stay visible
+    _pi_ticks(ax, "x")
+    _pi_ticks(ax, "y")
+    ax.grid(True, lw=0.5, alpha=0.5)
     ax.set_xlabel("theta before")
     ax.set_ylabel(label)
     ax.set_aspect("equal")
@@ -492,8 +508,10 @@ def plot_peg_in_hole(
     """Draw a peg in two-point contact with its friction cones and Simunovic's point (7.27-7.29).
 
     With ``insertion`` (a force direction), the line of action through the
-    top of the peg, the strip boundary through P, and the stretch of the peg's
-    axis where a compliance centre would jam (red) are drawn (figure 7.30).
+    top of the peg, the bounded edge(s) of the :func:`jamming_strip` of that
+    direction (usually through P, see :func:`simunovic_point`), and the
+    stretch of the peg's axis where a compliance centre would jam (red) are
+    drawn (figure 7.30).
     With ``forces`` (shape ``(2, 2)``, e.g. ``PegAnalysis.contact_forces``),
     the contact forces are drawn as arrows at the contacts (exercise 7.18).
 
@@ -506,24 +524,36 @@ def plot_peg_in_hole(
     """
     from matplotlib.patches import Polygon as MplPolygon
 
-    from mechmanip.convex.assembly import rcc_axis_interval, simunovic_point
+    from mechmanip.convex.assembly import jamming_strip, rcc_axis_interval, simunovic_point
 
-    ax = _axes(ax)
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        ax = plt.figure(figsize=(8.0, 5.5)).add_subplot()  # room for the legend
     half = 0.5 * peg.hole_width
     depth = 1.5 * length
     wall = 0.6 * peg.hole_width
-    for sx in (-1.0, 1.0):
+    for k, sx in enumerate((-1.0, 1.0)):
         ax.plot(
             [sx * (half + wall), sx * half, sx * half],
             [0.0, 0.0, -depth],
             color="k",
             lw=2,
+            label="hole" if k == 0 else None,
         )
-    ax.add_patch(MplPolygon(peg.peg_corners(length), closed=True, fc="C0", alpha=0.4, ec="C0"))
+    ax.add_patch(
+        MplPolygon(peg.peg_corners(length), closed=True, fc="C0", alpha=0.4, ec="C0", label="peg")
+    )
+    first = True
     for c in peg.contacts:
         for g in c.wrench_generators():
             e = g[:2] / np.linalg.norm(g[:2])
-            ax.plot(*np.c_[c.point, c.point + cone_length * e], color="C1")
+            ax.plot(
+                *np.c_[c.point, c.point + cone_length * e],
+                color="C1",
+                label="friction cone edges" if first else None,
+            )
+            first = False
     if forces is not None:
         fs = np.asarray(forces, dtype=float).reshape(2, 2)
         scale = cone_length / max(float(np.max(np.linalg.norm(fs, axis=1))), 1e-300)
@@ -534,19 +564,38 @@ def plot_peg_in_hole(
                 xytext=(float(c.point[0]), float(c.point[1])),
                 arrowprops={"arrowstyle": "->", "color": "C2", "lw": 2},
             )
+        ax.plot([], [], color="C2", lw=2, label="contact forces")
     p = simunovic_point(peg) if insertion is None else simunovic_point(peg, insertion)
-    ax.plot([p[0]], [p[1]], "s", color="C3", label="P")
-    ax.annotate("P", (float(p[0]), float(p[1])), textcoords="offset points", xytext=(4, 4))
+    ax.plot([p[0]], [p[1]], "s", color="C3", label="Simunovic's point P")
+    ax.annotate("P", (float(p[0]), float(p[1])), textcoords="offset points", xytext=(6, -12))
     if insertion is not None:
         f = np.asarray(insertion, dtype=float)
         f = f / np.linalg.norm(f)
         top = peg.tip + length * peg.axis
         ax.plot(*np.c_[top - length * f, top + length * f], "--", color="C4", label="force at top")
-        ax.plot(*np.c_[p - 2 * length * f, p + 2 * length * f], ":", color="C3")
+        strip = jamming_strip(peg, f)
+        drawn = False
+        for v in strip.vertices:
+            if np.all(np.isfinite(v)):
+                ax.plot(
+                    *np.c_[v - 1.2 * length * f, v + 1.2 * length * f],
+                    ":",
+                    color="C3",
+                    label=None if drawn else "edge of the jamming strip",
+                )
+                drawn = True
         lo, hi = rcc_axis_interval(peg, f)
         lo, hi = max(lo, 0.0), min(hi, length)
         if lo < hi:
-            ax.plot(*np.c_[peg.tip + lo * peg.axis, peg.tip + hi * peg.axis], color="C3", lw=4)
+            ax.plot(
+                *np.c_[peg.tip + lo * peg.axis, peg.tip + hi * peg.axis],
+                color="C3",
+                lw=4,
+                label="compliance centres that jam",
+            )
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
     ax.set_aspect("equal")
     ax.autoscale_view()
     return ax
