@@ -749,7 +749,9 @@ def _polish_twist(support: SupportDistribution, p: FloatArray, q0: FloatArray) -
             break
         proj = np.eye(2)[None] - u[:, :, None] * u[:, None, :]
         dload = np.einsum("n,nki,nkl,nlj->ij", rad / sp, jac, proj, jac)
-        step, *_ = np.linalg.lstsq(dload, -res, rcond=None)
+        # dload q = 0 (the load is homogeneous of degree 0): truncate that
+        # direction, or round-off in it gives a huge step
+        step, *_ = np.linalg.lstsq(dload, -res, rcond=1e-10)
         for _ in range(20):
             cand = q + step
             cand = cand / np.linalg.norm(cand)

@@ -46,6 +46,15 @@ def _admissible_loads(s: SupportDistribution, rng: np.random.Generator, count: i
     return np.stack([fx.sum(1), fy.sum(1), (x * fy - y * fx).sum(1)], axis=1)
 
 
+def _independent_load(s: SupportDistribution, q: np.ndarray) -> np.ndarray:
+    """Eq. 6.24-6.25 with the load sign, written out (not the module's code)."""
+    x, y = s.points[:, 0], s.points[:, 1]
+    vx, vy = q[0] - q[2] * y, q[1] + q[2] * x
+    speed = np.hypot(vx, vy)
+    fx, fy = s.radii * vx / speed, s.radii * vy / speed
+    return np.array([fx.sum(), fy.sum(), (x * fy - y * fx).sum()])
+
+
 # --- book examples -----------------------------------------------------------
 
 
@@ -150,7 +159,7 @@ def test_dinner_plate_exercise_6_8() -> None:
 def test_random_loads_on_surface_max_power_and_inverse() -> None:
     rng = np.random.default_rng(RNG_SEED)
     inverted = 0
-    for _ in range(60):
+    for _ in range(150):
         s = _random_support(rng)
         q = rng.normal(size=3)
         ls = frictional_load(s, q)
@@ -169,9 +178,31 @@ def test_random_loads_on_surface_max_power_and_inverse() -> None:
             _coef, res = nnls(cone.generators.T, qn)
             assert res < 1e-6
         else:
-            assert np.allclose(cone.generators[0], qn, atol=1e-5)
+            # the returned twist maps back to the load (load space: well conditioned)
+            assert np.allclose(_independent_load(s, cone.generators[0]), p, rtol=0, atol=1e-8)
+            # and is the twist itself. Two supports are collinear: near the vertices
+            # (centres near their line) the inverse is ill conditioned, and a twist
+            # 0.1 away maps to the same load to 1e-9 (seen here), so only the load is
+            # compared there
+            if len(s.forces) > 2:
+                assert np.allclose(cone.generators[0], qn, atol=1e-5)
         inverted += 1
-    assert inverted == 60
+    assert inverted == 150
+
+
+def test_inverse_map_is_polished_to_full_accuracy() -> None:
+    """Regression: the Newton polish of the twist once took huge steps along the
+    twist itself (the load's Jacobian is singular there) and gave up, leaving
+    the interior-point twist, whose load was 2e-6 off."""
+    s = point_supports(
+        [[4.04, -2.13], [0.75, -1.35], [-0.05, -2.53], [3.73, -1.94]], [1.57, 1.11, 1.26, 0.16], 0.5
+    )
+    q = np.array([-0.56, -0.13, -1.17])
+    p = frictional_load(s, q).load
+    assert np.allclose(p, _independent_load(s, q), rtol=0, atol=1e-14)
+    cone = twist_from_load(s, p)
+    assert np.allclose(_independent_load(s, cone.generators[0]), p, rtol=0, atol=1e-9)
+    assert np.allclose(cone.generators[0], q / np.linalg.norm(q), rtol=0, atol=1e-8)
 
 
 def test_facet_loads_invert_to_the_rotation_about_the_support() -> None:
