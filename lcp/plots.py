@@ -34,7 +34,8 @@ from mechmanip.lcp.modes import (
     solve_mode,
 )
 from mechmanip.lcp.tray import STARTS, AllenWrench, TiltModeMap, TiltSimulation
-from mechmanip.typing import FloatArray
+from mechmanip.typing import ArrayLike, FloatArray
+from mechmanip.validation import as_positive, as_vector
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -65,6 +66,7 @@ def plot_mode_arrangement(
     *,
     extent: float | None = None,
     sheet: int = 1,
+    center: ArrayLike | None = None,
 ) -> Axes:
     """Draw Reuleaux's construction for contact modes (figure 8.8).
 
@@ -79,9 +81,12 @@ def plot_mode_arrangement(
     arrangement : ContactModeArrangement or sequence of Contact
     ax : matplotlib.axes.Axes, optional
     extent : float, optional
-        Half-width of the drawn square around the contacts' centroid (default:
-        twice the contacts' spread).
+        Half-width of the drawn square (default: twice the contacts' spread
+        from their centroid).
     sheet : {1, -1}
+    center : array_like, shape (2,), optional
+        Centre of the drawn square (default: the contacts' centroid); with a
+        small ``extent``, a zoom on a cluster of cells.
 
     Returns
     -------
@@ -109,7 +114,9 @@ def plot_mode_arrangement(
     pts = np.array([c.point for c in arr.contacts])
     mid = pts.mean(axis=0)
     spread = float(np.abs(pts - mid).max()) if len(pts) > 1 else 1.0
-    half = 2.0 * max(spread, 1e-9) if extent is None else float(extent)
+    half = 2.0 * max(spread, 1e-9) if extent is None else as_positive(extent, name="extent")
+    if center is not None:
+        mid = as_vector(center, 2, name="center")
     for i, c in enumerate(arr.contacts):
         n = c.normal
         t = np.array([n[1], -n[0]])
@@ -146,6 +153,8 @@ def plot_mode_arrangement(
             if inside.sum() < 20:
                 continue
             depth = ndimage.distance_transform_edt(np.pad(inside, 1))[1:-1, 1:-1]
+            if depth.max() < 2.0:  # a grid row on a line (a segment, labelled below)
+                continue
             row, col = np.unravel_index(int(np.argmax(depth)), depth.shape)
             ax.text(gx[row, col], gy[row, col], mode, ha="center", va="center", fontsize=8)
     # segments: runs of one feasible mode along each normal and tangent line
@@ -229,6 +238,15 @@ def plot_mode_wrench_cone(cone: ModeWrenchCone, ax: Axes | None = None) -> Axes:
     ax = _axes(ax)
     duals = cone.force_duals
     na = cone.dynamic.shape[0]
+    # the book's names: a (acceleration centres), -c_i (negated forces of contact i)
+    names = ["a" if na == 1 else f"a{j + 1}" for j in range(na)]
+    for i, letter in enumerate(cone.mode):
+        if letter in "lr":
+            names.append(f"{MINUS}c{i + 1}")
+        elif letter == "f":
+            names.extend((f"{MINUS}c{i + 1}\u2032", f"{MINUS}c{i + 1}\u2033"))
+    if len(names) != len(duals):  # a frictionless fixed contact has one generator, not two
+        names = names[:na] + [f"{MINUS}c"] * (len(duals) - na)
     finite = [d for d in duals if d.sign != 0]
     for k, d in enumerate(duals):
         if d.sign == 0:
@@ -236,7 +254,7 @@ def plot_mode_wrench_cone(cone: ModeWrenchCone, ax: Axes | None = None) -> Axes:
         p = d.euclidean
         dyn = k < na
         ax.plot(p[0], p[1], "o", color="C0" if dyn else "C3", mfc="C0" if dyn else "none", ms=6)
-        label = ("a" if dyn else "-c") + ("+" if d.sign > 0 else MINUS)
+        label = names[k] + ("" if d.sign > 0 else f" ({MINUS})")
         ax.annotate(label, (p[0], p[1]), xytext=(4, 4), textcoords="offset points", fontsize=8)
     if finite and len(finite) == len(duals) and len({d.sign for d in duals}) == 1:
         pts = np.array([d.euclidean for d in duals])

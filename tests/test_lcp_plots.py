@@ -40,6 +40,22 @@ def test_arrangement_labels_the_modes_of_figure_8_8() -> None:
     assert {"sssf", "sssr"} <= {t.get_text() for t in ax.texts}  # clockwise about contact 4
     with pytest.raises(ValidationError):
         plot_mode_arrangement(WRENCH.contacts("corner"), sheet=0)
+    with pytest.raises(ValidationError):
+        plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.0)
+
+
+def test_arrangement_zoom_separates_the_points_near_contact_1() -> None:
+    # fsss (centre at contact 1) and rsrs (crossing of normals 1 and 3) are 2 mm apart
+    ax = plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.004, center=(0.001, 0.03))
+    render(ax)
+    assert ax.get_xlim() == pytest.approx((-0.003, 0.005))
+    where = {t.get_text(): t.xy for t in ax.texts if hasattr(t, "xy")}
+    assert {"fsss", "rsrs"} <= set(where)
+    np.testing.assert_allclose(where["fsss"], (0.0, 0.03), atol=1e-12)
+    np.testing.assert_allclose(where["rsrs"], (0.002, 0.03), atol=1e-12)
+    # grid rows that fall on the line of contact 1 are not mistaken for regions
+    regions = [t.get_text() for t in ax.texts if not hasattr(t, "xy") and t.get_color() != "C7"]
+    assert sorted(set(regions) - {"1", "2", "3", "4"}) == ["ssss"]
 
 
 def test_wrench_cone_triangle_has_the_force_duals_as_corners() -> None:
@@ -50,6 +66,13 @@ def test_wrench_cone_triangle_has_the_force_duals_as_corners() -> None:
     corners = np.asarray(tri.get_xy())[:3]  # type: ignore[attr-defined]
     expected = np.array([d.euclidean for d in cone.force_duals])
     assert sorted(map(tuple, corners.round(9))) == sorted(map(tuple, expected.round(9)))
+    # figure 8.9's names: the acceleration centre and the negated forces of contacts 1 and 3
+    assert [t.get_text() for t in ax.texts] == ["a", "\N{MINUS SIGN}c1", "\N{MINUS SIGN}c3"]
+    fixed = plot_mode_wrench_cone(mode_wrench_cone(WRENCH.planar_body(), "fsss"))
+    assert [t.get_text() for t in fixed.texts][-2:] == [
+        "\N{MINUS SIGN}c1\u2032",
+        "\N{MINUS SIGN}c1\u2033",
+    ]
 
 
 def test_sliding_rod_plot_marks_the_book_case_inconsistent() -> None:
