@@ -58,6 +58,16 @@ generator on their non-negative side (for cones of rank 3; ranks 2, 1, 0 are
 handled in the span), and the generators of the supplementary cone are those
 facet normals. Decisions use one absolute tolerance ``atol`` on unit triples.
 
+A cone thinner than the tolerance is flat: when the unit generators have
+``s_min / s_max <= max(10 atol sqrt(k), 1e-13)`` (singular values, ``k``
+generators) the cone is computed in their plane, since its facets could not be
+told apart. Closure that rests on such a margin (frictionless normals within
+about ``1e-8`` of concurrency at the default ``atol = 1e-9``) is reported as
+*no* closure, while :func:`mechmanip.convex.closure.force_closure`, whose rank
+tolerance is :data:`~mechmanip.tolerances.RANK_RTOL` ``= 1e-10``, reports
+closure down to ratios of about ``1e-10``: the two can disagree only in that
+band of ratios (pass a smaller ``atol`` to move it).
+
 Examples
 --------
 Two antiparallel frictionless fingers on a square (figure 2.19a): the body can

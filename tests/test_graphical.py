@@ -260,6 +260,36 @@ def test_three_wrenches_never_cover_even_near_degenerate() -> None:
         assert not reuleaux(contacts).is_empty
 
 
+def test_thin_closure_is_flat_the_tolerance_band_with_the_convex_engine() -> None:
+    """The one documented disagreement with ``force_closure``: cones thinner than the tolerance.
+
+    Four frictionless fingers whose normals miss a common point by ``d`` are in form closure
+    for every ``d > 0`` (two opposite couples of size ``2 d``). The unit generators then have
+    ``s_min / s_max = sqrt(2) d``. The graphical cones are flat below
+    ``10 atol sqrt(4) = 2e-8`` (no closure), the convex engine's rank tolerance is
+    ``RANK_RTOL = 1e-10``: they agree outside ``1e-10 < sqrt(2) d < 2e-8`` and differ inside.
+    """
+
+    def fingers(d: float) -> list[Contact]:
+        return [
+            Contact([-1.0, d], [1.0, 0.0]),
+            Contact([1.0, -d], [-1.0, 0.0]),
+            Contact([d, -1.0], [0.0, 1.0]),
+            Contact([-d, 1.0], [0.0, -1.0]),
+        ]
+
+    for d in (1e-3, 1e-6, 1e-7):  # above the band: both closure
+        assert force_dual_hull(fingers(d)).covers_plane and force_closure(fingers(d)).holds
+        assert reuleaux(fingers(d)).is_empty and moment_labeling(fingers(d)).is_empty
+    for d in (1e-8, 1e-9, 1e-10):  # inside the band: flat here, closure in the engine
+        assert not force_dual_hull(fingers(d)).covers_plane and force_closure(fingers(d)).holds
+        # flat: the only motions left are the rotations about the near-common point, both ways
+        assert reuleaux(fingers(d)).label([0.0, 0.0]) == "+/-"
+        assert force_dual_hull(fingers(d), atol=1e-13).covers_plane  # a finer atol decides
+    d = 1e-12  # below the band: neither
+    assert not force_dual_hull(fingers(d)).covers_plane and not force_closure(fingers(d)).holds
+
+
 def test_cover_certificates_check() -> None:
     rng = np.random.default_rng(17)
     for _ in range(100):
