@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
@@ -240,3 +242,139 @@ def test_strip_jams_vectorised_matches_compliance_centres() -> None:
     np.testing.assert_array_equal(
         jamming_strip(peg, f).jams(pts), compliance_centre_jams(peg, f, pts)
     )
+
+
+def _lp_force_closure(contacts: list[Contact]) -> bool:
+    """Independent check: the generators span R^3 and some strictly positive mix sums to zero."""
+    W, _ = wrench_matrix(contacts)
+    if np.linalg.matrix_rank(W, tol=1e-9) < 3:
+        return False
+    res = linprog(np.zeros(W.shape[1]), A_eq=W, b_eq=np.zeros(3), bounds=(1, None), method="highs")
+    return bool(res.status == 0)
+
+
+def test_wedging_agrees_with_an_independent_lp_including_zero_friction() -> None:
+    rng = np.random.default_rng(12)
+    counts = {True: 0, False: 0}
+    for k in range(200):
+        peg = _random_peg(rng)
+        if k % 5 == 0:
+            peg = peg_in_hole(peg.peg_width, peg.hole_width, peg.depth, 0.0)
+        r = analyse_peg(peg, rng.normal(size=3))
+        assert r.wedged == _lp_force_closure(list(peg.contacts))
+        counts[r.wedged] += 1
+        if peg.mu == 0.0:
+            assert not r.wedged  # two frictionless contacts never close
+    assert min(counts.values()) > 10
+
+
+def test_simunovic_point_always_jams_and_usually_bounds_the_strip() -> None:
+    """The line of action through P is balanced; the strip's edge is P in most geometries only."""
+    rng = np.random.default_rng(13)
+    on_edge = off_edge = 0
+    for _ in range(150):
+        peg = _random_peg(rng)
+        if nguyen_wedged(peg) or peg.mu == 0.0:
+            continue
+        f = np.array([rng.normal(scale=0.3), -1.0])
+        f /= np.linalg.norm(f)
+        p = simunovic_point(peg, f)
+        strip = jamming_strip(peg, f)
+        m_p = p[0] * f[1] - p[1] * f[0]
+        assert strip.moment_low - 1e-9 <= m_p <= strip.moment_high + 1e-9
+        # an independent LP: the force through P jams, and so does one further on an unbounded side
+        shifts = [0.0]
+        if math.isinf(strip.moment_high) != math.isinf(strip.moment_low):
+            shifts.append(0.5 if math.isinf(strip.moment_high) else -0.5)
+        for dm in shifts:
+            assert _lp_balanced(list(peg.contacts), np.array([f[0], f[1], m_p + dm]))
+        if min(abs(m_p - strip.moment_low), abs(m_p - strip.moment_high)) < 1e-9:
+            on_edge += 1
+        else:
+            off_edge += 1
+    assert on_edge > 5 * off_edge > 0
+
+
+def test_simunovic_point_off_the_strip_edge_with_more_friction() -> None:
+    """mu = 0.59: the mouth's lower cone edge points down, and the edge moves to another vertex."""
+    peg = peg_in_hole(1.0, 1.1727, 0.8054, 0.5947)
+    f = np.array([0.0, -1.0])
+    p = simunovic_point(peg)
+    strip = jamming_strip(peg, f)
+    assert not nguyen_wedged(peg)
+    assert peg.contacts[1].wrench_generators()[0, 1] < 0  # n - mu t points below horizontal
+    assert math.isinf(strip.moment_high) and strip.moment_low < -p[0] - 0.4
+    # vertical lines just right of P still jam (LP), up to the strip's edge at x = -moment_low
+    for x in (p[0] + 1e-3, 0.5 * (p[0] - strip.moment_low)):
+        assert _lp_balanced(list(peg.contacts), np.array([0.0, -1.0, -x]))
+    assert not _lp_balanced(list(peg.contacts), np.array([0.0, -1.0, -(-strip.moment_low + 1e-3)]))
+    # the edge vertex is where the tip's upward edge meets the mouth's downward edge
+    assert strip.generators[0].tolist() == [0, 2]  # the row of moment_low
+
+
+def test_simunovic_point_at_infinity_raises() -> None:
+    # mu = 3, tan(psi) = 2 mu / (mu^2 - 1) = 3/4: the two insertion-opposing edges are parallel
+    peg = peg_in_hole(1.0, 1.4, 1.0, 3.0)
+    with pytest.raises(ValidationError, match="infinity"):
+        simunovic_point(peg)
+    with pytest.raises(ValidationError):
+        simunovic_point(peg_in_hole(1.0, 1.3, 1.2, 0.3), [0.0, 0.0])
+
+
+def _random_predicate(rnd: Any, p_true: float) -> Callable[..., bool]:
+    """A memoised random predicate of one subassembly or an unordered pair (singletons stable)."""
+    table: dict[frozenset, bool] = {}  # type: ignore[type-arg]
+
+    def pred(*sets: frozenset) -> bool:  # type: ignore[type-arg]
+        if len(sets) == 1 and len(sets[0]) == 1:
+            return True
+        return table.setdefault(frozenset(sets), rnd.random() < p_true)
+
+    return pred
+
+
+def test_and_or_graph_against_brute_force_enumeration_of_binary_trees() -> None:
+    """Random separability (and stability) predicates: the graph's trees are exactly the feasible
+    full binary trees over the parts, enumerated by leaf insertion ((2n - 3)!! of them)."""
+    import random
+
+    def all_trees(leaves: list[int]) -> list[object]:
+        trees: list[object] = [leaves[0]]
+        for x in leaves[1:]:
+            trees = [u for t in trees for u in insert(t, x)]
+        return trees
+
+    def insert(t: object, x: int) -> list[object]:
+        out: list[object] = [(t, x)]
+        if isinstance(t, tuple):
+            out += [(u, t[1]) for u in insert(t[0], x)] + [(t[0], u) for u in insert(t[1], x)]
+        return out
+
+    def leaves(t: object) -> frozenset:  # type: ignore[type-arg]
+        return leaves(t[0]) | leaves(t[1]) if isinstance(t, tuple) else frozenset([t])
+
+    def canon(t: object) -> object:
+        return frozenset([canon(t[0]), canon(t[1])]) if isinstance(t, tuple) else t
+
+    rnd = random.Random(3)
+    total = 0
+    for _ in range(60):
+        n = rnd.randint(1, 6)
+        sep = _random_predicate(rnd, rnd.choice([0.3, 0.7, 1.0]))
+        stable = _random_predicate(rnd, 0.8) if rnd.random() < 0.3 else None
+
+        def feasible(t: object, sep: Callable[..., bool] = sep, stable: Any = stable) -> bool:
+            if not isinstance(t, tuple):
+                return True
+            a, b = leaves(t[0]), leaves(t[1])
+            if stable is not None and not (stable(a) and stable(b)):
+                return False
+            return sep(a, b) and feasible(t[0]) and feasible(t[1])
+
+        brute = {canon(t) for t in all_trees(list(range(n))) if feasible(t)}
+        g = and_or_graph(range(n), sep, stable=stable)
+        trees = [canon(t) for t in g.sequences()]
+        assert len(trees) == len(set(trees)) == g.count_sequences()
+        assert set(trees) == brute
+        total += len(brute)
+    assert total > 500

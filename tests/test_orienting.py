@@ -294,3 +294,122 @@ def test_push_and_squeeze_tables_agree_with_simulation_on_single_actions() -> No
         sim = np.mod(simulate_squeeze(poly, phi, beta), math.pi)
         gap = np.abs(np.mod(sim - table + math.pi / 2, math.pi) - math.pi / 2)
         assert np.max(gap) < 1e-8
+
+
+# --- an exact, event-based reference simulator written for the tests -------------------
+#
+# Independent of the module: no radius function, push-function table or stepping. The part's
+# vertices about the centre of friction are rotated by alpha = phi - beta into the pusher's
+# frame; the contact force (0, +F) at the lowest vertex has moment x_c F about the centre, so
+# alpha increases when x_c > 0 (theorem 7.6 for a square push). The rotation is advanced in
+# closed form to the next event: another vertex becomes level with the contact (an edge is
+# flush; it rests if the centre projects onto it) or the lever vanishes (a sinusoid minimum,
+# exercise 7.10). A frictionless squeeze uses the couple x_bottom - x_top instead.
+
+
+def _rot(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s], [s, c]])
+
+
+def _next_root(alpha: float, sense: int, phase: float) -> float:
+    """Smallest t > 0 with sin(alpha + sense t + phase) = 0."""
+    t = math.fmod(-sense * (alpha + phase), math.pi)
+    t = t + math.pi if t < 0 else t
+    return t + math.pi if t <= 1e-12 else t
+
+
+def _exact_action(v: np.ndarray, phi: float, beta: float, squeeze: bool) -> float:
+    alpha = phi - beta
+    tol = 1e-9 * max(1.0, float(np.max(np.linalg.norm(v, axis=1))))
+    for _ in range(20 * len(v) + 20):
+        x, y = (v @ _rot(alpha).T).T
+        lows = np.flatnonzero(y <= y.min() + tol)
+        highs = np.flatnonzero(y >= y.max() - tol)
+        lo, hi = x[lows].min(), x[lows].max()
+        if squeeze:
+            top_lo, top_hi = x[highs].min(), x[highs].max()
+            if lo - tol <= top_hi and top_lo - tol <= hi:
+                return (alpha + beta) % (2 * math.pi)
+            sense = 1 if lo > top_hi else -1
+        else:
+            if lo - tol <= 0.0 <= hi + tol:
+                return (alpha + beta) % (2 * math.pi)
+            sense = 1 if lo > 0 else -1
+        y_next = (v @ _rot(alpha + sense * 1e-7).T)[:, 1]
+        i = int(lows[np.argmin(y_next[lows])])
+        k = int(highs[np.argmax(y_next[highs])])
+        t = math.inf
+        for j in range(len(v)):
+            for a, b in ((i, j), (j, k)) if squeeze else ((i, j),):
+                if a != b:
+                    d = v[b] - v[a]
+                    t = min(t, _next_root(alpha, sense, math.atan2(d[1], d[0])))
+        w = v[i] - v[k] if squeeze else v[i]
+        t_lever = _next_root(alpha, sense, math.atan2(w[1], w[0]) - math.pi / 2)
+        if t_lever < t:
+            return (alpha + sense * t_lever + beta) % (2 * math.pi)
+        alpha += sense * t
+    raise AssertionError("the reference simulation did not come to rest")
+
+
+def _exact_plan(poly: np.ndarray, plan, centre: np.ndarray, phis: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
+    v = np.asarray(poly, dtype=float) - centre
+    out = []
+    for phi in phis:
+        for beta in plan.pusher_angles:
+            phi = _exact_action(v, float(phi), float(beta), plan.action is PlanAction.SQUEEZE)
+        out.append(phi)
+    return np.array(out)
+
+
+def test_exact_reference_simulator_on_book_cases() -> None:
+    """The reference itself: the rectangle rests on an edge; the square about a vertex stays."""
+    # (and the Brost triangle squeezed rests on its longest edge)
+    v = RECT
+    assert _exact_action(v, 0.3, 0.0, False) == pytest.approx(0.0, abs=1e-12)
+    assert _exact_action(v, 2.0, 0.0, False) == pytest.approx(math.pi / 2, abs=1e-12)
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    assert _exact_action(square, 0.5, 0.0, False) == pytest.approx(0.5, abs=1e-12)
+    # the Brost triangle squeezed comes to rest on its longest edge (direction 3 pi / 4)
+    assert _exact_action(BROST, 0.3, 0.0, True) % math.pi == pytest.approx(math.pi / 4)
+
+
+@pytest.mark.parametrize(("kind", "seed"), [("inside", 21), ("outside", 22), ("squeeze", 23)])
+def test_random_plans_agree_with_exact_event_simulation(kind: str, seed: int) -> None:
+    """How issue 7 is judged: every start ends in the plan's orientation (up to symmetry)."""
+    rng = np.random.default_rng(seed)
+    phis = rng.uniform(0, 2 * math.pi, 200)
+    for _ in range(8):
+        poly = _random_polygon(rng)
+        if kind == "inside":
+            centre = rng.dirichlet(np.ones(len(poly))) @ poly
+        elif kind == "outside":
+            centre = rng.uniform(-4, 4, 2)
+        else:
+            centre = poly.mean(axis=0)
+        plan = plan_squeezes(poly) if kind == "squeeze" else plan_pushes(poly, centre)
+        assert plan.complete
+        assert plan.period == pytest.approx(math.pi if kind == "squeeze" else 2 * math.pi)
+        sim = _exact_plan(poly, plan, centre, phis)
+        assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
+
+
+def test_book_parts_agree_with_exact_event_simulation() -> None:
+    """Rectangle (mod pi), square about a vertex, Brost triangle pushed and squeezed, hexagon."""
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    hexagon = np.array([[math.cos(k * math.pi / 3), math.sin(k * math.pi / 3)] for k in range(6)])
+    phis = np.random.default_rng(4).uniform(0, 2 * math.pi, 200)
+    cases = [
+        (RECT, (0.0, 0.0), False, math.pi),
+        (square, (0.0, 0.0), False, 2 * math.pi),
+        (square, (0.5, 0.0), False, 2 * math.pi),  # centre on an edge
+        (BROST, (0.0, 0.0), False, 2 * math.pi),
+        (BROST, (0.0, 0.0), True, math.pi),
+        (hexagon, (0.0, 0.0), False, math.pi / 3),
+    ]
+    for poly, centre, squeeze, period in cases:
+        plan = plan_squeezes(poly) if squeeze else plan_pushes(poly, centre)
+        assert plan.complete and plan.period == pytest.approx(period)
+        sim = _exact_plan(poly, plan, np.asarray(centre), phis)
+        assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
