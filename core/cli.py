@@ -39,6 +39,8 @@ Exit codes
     Interrupted (Ctrl-C); ``simulate`` leaves no partial output file.
 141
     Standard output was closed early (e.g. piped into ``head``).
+143
+    Terminated (SIGTERM); like Ctrl-C, ``simulate`` leaves no partial output file.
 
 Examples
 --------
@@ -54,8 +56,10 @@ import contextlib
 import json
 import math
 import os
+import signal
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Sequence
 from fractions import Fraction
@@ -77,6 +81,7 @@ __all__ = [
     "EXIT_INTERRUPTED",
     "EXIT_OK",
     "EXIT_SOLVER",
+    "EXIT_TERMINATED",
     "EXIT_USAGE",
     "build_parser",
     "main",
@@ -89,6 +94,7 @@ EXIT_SOLVER = 3
 EXIT_INTERNAL = 4
 EXIT_INTERRUPTED = 130
 EXIT_BROKEN_PIPE = 141
+EXIT_TERMINATED = 143
 
 #: Runs with fewer steps than this show no progress bar.
 _PROGRESS_MIN_STEPS = 200
@@ -96,7 +102,7 @@ _PROGRESS_MIN_STEPS = 200
 _EPILOG = (
     "exit codes: 0 success (yes or no, printed); 1 --check given and the answer is no; "
     "2 bad usage or scene file; 3 solver failure; 4 internal error; 130 interrupted; "
-    "141 stdout closed early"
+    "141 stdout closed early; 143 terminated (SIGTERM)"
 )
 
 
@@ -879,6 +885,14 @@ def _error(message: str) -> None:
     print(f"mechmanip: error: {' '.join(str(message).split())}", file=sys.stderr)
 
 
+class _Terminated(BaseException):
+    """SIGTERM, raised like KeyboardInterrupt so that temporary files are cleaned up."""
+
+
+def _raise_terminated(signum: int, frame: Any) -> None:
+    raise _Terminated
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``mechmanip`` console script; returns the exit status.
 
@@ -898,6 +912,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(list(argv) if argv is not None else None)
     except SystemExit as exc:  # --help, --version and usage errors
         return exc.code if isinstance(exc.code, int) else EXIT_USAGE
+    on_main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _raise_terminated) if on_main_thread else None
+    try:
+        return _dispatch(parser, args)
+    except KeyboardInterrupt:
+        _error("interrupted")
+        return EXIT_INTERRUPTED
+    except _Terminated:
+        _error("terminated")
+        return EXIT_TERMINATED
+    finally:
+        if on_main_thread:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
+
+
+def _dispatch(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    """Run the chosen command, mapping errors to one line on stderr and an exit code."""
     try:
         if args.command == "tour":
             return _tour(args)
@@ -934,8 +965,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         _error(f"{exc.filename or ''}: {exc.strerror or exc}")
         return EXIT_USAGE
     except Exception as exc:  # a bug: report it in one line, not a traceback
+        signal_exc = _raised_by_signal(exc)
+        if signal_exc is not None:  # compiled code (numba) wraps Ctrl-C in a SystemError
+            raise signal_exc from None
         _error(f"internal error ({type(exc).__name__}: {exc}); please report it")
         return EXIT_INTERNAL
+
+
+def _raised_by_signal(exc: BaseException) -> BaseException | None:
+    """The KeyboardInterrupt or SIGTERM behind ``exc`` (through its causes), if any."""
+    seen: set[int] = set()
+    current: BaseException | None = exc
+    while current is not None and id(current) not in seen:
+        if isinstance(current, KeyboardInterrupt | _Terminated):
+            return current
+        seen.add(id(current))
+        current = current.__cause__ or current.__context__
+    return None
 
 
 if __name__ == "__main__":  # pragma: no cover

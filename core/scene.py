@@ -575,7 +575,7 @@ def load_scene(path: str | Path) -> Scene:
     if len(data) > MAX_BYTES:
         raise SceneError(f"{source}: expected a file of at most {MAX_BYTES} bytes")
     try:
-        text = data.decode("utf-8")
+        text = data.decode("utf-8-sig")  # a byte-order mark (some editors write one) is skipped
     except UnicodeDecodeError as exc:
         raise SceneError(
             f"{source}: expected UTF-8 text, got an undecodable byte at {exc.start}"

@@ -24,6 +24,7 @@ from mechmanip.cli import (
     EXIT_INTERRUPTED,
     EXIT_OK,
     EXIT_SOLVER,
+    EXIT_TERMINATED,
     EXIT_USAGE,
     main,
 )
@@ -481,6 +482,25 @@ def test_interrupted_or_failed_write_leaves_no_partial_file(
     assert sorted(p.name for p in tmp_path.iterdir()) == ["drop.csv", "drop.toml"]
 
 
+def test_ctrl_c_inside_compiled_code_is_an_interrupt(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Numba-compiled Lemke turns a Ctrl-C into a SystemError whose cause is the interrupt."""
+    from mechmanip.lcp.dynamics import Simulator
+
+    def wrapped(self: Simulator) -> Any:
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt as exc:
+            raise SystemError("CPUDispatcher(...) returned a result with an exception set") from exc
+
+    monkeypatch.setattr(Simulator, "step", wrapped)
+    scene = _small_scene(tmp_path)
+    code, _, err = run(capsys, "simulate", scene, "-o", tmp_path / "x.csv")
+    assert (code, err) == (EXIT_INTERRUPTED, "mechmanip: error: interrupted\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["drop.toml"]
+
+
 def test_solver_failure_has_its_own_exit_code(
     capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -504,7 +524,16 @@ def _spawn(*args: str) -> subprocess.Popen[bytes]:
     )
 
 
-def test_sigint_during_simulate_leaves_no_output(tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    ("sig", "code", "word"),
+    [
+        (signal.SIGINT, EXIT_INTERRUPTED, b"interrupted"),
+        (signal.SIGTERM, EXIT_TERMINATED, b"terminated"),
+    ],
+)
+def test_a_signal_during_simulate_leaves_no_output(
+    tmp_path: Path, sig: signal.Signals, code: int, word: bytes
+) -> None:
     scene = _small_scene(tmp_path, duration=2000.0)  # 200,000 steps: far longer than the test
     out = tmp_path / "drop.csv"
     proc = _spawn("simulate", str(scene), "-o", str(out), "--progress")
@@ -517,10 +546,10 @@ def test_sigint_during_simulate_leaves_no_output(tmp_path: Path) -> None:
             break
         seen += chunk
     assert b"step" in seen, seen
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == EXIT_INTERRUPTED
-    assert b"Traceback" not in err and b"mechmanip: error: interrupted" in err
+    assert proc.returncode == code
+    assert b"Traceback" not in err and b"mechmanip: error: " + word in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["drop.toml"]
 
 
