@@ -45,6 +45,15 @@ def _velocity(q: np.ndarray, p: np.ndarray) -> np.ndarray:
     return np.array([q[0] - q[2] * p[1], q[1] + q[2] * p[0]])
 
 
+def _independent_load(s: SupportDistribution, q: np.ndarray) -> np.ndarray:
+    """Eq. 6.24-6.25 with the load sign, written out (not the module's code)."""
+    x, y = s.points[:, 0], s.points[:, 1]
+    vx, vy = q[0] - q[2] * y, q[1] + q[2] * x
+    speed = np.hypot(vx, vy)
+    fx, fy = s.radii * vx / speed, s.radii * vy / speed
+    return np.array([fx.sum(), fy.sum(), (x * fy - y * fx).sum()])
+
+
 def _support_in(
     region: np.ndarray, center: np.ndarray, rng: np.random.Generator, count: int
 ) -> SupportDistribution:
@@ -181,6 +190,123 @@ def test_sticking_point_push_matches_moment_root_theorem_7_4() -> None:
     rho = brentq(moment, -5.0, 5.0, xtol=1e-14)
     expected = np.array([0.0, 1.0, 0.0]) + rho * np.array([p[1], -p[0], 1.0])
     assert np.allclose(m.twist, expected, atol=1e-6)
+
+
+def _power_expr(q: object, s: SupportDistribution) -> object:
+    """cvxpy expression of the support's frictional power h(q) (written out here)."""
+    import cvxpy as cp
+
+    x, y = s.points[:, 0], s.points[:, 1]
+    return sum(
+        r * cp.norm(cp.hstack([q[0] - q[2] * yi, q[1] + q[2] * xi]))  # type: ignore[index]
+        for r, xi, yi in zip(s.radii, x, y, strict=True)
+    )
+
+
+def _enumerate_point_push(
+    s: SupportDistribution, p: np.ndarray, n: np.ndarray, v: np.ndarray, mu: float
+) -> list[tuple[str, np.ndarray]]:
+    """The consistent contact modes of a point push, each by its own force balance.
+
+    Sticking: ``min h(q)`` with the contact point moving with the pusher; the
+    multiplier is the contact force, which must lie in the friction cone.
+    Sliding: the force is on a cone edge ``n -/+ mu t``, so the load is along
+    that edge's wrench and the twist is the limit surface's normal there,
+    ``argmin h(q)`` s.t. ``w . q = 1``, scaled to the pusher's normal speed;
+    the slip must oppose the friction.
+    """
+    import cvxpy as cp
+
+    opts = {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10}
+    t = np.array([-n[1], n[0]])
+    out: list[tuple[str, np.ndarray]] = []
+    q = cp.Variable(3)
+    cons = [q[0] - q[2] * p[1] == v[0], q[1] + q[2] * p[0] == v[1]]
+    cp.Problem(cp.Minimize(_power_expr(q, s)), cons).solve(solver=cp.CLARABEL, **opts)
+    f = -np.array([c.dual_value for c in cons], dtype=float).ravel()  # cvxpy's sign
+    if f @ n >= -1e-7 and abs(f @ t) <= mu * (f @ n) + 1e-7:
+        out.append(("f", np.array(q.value)))
+    for name, d in (("l", n - mu * t), ("r", n + mu * t)):
+        q = cp.Variable(3)
+        w = np.array([d[0], d[1], p[0] * d[1] - p[1] * d[0]])
+        cp.Problem(cp.Minimize(_power_expr(q, s)), [w @ q == 1]).solve(solver=cp.CLARABEL, **opts)
+        qv = np.array(q.value)
+        vn = float(_velocity(qv, p) @ n)
+        if vn <= 1e-12:
+            continue
+        qv = qv * float(v @ n) / vn
+        slip = float((_velocity(qv, p) - v) @ t)
+        if (slip > 1e-7) if name == "l" else (slip < -1e-7):
+            out.append((name, qv))
+    return out
+
+
+def _balance_with_resting_supports(
+    s: SupportDistribution, q: np.ndarray, contact_cols: np.ndarray, slow: float = 1e-4
+) -> tuple[float, np.ndarray, float]:
+    """Solve load(q) = contact wrench, the resting supports' forces free (least squares).
+
+    Returns the residual, the contact unknowns, and by how much the largest
+    resting-support force exceeds its limit ``mu N_i`` (relative).
+    """
+    x, y = s.points[:, 0], s.points[:, 1]
+    vx, vy = q[0] - q[2] * y, q[1] + q[2] * x
+    speed = np.hypot(vx, vy)
+    rest = speed <= slow * float(np.linalg.norm(q)) * max(1.0, float(np.abs(s.points).max()))
+    mv = ~rest
+    fx, fy = s.radii[mv] * vx[mv] / speed[mv], s.radii[mv] * vy[mv] / speed[mv]
+    moving = np.array([fx.sum(), fy.sum(), (x[mv] * fy - y[mv] * fx).sum()])
+    # unknowns: contact columns, then (fx, fy) at each resting support (loads are the
+    # support's, so a resting force enters with a minus sign against the contact)
+    cols = [contact_cols] + [
+        -np.array([[1.0, 0.0], [0.0, 1.0], [-yi, xi]])
+        for xi, yi in zip(x[rest], y[rest], strict=True)
+    ]
+    a = np.hstack(cols)
+    sol, *_ = np.linalg.lstsq(a, moving, rcond=None)
+    res = float(np.linalg.norm(a @ sol - moving)) / max(1.0, float(np.abs(moving).max()))
+    k = contact_cols.shape[1]
+    rf = sol[k:].reshape(-1, 2)
+    excess = float(np.max(np.linalg.norm(rf, axis=1) / s.radii[rest] - 1.0, initial=-1.0))
+    return res, sol[:k], excess
+
+
+def test_minimum_power_matches_independent_mode_enumeration() -> None:
+    """The review's check: each contact mode of a point push solved directly."""
+    rng = np.random.default_rng(31)
+    agree = 0
+    trials = 40
+    for _ in range(trials):
+        _hull, s, p, normal, v, mu = _random_push(rng)
+        if rng.uniform() < 0.2:
+            mu = 0.0
+        found = _enumerate_point_push(s, p, normal, v, mu)
+        m = minimum_power_motion(s, [PusherContact(p, normal, v)], mu)
+        assert len(found) == 1  # quasistatic point pushing has one consistent mode
+        name, q = found[0]
+        # the reference is an interior-point answer, good to about 1e-5 ...
+        assert np.allclose(m.twist, q, rtol=0, atol=1e-4 * max(1.0, float(np.abs(q).max())))
+        # ... so the module's answer is also checked in the reference's mode: the
+        # contact wrench is the load, where supports at rest (the slider turns
+        # about one: a facet) carry any force up to mu N_i
+        t = np.array([-normal[1], normal[0]])
+        assert abs(float((_velocity(m.twist, p) - v) @ normal)) < 1e-9
+        if name == "f":
+            assert np.allclose(_velocity(m.twist, p), v, rtol=0, atol=1e-9)
+            cols = [[1.0, 0.0, -p[1]], [0.0, 1.0, p[0]]]  # a free force at the contact
+        else:
+            d = normal - mu * t if name == "l" else normal + mu * t
+            cols = [[d[0], d[1], p[0] * d[1] - p[1] * d[0]]]
+        res, f_contact, excess = _balance_with_resting_supports(s, m.twist, np.array(cols).T)
+        assert res < 1e-7 and excess < 1e-6, (res, excess)
+        f = f_contact[0] * normal if name != "f" else f_contact
+        if name == "f":
+            assert f @ normal > 0 and abs(f @ t) <= mu * (f @ normal) + 1e-9
+        else:
+            assert f_contact[0] > 0
+        # at mu = 0 sticking and sliding carry the same force; the labels may differ
+        agree += int(m.modes == name or mu == 0.0)
+    assert agree == trials
 
 
 def test_frictionless_pusher_and_separation() -> None:
