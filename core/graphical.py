@@ -97,7 +97,7 @@ from typing import Any
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.contact import Contact, validate_contacts
+from mechmanip.contact import Contact, planar_cross, validate_contacts
 from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.planar import OrientedPoint
 from mechmanip.typing import ArrayLike, FloatArray
@@ -274,7 +274,7 @@ def _dedupe(rows: FloatArray, tol: float) -> FloatArray:
 def _clean(rows: FloatArray) -> FloatArray:
     """Round away signed zeros and 1e-17 noise so that results print and compare cleanly."""
     out = np.where(np.abs(rows) < 1e-15, 0.0, rows) + 0.0
-    return np.asarray(out, dtype=np.float64).reshape(-1, 3)
+    return np.asarray(out, dtype=np.float64)
 
 
 def _complement(basis: FloatArray) -> FloatArray:
@@ -366,7 +366,7 @@ def _cone(generators: FloatArray, atol: float) -> _Cone:
                 "oriented-plane cone: a generator violates a computed facet (the cone is "
                 "degenerate at the scale of atol)"
             )
-    return _Cone(_clean(gens), _clean(facets))
+    return _Cone(_clean(gens).reshape(-1, 3), _clean(facets).reshape(-1, 3))
 
 
 def _dual_cone(c: _Cone) -> _Cone:
@@ -1506,10 +1506,7 @@ class ZigzagLocus(ArrayValue):
         >>> z.contains_normal([0.5, 0.0], [0.0, 1.0]), z.contains_normal([0.5, 0.0], [0.0, -1.0])
         (True, False)
         """
-        p = as_vector(point, 2, name="point")
-        n = as_vector(normal, 2, name="normal")
-        h = np.array([-n[1], n[0], p[0] * n[1] - p[1] * n[0]])
-        h = h / np.linalg.norm(h)
+        h = _normal_dual(as_vector(point, 2, name="point"), as_vector(normal, 2, name="normal"))
         for a, b in self.segments:
             plane = np.cross(a, b)
             pn = float(np.linalg.norm(plane))
@@ -1527,6 +1524,15 @@ class ZigzagLocus(ArrayValue):
             ):
                 return True
         return False
+
+
+def _normal_dual(p: FloatArray, n: FloatArray) -> FloatArray:
+    """Unit force dual of the force ``n`` acting at ``p`` (eq. 5.42)."""
+    if not np.any(n):
+        raise ValidationError("Expected a non-zero normal, got (0, 0)")
+    w = np.array([[n[0], n[1], planar_cross(p, n)]])
+    h = _to_point_rows(w)[0]
+    return np.asarray(h / np.linalg.norm(h))
 
 
 def zigzag_locus(vertices: ArrayLike) -> ZigzagLocus:
@@ -1575,11 +1581,7 @@ def zigzag_locus(vertices: ArrayLike) -> ZigzagLocus:
     if np.any(turns < -1e-12 * lengths * np.roll(lengths, -1)):
         raise ValidationError("Expected a convex polygon, got one with a reflex vertex")
     normals = np.column_stack([-e[:, 1], e[:, 0]]) / lengths[:, None]  # inward (left) normals
-
-    def dual(p: FloatArray, nn: FloatArray) -> FloatArray:
-        h = np.array([-nn[1], nn[0], p[0] * nn[1] - p[1] * nn[0]])
-        return np.asarray(h / np.linalg.norm(h))
-
+    dual = _normal_dual
     segments = []
     kinds: list[str] = []
     for i in range(n):
@@ -1588,11 +1590,7 @@ def zigzag_locus(vertices: ArrayLike) -> ZigzagLocus:
         kinds.append("edge")
         segments.append([dual(v[j], normals[i]), dual(v[j], normals[j])])
         kinds.append("vertex")
-    return ZigzagLocus(v, _clean_segments(np.array(segments)), tuple(kinds))
-
-
-def _clean_segments(s: FloatArray) -> FloatArray:
-    return np.where(np.abs(s) < 1e-15, 0.0, s) + 0.0
+    return ZigzagLocus(v, _clean(np.array(segments)), tuple(kinds))
 
 
 # ---------------------------------------------------------------------------
