@@ -100,7 +100,7 @@ def test_rectangle_push_function_and_two_push_plan() -> None:
     assert len(plan.pusher_angles) == 2
     # the book: "a push, followed by a rotation of pi/4 and another push"
     turn = math.remainder(plan.pusher_angles[1] - plan.pusher_angles[0], 2 * math.pi)
-    assert abs(turn) == pytest.approx(math.pi / 4, abs=1e-12)
+    assert turn == pytest.approx(math.pi / 4, abs=1e-12)  # counterclockwise, as in the book
     widths = plan.intervals[:, 1] - plan.intervals[:, 0]
     np.testing.assert_allclose(widths, [math.pi, math.pi - 2 * alpha])
     sim = simulate_plan(RECT, plan, PHIS)

@@ -258,7 +258,8 @@ def rectangle_two_push_plan() -> TourResult:
     rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
     p = push_function(rect)
     plan = plan_pushes(rect)
-    turn = abs(math.remainder(float(plan.pusher_angles[1] - plan.pusher_angles[0]), 2 * math.pi))
+    # signed: the book turns the pusher counterclockwise (beta_2 = +pi/4)
+    turn = math.remainder(float(plan.pusher_angles[1] - plan.pusher_angles[0]), 2 * math.pi)
     widest = float(np.max(p.step_widths))
     spread = _spread(simulate_plan(rect, plan, _PHIS), math.pi, plan.final_orientation)
     alpha = math.atan(0.5)
@@ -275,7 +276,8 @@ def rectangle_two_push_plan() -> TourResult:
         f"{p.stable.size} stable orientations, widest step {widest:.6f}; plan of "
         f"{len(plan.pusher_angles)} pushes turning {turn / math.pi:.4f} pi; 1440 simulated "
         f"starts end within {spread:.1e} of one orientation mod {plan.period / math.pi:g} pi",
-        "push, rotate the pusher by pi/4, push: oriented up to the 180-degree symmetry",
+        "push, rotate the pusher counterclockwise by pi/4, push: oriented up to the "
+        "180-degree symmetry",
         ok,
     )
 
@@ -387,8 +389,8 @@ def peg_wedging_and_jamming() -> TourResult:
         f"shallow (l = 0.25, mu d = 0.3): {r_shallow.status.name}; deep, force at the top: "
         f"{r_deep.status.name}; compliance centre at the top jams: {top_jams}, at the tip: "
         f"{tip_jams}",
-        "wedging iff force closure (l < mu d); a force far up the peg jams; an RCC near the tip "
-        "does not",
+        "wedging iff force closure (l < mu d and h < mu D); a force far up the peg jams; an RCC "
+        "near the tip does not",
         ok,
     )
 
