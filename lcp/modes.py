@@ -59,7 +59,7 @@ Examples
 A unit disc resting on a floor, pushed sideways harder than friction allows,
 slides right; pushed gently, it stays fixed:
 
->>> from mechmanip.contact import Contact
+>>> from mechmanip.contact import Contact, validate_contacts
 >>> from mechmanip.lcp.modes import PlanarBody, mode_dynamics
 >>> body = PlanarBody(1.0, 0.5, [Contact([0.0, -1.0], [0.0, 1.0], mu=0.5)])
 >>> mode_dynamics(body, [2.0, -1.0, 0.0]).modes
@@ -79,7 +79,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.contact import Contact
+from mechmanip.contact import Contact, validate_contacts
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.planar import OrientedPoint, force_dual, instantaneous_center
 from mechmanip.typing import ArrayLike, FloatArray
@@ -114,14 +114,9 @@ MODE_ATOL: float = 1e-9
 
 
 def _planar_contacts(contacts: Sequence[Contact]) -> tuple[Contact, ...]:
-    out = tuple(contacts)
-    if not out:
-        raise ValidationError("Expected at least one contact, got none")
-    for i, c in enumerate(out):
-        if not isinstance(c, Contact):
-            raise ValidationError(f"Expected contact {i} to be a Contact, got {type(c).__name__}")
-        if not c.is_planar:
-            raise ValidationError(f"Expected planar contacts, got a spatial contact at index {i}")
+    out = tuple(validate_contacts(contacts))  # non-empty, all Contacts, one dimension
+    if not out[0].is_planar:
+        raise ValidationError("Expected planar contacts, got spatial ones")
     return out
 
 
