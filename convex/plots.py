@@ -182,15 +182,16 @@ def plot_ic_bounds(
             fu = f / float(np.linalg.norm(f))
             fw = np.array([-fu[1], fu[0]])
             proj = reg @ fu
-            for value in (proj.min(), proj.max()):
+            for k, value in enumerate((proj.min(), proj.max())):
                 base = fu * value
                 seg = np.array([base - big * fw, base + big * fw])
-                ax.plot(seg[:, 0], seg[:, 1], "C0--", label="strip")
+                ax.plot(seg[:, 0], seg[:, 1], "C0--", label="strip" if k == 0 else "_strip")
     ax.plot(*p, "ko", label="contact")
     ax.plot(*c, "k+", label="centre of friction")
     ax.set_xlim(c[0] - big, c[0] + big)
     ax.set_ylim(c[1] - big, c[1] + big)
     ax.set_aspect("equal")
+    ax.legend(loc="upper left", fontsize="small", framealpha=0.8)
     return ax
 
 
@@ -217,9 +218,36 @@ def plot_stable_pushing_region(
     from matplotlib.patches import Polygon
 
     ax = _axes(ax)
+    size = float(window) if window is not None else region.extent / 5.0
+    if size <= 0:
+        raise ValidationError(f"Expected a positive window, got {window!r}")
+    labelled: set[int] = set()
     for sign, poly in region.pieces:
         color = "C0" if sign > 0 else "C3"
-        ax.add_patch(Polygon(poly, closed=True, alpha=0.35, color=color, linewidth=0))
+        name = "+ centres (counter-clockwise)" if sign > 0 else "- centres (clockwise)"
+        ax.add_patch(
+            Polygon(
+                poly,
+                closed=True,
+                alpha=0.35,
+                color=color,
+                linewidth=0,
+                label=name if sign not in labelled else "_" + name,
+            )
+        )
+        labelled.add(sign)
+        # a +/- mark inside the visible part of the piece
+        lo, hi = region.center - 0.9 * size, region.center + 0.9 * size
+        visible = np.clip(poly, lo, hi).mean(axis=0)
+        ax.text(
+            *visible,
+            "+" if sign > 0 else "\N{MINUS SIGN}",
+            color=color,
+            fontsize=16,
+            ha="center",
+            va="center",
+            fontweight="bold",
+        )
     if slider is not None:
         sl = as_finite_array(slider, name="slider", shape=(None, 2))
         ax.add_patch(Polygon(sl, closed=True, fill=False, color="k"))
@@ -227,16 +255,15 @@ def plot_stable_pushing_region(
     ax.plot(seg[:, 0], seg[:, 1], "k-", linewidth=3, label="contact")
     ax.plot(*region.center, "k+", label="centre of friction")
     if region.translation_angles is not None:
-        for ang in region.translation_angles:
+        for k, ang in enumerate(region.translation_angles):
             d = np.array([math.cos(ang), math.sin(ang)])
-            pts = np.array([region.center, region.center + 2.0 * d])
-            ax.plot(pts[:, 0], pts[:, 1], "g:", label="stable translation limit")
-    size = float(window) if window is not None else region.extent / 5.0
-    if size <= 0:
-        raise ValidationError(f"Expected a positive window, got {window!r}")
+            pts = np.array([region.center, region.center + 0.5 * size * d])
+            label = "stable translation directions" if k == 0 else "_translation"
+            ax.plot(pts[:, 0], pts[:, 1], "g:", label=label)
     ax.set_xlim(region.center[0] - size, region.center[0] + size)
     ax.set_ylim(region.center[1] - size, region.center[1] + size)
     ax.set_aspect("equal")
+    ax.legend(loc="lower left", fontsize="small", framealpha=0.8)
     return ax
 
 

@@ -65,7 +65,10 @@ def test_ic_bounds_plot() -> None:
     ax = plot_ic_bounds([0.5, -1.0], [0, 0], 2**0.5, support_region=SQUARE, force=[0, 1])
     render(ax)
     labels = [line.get_label() for line in ax.lines]
-    assert labels.count("strip") == 2 and "tip line" in labels and "bisector" in labels
+    assert labels.count("strip") == 1 and "tip line" in labels and "bisector" in labels
+    assert len(ax.lines) == 6  # tip line, bisector, the two strip edges, contact, centre
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert legend.count("strip") == 1
     assert any(isinstance(p, Circle) for p in ax.patches)
     tip = ax.lines[labels.index("tip line")]
     x, y = tip.get_data()
@@ -82,6 +85,16 @@ def test_stable_region_plot() -> None:
     colors = {tuple(np.round(p.get_facecolor()[:3], 3)) for p in polys[:-1]}
     assert len(colors) == 2  # both senses of rotation
     assert ax.get_xlim() == (-20.0, 20.0)
+    marks = sorted(t.get_text() for t in ax.texts)
+    assert marks == sorted(
+        ["+"] * sum(sg > 0 for sg, _ in reg.pieces)
+        + ["\N{MINUS SIGN}"] * sum(sg < 0 for sg, _ in reg.pieces)
+    )
+    legend = {t.get_text() for t in ax.get_legend().get_texts()}
+    assert {"+ centres (counter-clockwise)", "- centres (clockwise)"} <= legend
+    # the + marks sit left of the rectangle (a pusher turning CCW about a centre on the left)
+    plus = [t.get_position() for t in ax.texts if t.get_text() == "+"]
+    assert all(x < -2.0 for x, _ in plus)
     with pytest.raises(ValidationError):
         plot_stable_pushing_region(reg, window=-1.0)
 
