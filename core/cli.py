@@ -44,8 +44,14 @@ Exit codes
 
 Examples
 --------
+Euler's equations of a body with principal moments 1, 2, 3 (eq. 8.56):
+
 >>> from mechmanip.cli import main
->>> main(["tour", "--quiet"])
+>>> main(["derive", "euler", "--moments", "1", "2", "3"])
+Euler's equations in principal axes (Mason 2001, eq. 8.56)
+  omega_1' = N_1 - omega_2*omega_3
+  omega_2' = N_2/2 + omega_1*omega_3
+  omega_3' = N_3/3 - omega_1*omega_2/3
 0
 """
 
@@ -825,7 +831,7 @@ def _derive(args: argparse.Namespace) -> int:
             "nonholonomic": not holonomic,
         }
         verdict = (
-            "the constraints are holonomic (the distribution is involutive)"
+            "holonomic (the distribution is involutive)"
             if holonomic
             else f"nonholonomic: brackets reach {rank} of {n} dimensions"
         )
@@ -902,9 +908,12 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     Examples
     --------
-    >>> main(["tour", "--quiet"])
+    >>> main(["derive", "lie", "cart"])
+    unsteered cart: vector fields and Lie brackets (Mason 2001, section 2.5, eq. 2.10-2.13)
+      g1 = (cos(theta), sin(theta), 0)
+      accessibility rank 1 with 1 field(s): holonomic (the distribution is involutive)
     0
-    >>> main(["closure", "no-such-file.toml"])
+    >>> main(["closure", "no-such-file.toml"])  # one line on stderr, exit status 2
     2
     """
     parser = build_parser()
