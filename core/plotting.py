@@ -522,8 +522,14 @@ def _draw_labeled_polygon(
         return
     if labels:
         centre = vertices.mean(axis=0)
-        span = float(np.ptp(vertices, axis=0).max()) if vertices.shape[0] > 1 else 0.0
-        shift = np.array([0.0, 0.06 * max(span, 1.0)]) if vertices.shape[0] < 3 else np.zeros(2)
+        shift = np.zeros(2)
+        if vertices.shape[0] == 2:  # beside the segment, off its middle (often the origin)
+            d = vertices[1] - vertices[0]
+            centre = vertices[0] + 0.3 * d
+            length = float(np.hypot(d[0], d[1]))
+            shift = 0.12 * max(length, 1.5) * np.array([-d[1], d[0]]) / max(length, 1e-300)
+        elif vertices.shape[0] == 1:
+            shift = np.array([0.0, 0.15])
         _label_text(ax, centre + (shift if sign > 0 else -shift), text, color)
 
 

@@ -196,3 +196,11 @@ def test_antipodal_pairs_get_one_plus_minus_label_and_origin_is_not_a_plus() -> 
     ax = plot_force_dual(ANTIPARALLEL)
     (origin,) = labelled(ax, "origin")
     assert origin.get_marker() != "+"  # a + marker would read as a label of the oriented plane
+
+
+def test_segment_label_is_beside_the_segment_not_on_the_origin() -> None:
+    """Figure 5.17 left: the − segment runs through the origin; its label must not hide there."""
+    ax = plot_force_dual(ANTIPARALLEL, box=(-3, 3, -3, 3))
+    (label,) = [t for t in ax.texts if t.get_text() == "−" and t.get_color() != "0.3"]
+    x, y = label.get_position()
+    assert np.hypot(x, y) > 0.5 and abs(y) > 0.1  # off the origin and off the segment y = 0
