@@ -413,3 +413,25 @@ def test_book_parts_agree_with_exact_event_simulation() -> None:
         assert plan.complete and plan.period == pytest.approx(period)
         sim = _exact_plan(poly, plan, np.asarray(centre), phis)
         assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
+
+
+def test_plans_are_rechecked_and_a_tampered_plan_fails() -> None:
+    """plan_orienting re-checks its interval chain with the push function; tampering is caught."""
+    import dataclasses
+
+    from mechmanip.errors import CertificateError
+    from mechmanip.planning.orienting import _check_plan
+
+    rng = np.random.default_rng(31)
+    poly = _random_polygon(rng)
+    centre = poly.mean(axis=0)
+    tf = push_function(poly, centre)
+    plan = plan_orienting(tf)
+    assert len(plan.pusher_angles) >= 2
+    _check_plan(tf, plan)
+    turned = plan.pusher_angles.copy()
+    turned[1:] += 1.0  # the second push in the wrong direction
+    with pytest.raises(CertificateError, match="re-check"):
+        _check_plan(tf, dataclasses.replace(plan, pusher_angles=turned))
+    with pytest.raises(CertificateError):
+        _check_plan(tf, dataclasses.replace(plan, final_orientation=plan.final_orientation + 0.1))

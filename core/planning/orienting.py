@@ -62,7 +62,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.errors import ValidationError
+from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.planning.cspace import convex_hull
 from mechmanip.typing import ArrayLike, BoolArray, FloatArray
 from mechmanip.validation import as_finite_array, as_positive, as_vector, frozen_copy
@@ -776,6 +776,35 @@ class _Unrolled:
         return best_start, max(self.T - best_gap, 0.0)
 
 
+def _check_plan(tf: TransferFunction, plan: OrientingPlan, edge: float = 1e-9) -> None:
+    """Re-check a plan with the transfer function itself (not the planner's interval algebra).
+
+    Every orientation of each ``Theta_i`` (sampled at the pieces it covers, ``edge``
+    inside their ends) must land, relative to the next pusher, inside ``Theta_{i+1}``;
+    the last action must send all of ``Theta_n`` to the final orientation.
+    """
+    T = plan.period
+    bounds = np.concatenate((tf.starts, tf.ends))
+    for i, (a, b) in enumerate(plan.intervals):
+        inner = bounds[(bounds > a) & (bounds < b)]
+        inner = np.concatenate((inner % TWO_PI, (inner + T) % TWO_PI))  # one period's copies
+        cuts = np.unique(np.concatenate(([a, b], a + np.mod(inner - a, T))))
+        cuts = cuts[(cuts >= a) & (cuts <= b)]
+        cuts = cuts[np.append(True, np.diff(cuts) > 2 * edge)]
+        mids = 0.5 * (cuts[1:] + cuts[:-1])
+        theta = np.concatenate((mids, cuts[1:] - edge, cuts[:-1] + edge))
+        phi = plan.pusher_angles[i] - tf(theta)  # world orientation after the action
+        if i + 1 < len(plan.intervals):
+            lo, hi = plan.intervals[i + 1]
+            rel = np.mod(plan.pusher_angles[i + 1] - phi - lo, T)
+            ok = bool(np.all(rel <= hi - lo + ANGLE_ATOL)) or hi - lo >= T - ANGLE_ATOL
+        else:
+            gap = np.mod(phi - plan.final_orientation + 0.5 * T, T) - 0.5 * T
+            ok = bool(np.all(np.abs(gap) <= 1e3 * ANGLE_ATOL))
+        if not ok:
+            raise CertificateError(f"Orienting plan fails its re-check at action {i + 1}")
+
+
 def plan_orienting(
     tf: TransferFunction,
     *,
@@ -806,6 +835,14 @@ def plan_orienting(
     Returns
     -------
     OrientingPlan
+        Re-checked with the transfer function: every orientation of each
+        ``Theta_i`` lands inside ``Theta_{i+1}`` relative to the next pusher,
+        and ``Theta_n`` goes to the final orientation.
+
+    Raises
+    ------
+    CertificateError
+        The re-check fails.
 
     Examples
     --------
@@ -854,7 +891,7 @@ def plan_orienting(
         final = 0.0
     intervals = np.array([[s[0], s[0] + s[1]] for s in stages])
     images = np.array([[s[2], s[2] + s[3]] for s in stages])
-    return OrientingPlan(
+    plan = OrientingPlan(
         frozen_copy(np.mod(betas, TWO_PI)),
         frozen_copy(intervals),
         frozen_copy(images),
@@ -866,6 +903,8 @@ def plan_orienting(
         complete,
         tf.action,
     )
+    _check_plan(tf, plan)
+    return plan
 
 
 def plan_pushes(
