@@ -133,14 +133,16 @@ def plot_impulse_space(
         seg = _line_in_box(float(a), float(b), float(c), box)
         if seg is not None:
             ax.plot(*seg, color=color, ls=ls, lw=1.2, label=name)
-            if annotate:
-                ax.annotate(name, (seg[0][1], seg[1][1]), color=color, fontsize=9)
+            if annotate:  # near the end, inside the box (the end itself is on its edge)
+                at = (0.12 * seg[0][0] + 0.88 * seg[0][1], 0.12 * seg[1][0] + 0.88 * seg[1][1])
+                ax.annotate(name, at, xytext=(3, 3), textcoords="offset points", color=color,
+                            fontsize=9)  # fmt: skip
     if result.status is ImpactStatus.IMPACT:
         Inc = result.compression_impulse
         ax.axhline(Inc, color="0.4", ls=":", lw=0.8)
         if annotate:
             ax.text(x0, Inc, "$I_{nc}$", va="bottom", fontsize=9)
-        if result.law == "poisson":
+        if result.law == "poisson" and result.e > 0.0:  # plastic: the same line
             ax.axhline((1 + result.e) * Inc, color="0.2", ls=":", lw=1.0)
             if annotate:
                 ax.text(x0, (1 + result.e) * Inc, "(1+e) $I_{nc}$", va="bottom", fontsize=9)
@@ -175,7 +177,7 @@ def plot_impulse_space(
     ax.set_ylabel("$I_n$")
     modes = result.modes or "no impact"
     ax.set_title(f"{result.law}, e = {result.e:g}, mu = {mu:g}: {modes}")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="best")
     return ax
 
 

@@ -96,3 +96,17 @@ def test_plot_input_checks() -> None:
     run = juggle(puck, MirrorLaw.tuned(puck, 0.5, 0.6), (0.7, 0.8), (0.0, 0.0), impacts=2)
     with pytest.raises(ValidationError, match="every"):
         plot_juggle(run, every=0)
+
+
+def test_impulse_space_labels_stay_inside_and_plastic_has_one_level() -> None:
+    p = particle_impact(1.0, [-0.3, -1.0], 0.0, 3.0)  # figure 9.3: e = 0, Inc = (1+e) Inc
+    ax = plot_impulse_space(p)
+    render(ax)
+    labels = [t.get_text() for t in ax.texts]
+    assert "$I_{nc}$" in labels and "(1+e) $I_{nc}$" not in labels
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    for t in ax.texts:
+        if t.get_text() in ("s-line", "c-line"):
+            x, y = t.xy  # type: ignore[attr-defined]
+            assert x0 < x < x1 and y0 < y < y1, (t.get_text(), x, y)
