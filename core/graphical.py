@@ -98,7 +98,7 @@ import numpy as np
 
 from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, planar_cross, validate_contacts
-from mechmanip.errors import CertificateError, ValidationError
+from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.planar import OrientedPoint
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_positive, as_vector, frozen_copy
@@ -701,7 +701,7 @@ class ConeRegion(ArrayValue):
             return _in_dual(self.generators, h, self.atol)
         return self.contains(h) if np.any(h) else True
 
-    def contains_wrench(self, wrench: ArrayLike) -> bool:
+    def contains_wrench(self, wrench: ArrayLike | OrientedLine) -> bool:
         """Whether a planar wrench ``(fx, fy, n)`` is in the wrench cone this region shows.
 
         For ``FORCE_DUAL`` regions: its dual is in the region. For
@@ -712,6 +712,12 @@ class ConeRegion(ArrayValue):
         the ``-`` region on its right (figure 5.14). Decided exactly on the
         region's generators.
 
+        Parameters
+        ----------
+        wrench : array_like of shape (3,), or OrientedLine
+            The wrench, or its directed line of action (:func:`line_of_action`),
+            which fixes the wrench up to a positive scale.
+
         Examples
         --------
         >>> from mechmanip import Contact
@@ -719,9 +725,17 @@ class ConeRegion(ArrayValue):
         >>> m = moment_labeling(fingers)
         >>> m.contains_wrench([0.0, 1.0, -0.5]), m.contains_wrench([0.0, 1.0, 0.7])
         (True, False)
+
+        By the line of action: upward through ``(-1, 0)``, left of the strip, is possible.
+
+        >>> m.contains_wrench(line_through([-1.0, 0.0, 1.0], [-1.0, 1.0, 1.0]))
+        True
         """
-        w = as_vector(wrench, 3, name="planar wrench (fx, fy, n)")
-        h = np.array([-w[1], w[0], w[2]])
+        if isinstance(wrench, OrientedLine):
+            h = np.array(wrench.covector)
+        else:
+            w = as_vector(wrench, 3, name="planar wrench (fx, fy, n)")
+            h = np.array([-w[1], w[0], w[2]])
         if self.kind is RegionKind.FORCE_DUAL or self.kind is RegionKind.HULL:
             return self.contains(h) if np.any(h) else True
         return _in_dual(self.generators, h, self.atol)
@@ -1112,6 +1126,8 @@ def covers_oriented_plane(
     CertificateError
         If the certificate fails its re-check (the cone is degenerate at the
         scale of ``atol``).
+    SolverError
+        If scipy's NNLS for the multipliers stops at its iteration limit.
 
     References
     ----------
@@ -1136,7 +1152,10 @@ def covers_oriented_plane(
         return PlaneCover(False, None, frozen_copy(escape))
     from scipy.optimize import nnls
 
-    x = nnls(h.T, -h.sum(axis=0))[0]
+    try:
+        x = nnls(h.T, -h.sum(axis=0))[0]
+    except RuntimeError as exc:  # scipy's iteration limit
+        raise SolverError(f"oriented-plane cover: NNLS for the multipliers failed ({exc})") from exc
     k = (1.0 + x) / float(h.shape[0] + x.sum())
     if float(np.linalg.norm(h.T @ k)) > 1e3 * tol or float(k.min()) <= 0.0:
         raise CertificateError("oriented-plane cover: the positive multipliers failed their check")

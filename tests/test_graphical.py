@@ -290,6 +290,31 @@ def test_thin_closure_is_flat_the_tolerance_band_with_the_convex_engine() -> Non
     assert not force_dual_hull(fingers(d)).covers_plane and not force_closure(fingers(d)).holds
 
 
+def test_membership_by_line_of_action_is_membership_of_the_wrench() -> None:
+    """Figure 5.14: a directed line of action decides like any wrench along it."""
+    rng = np.random.default_rng(67)
+    for _ in range(40):
+        contacts = random_contacts(rng, int(rng.integers(1, 5)), float(rng.choice([0.0, 0.5])))
+        regions = (moment_labeling(contacts), force_dual_hull(contacts))
+        for w in rng.normal(size=(10, 3)):
+            line = line_of_action(w)
+            for region in regions:
+                assert region.contains_wrench(line) == region.contains_wrench(3.0 * w)
+
+
+def test_cover_reports_an_nnls_failure(monkeypatch: pytest.MonkeyPatch) -> None:
+    import scipy.optimize
+
+    from mechmanip.errors import SolverError
+
+    def fail(*args: object, **kwargs: object) -> None:
+        raise RuntimeError("too many iterations")
+
+    monkeypatch.setattr(scipy.optimize, "nnls", fail)
+    with pytest.raises(SolverError, match="NNLS"):
+        covers_oriented_plane([[1, 0, 1], [0, 1, 1], [-1, -1, 1], [0, 0, -1]])
+
+
 def test_cover_certificates_check() -> None:
     rng = np.random.default_rng(17)
     for _ in range(100):
