@@ -939,6 +939,11 @@ def minimum_power_motion(
     if not cts:
         raise ValidationError("Expected at least one pusher contact")
     m = as_friction(mu)
+    if support.mu == 0.0:
+        raise ValidationError(
+            "Expected support friction mu > 0, got 0: a frictionless slider offers no "
+            "resistance and has no quasistatic motion"
+        )
     # start above the answer: the support's friction bounds the pushing force's scale
     bounds = np.full(len(cts), m * support.mu * support.total_force)
     scale_u = max(float(np.max([np.linalg.norm(c.velocity) for c in cts])), 1e-300)

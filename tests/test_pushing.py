@@ -309,6 +309,12 @@ def test_minimum_power_matches_independent_mode_enumeration() -> None:
     assert agree == trials
 
 
+def test_frictionless_support_has_no_quasistatic_motion() -> None:
+    s = point_supports(SQUARE, [1, 1, 1, 1], 0.0)
+    with pytest.raises(ValidationError, match="frictionless slider"):
+        minimum_power_motion(s, [PusherContact([0.0, -1.0], [0, 1], [0, 1])], 0.3)
+
+
 def test_frictionless_pusher_and_separation() -> None:
     s = polygon_support(SQUARE, 1.0, 0.5, subdivisions=4)
     m = minimum_power_motion(s, [PusherContact([0.5, -1.0], [0, 1], [0.3, 1.0])], 0.0)
@@ -345,6 +351,36 @@ def test_friction_measuring_pusher_figure_7_33() -> None:
 # --- stable edge-edge pushing ------------------------------------------------
 
 
+def _edge_can_carry(load: np.ndarray, seg: np.ndarray, n: np.ndarray, mu: float) -> float:
+    """Largest min normal force of forces at the segment's ends, in their cones, giving load."""
+    from scipy.optimize import linprog
+
+    t = np.array([-n[1], n[0]])
+    cols = []
+    for e in seg:
+        cols += [[n[0], n[1], e[0] * n[1] - e[1] * n[0]], [t[0], t[1], e[0] * t[1] - e[1] * t[0]]]
+    a_eq = np.hstack([np.array(cols).T, np.zeros((3, 1))])  # x = (l1, t1, l2, t2, s)
+    a_ub = []
+    for k in range(2):
+        for sg in (1.0, -1.0):
+            row = np.zeros(5)
+            row[2 * k], row[2 * k + 1] = -mu, sg
+            a_ub.append(row)
+        row = np.zeros(5)
+        row[2 * k], row[4] = -1.0, 1.0  # s <= l_k
+        a_ub.append(row)
+    res = linprog(
+        -np.eye(5)[4],
+        A_ub=np.array(a_ub),
+        b_ub=np.zeros(6),
+        A_eq=a_eq,
+        b_eq=load,
+        bounds=[(None, None)] * 4 + [(None, 10.0 * float(np.abs(load).max()))],
+        method="highs",
+    )
+    return float(res.x[4]) if res.status == 0 else -1.0
+
+
 @pytest.mark.parametrize(
     ("name", "region", "edge"),
     [
@@ -378,8 +414,12 @@ def test_stable_region_keeps_edge_contact(name: str, region: np.ndarray, edge: t
         qp = twist_from_center(centre)
         cts = [PusherContact(p, normal, _velocity(qp, p)) for p in seg]
         m = minimum_power_motion(s, cts, mu)
-        ok = m.modes == "ff" and np.allclose(m.twist, qp, atol=1e-6) and k >= 0
+        ok = m.modes == "ff" and np.allclose(m.twist, qp, atol=1e-6)
         stable += int(ok and bool(np.all(m.forces[:, 0] > 0)))
+        # independent: moving with the pusher is consistent, i.e. the load of the
+        # pusher's twist is carried by the two ends, inside their friction cones
+        # with positive normal forces (an LP that maximises the smaller normal force)
+        assert _edge_can_carry(_independent_load(s, qp), seg, normal, mu) > 0, k
     assert stable == len(centres)
 
 
