@@ -709,16 +709,22 @@ def _pose_n(scene: Scene) -> int:
 
 
 def _plot_trajectory(scene: Scene, data: Any) -> Any:
-    """Two panels: each body's path (planar bodies drawn at start and end), and its pose in time."""
+    """Two panels: each body's path (planar bodies drawn at start and end), and its pose in time.
+
+    The path panel is framed on the bodies (with a margin); each fixed half-space is drawn as
+    its boundary line with the solid side shaded.
+    """
     from matplotlib.figure import Figure
 
     figure = Figure(figsize=(10, 4))
     path_ax, time_ax = figure.subplots(1, 2)
     per = (data.shape[1] - 3) // len(scene.bodies)
     coords = ("x", "y", "theta") if scene.dim == 2 else ("x", "y", "z")
+    drawn = [data[:, 1:3]]
     for i, b in enumerate(scene.bodies):
         x, y = data[:, 1 + i * per], data[:, 2 + i * per]
         (line,) = path_ax.plot(x, y, label=f"{b.name} (frame origin)")
+        drawn.append(np.column_stack((x, y)))
         if scene.dim == 2 and b.shape in ("box", "polygon"):
             local = np.asarray(b.points) + np.asarray(b.centroid)
             for row, style in ((data[0], ":"), (data[-1], "-")):
@@ -727,28 +733,54 @@ def _plot_trajectory(scene: Scene, data: Any) -> Any:
                 world = local @ np.array([[c, s], [-s, c]]) + [ox, oy]
                 closed = np.vstack((world, world[:1]))
                 path_ax.plot(closed[:, 0], closed[:, 1], style, color=line.get_color(), lw=1)
+                drawn.append(world)
+        elif b.radius > 0:
+            drawn.append(np.column_stack((x, y)) + b.radius)
+            drawn.append(np.column_stack((x, y)) - b.radius)
         for k, name in enumerate(coords):
             time_ax.plot(data[:, 0], data[:, 1 + i * per + k], label=f"{b.name}.{name}")
-    reach = 1.0 + max(float(np.abs(np.asarray(b.points)).max()) + b.radius for b in scene.bodies)
-    reach += float(np.abs(data[:, 1:3]).max())
-    for f in scene.fixed if scene.dim == 2 else ():  # fixed half-spaces as wall segments
+    points = np.vstack(drawn)
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    pad = 0.25 * max(float(np.max(hi - lo)), 1e-3)
+    lo, hi = lo - pad, hi + pad
+    box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+    for f in scene.fixed if scene.dim == 2 else ():
         n = np.asarray(f.normal)
-        foot = n * f.offset
+        solid = _clip_halfplane(box, -n, -f.offset)  # the solid side, n . x <= offset
+        if len(solid) >= 3:
+            path_ax.fill(solid[:, 0], solid[:, 1], facecolor="0.88", edgecolor="none", zorder=0)
         t = np.array([-n[1], n[0]])
-        s0 = -float(foot @ t)
-        span = np.vstack((foot + (s0 - reach) * t, foot + (s0 + reach) * t))
-        span = np.clip(span, -reach, reach)
-        path_ax.plot(span[:, 0], span[:, 1], color="0.4", lw=2)
+        foot = n * f.offset
+        reach = float(np.abs(box - foot).max()) * 2
+        edge = np.vstack((foot - reach * t, foot + reach * t))
+        path_ax.plot(edge[:, 0], edge[:, 1], color="0.4", lw=2)
+    path_ax.set_xlim(lo[0], hi[0])
+    path_ax.set_ylim(lo[1], hi[1])
     path_ax.set_xlabel("x")
     path_ax.set_ylabel("y")
-    path_ax.set_aspect("equal", adjustable="datalim")
-    path_ax.set_title("paths (dotted: start, solid: end)")
-    path_ax.legend(loc="upper right")
+    path_ax.set_aspect("equal", adjustable="box")
+    path_ax.set_title("paths (dotted: start, solid: end; grey: fixed)", fontsize="medium")
+    path_ax.legend(loc="best", fontsize="small")
     time_ax.set_xlabel("t (s)")
+    time_ax.set_ylabel("pose (length, rad)")
     time_ax.set_title(scene.info.name or Path(scene.source).name, fontsize="medium")
-    time_ax.legend()
+    time_ax.legend(loc="best", fontsize="small")
     figure.tight_layout()
     return figure
+
+
+def _clip_halfplane(polygon: Any, normal: Any, offset: float) -> Any:
+    """The part of a convex polygon with ``normal . x >= offset`` (one Sutherland-Hodgman pass)."""
+    out = []
+    n = len(polygon)
+    for k in range(n):
+        a, b = polygon[k], polygon[(k + 1) % n]
+        da, db = float(normal @ a) - offset, float(normal @ b) - offset
+        if da >= 0:
+            out.append(a)
+        if da * db < 0:
+            out.append(a + (b - a) * (da / (da - db)))
+    return np.array(out).reshape(-1, 2)
 
 
 # -- derive --------------------------------------------------------------------

@@ -379,6 +379,15 @@ def test_trajectory_plot_draws_paths_walls_and_outlines() -> None:
         "wrench.x", "wrench.y", "wrench.theta"
     ]  # fmt: skip
     np.testing.assert_allclose(time_ax.lines[0].get_ydata(), 0.5 - 0.5 * t)
+    # the view is framed on the wrench (3 x 1 at x in [0, 3.5]), not on the infinite walls
+    (x0, x1), (y0, y1) = path_ax.get_xlim(), path_ax.get_ylim()
+    assert -1.5 < x0 < 0 and 3.5 < x1 < 5 and -1.5 < y0 < 0 and 1 < y1 < 2.5
+    # the solid side of each wall (y <= 0 and x <= 0) is shaded, inside the view
+    shaded = [patch.get_xy() for patch in path_ax.patches]
+    assert len(shaded) == 2
+    assert np.all(shaded[0][:, 1] <= 1e-12) and np.all(shaded[1][:, 0] <= 1e-12)
+    for xy in shaded:
+        assert xy[:, 0].min() == pytest.approx(x0) and xy[:, 1].min() == pytest.approx(y0)
 
 
 def _small_scene(tmp_path: Path, duration: float = 0.05) -> Path:
