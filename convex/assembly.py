@@ -172,12 +172,12 @@ def peg_in_hole(peg_width: float, hole_width: float, depth: float, mu: float) ->
     if big <= d:
         raise ValidationError(f"Expected hole_width > peg_width, got {big:g} <= {d:g}")
     radius = math.hypot(d, ell)
-    if radius < big:
+    if radius < big * (1.0 - GEOMETRY_ATOL):
         raise ValidationError(
             f"Expected sqrt(peg_width^2 + depth^2) >= hole_width for two-point contact, "
             f"got {radius:g} < {big:g}"
         )
-    psi = math.atan2(ell, d) - math.acos(big / radius)
+    psi = math.atan2(ell, d) - math.acos(min(big / radius, 1.0))
     r = _rot(psi)
     mouth = np.array([-0.5 * big, 0.0])
     tip = mouth - r @ np.array([-0.5 * d, ell])
@@ -444,11 +444,15 @@ def jamming_strip(
                     best_lo, arg_lo = mom, (i, j)
                 if mom > best_hi:
                     best_hi, arg_hi = mom, (i, j)
-    # pure couples in the cone make a side unbounded (when any line can be balanced)
-    if math.isfinite(best_lo) and cone_contains(g, [0.0, 0.0, 1.0]).holds:
-        best_hi, arg_hi = math.inf, (-1, -1)
-    if math.isfinite(best_hi) and cone_contains(g, [0.0, 0.0, -1.0]).holds:
-        best_lo, arg_lo = -math.inf, (-1, -1)
+    # pure couples in the cone make a side unbounded (when any line can be balanced); both
+    # are decided before either bound changes, so force closure gives the whole plane
+    if math.isfinite(best_lo):
+        couple_up = cone_contains(g, [0.0, 0.0, 1.0]).holds
+        couple_down = cone_contains(g, [0.0, 0.0, -1.0]).holds
+        if couple_up:
+            best_hi, arg_hi = math.inf, (-1, -1)
+        if couple_down:
+            best_lo, arg_lo = -math.inf, (-1, -1)
     verts = np.full((2, 2), np.nan)
     for row, (i, j) in enumerate((arg_hi, arg_lo)):
         if i >= 0:

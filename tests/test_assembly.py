@@ -52,6 +52,9 @@ def test_two_point_geometry() -> None:
     assert math.cos(psi) + 1.2 * math.sin(psi) == pytest.approx(1.3)
     left_corner = peg.tip + 0.5 * np.array([-math.cos(psi), -math.sin(psi)])
     np.testing.assert_allclose(left_corner + 1.2 * peg.axis, b.point, atol=1e-12)
+    # the shallowest two-point contact (the peg's diagonal spans the hole) despite rounding
+    ell = math.sqrt(1.1**2 - 1.0)
+    assert peg_in_hole(1.0, 1.1, ell, 0.3).tilt == pytest.approx(math.atan2(ell, 1.0), abs=1e-6)
     # the peg's outline stays inside the hole below the mouth
     corners = peg.peg_corners(3.0)
     assert np.all(np.abs(corners[:2, 0]) <= 0.65 + 1e-12)
@@ -106,10 +109,9 @@ def test_jamming_is_negated_cone_membership() -> None:
 
 def test_jamming_strip_matches_cone_membership() -> None:
     rng = np.random.default_rng(2)
-    for _ in range(30):
+    wedged = 0
+    for _ in range(40):
         peg = _random_peg(rng)
-        if nguyen_wedged(peg):
-            continue
         f = np.array([rng.normal(), -1.0])
         strip = jamming_strip(peg, f)
         u = strip.direction
@@ -120,12 +122,17 @@ def test_jamming_strip_matches_cone_membership() -> None:
                 continue  # on a bounding line
             member = cone_contains(W.T, -np.array([u[0], u[1], m])).holds
             assert strip.contains_line(p) == member
+        if nguyen_wedged(peg):  # force closure: every line jams (both sides unbounded)
+            assert strip.moment_low == -math.inf and strip.moment_high == math.inf
+            assert rcc_axis_interval(peg, f) == (-math.inf, math.inf)
+            wedged += 1
         # each bounded side is the line through its vertex
         for v, bound in zip(strip.vertices, (strip.moment_low, strip.moment_high), strict=True):
             if math.isfinite(bound):
                 assert v[0] * u[1] - v[1] * u[0] == pytest.approx(bound, abs=1e-9)
             else:
                 assert np.all(np.isnan(v))
+    assert wedged > 0
 
 
 def test_simunovic_point_bounds_the_jamming_lines() -> None:
