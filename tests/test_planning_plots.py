@@ -156,3 +156,36 @@ def test_peg_plot_marks_simunovic_point() -> None:
         np.linalg.norm(tips, axis=1) * np.linalg.norm(r.contact_forces, axis=1)
     )
     np.testing.assert_allclose(cosines, 1.0, atol=1e-12)  # arrows along the contact forces
+
+
+def test_peg_plot_draws_the_real_jamming_strip_edge_and_a_legend() -> None:
+    """The dotted edge is the strip's bounded edge (through its vertex, along the force), which
+    for a high-friction peg is not the line through P."""
+    from mechmanip.convex.assembly import jamming_strip, peg_in_hole, simunovic_point
+    from mechmanip.planning.plots import plot_peg_in_hole
+
+    peg = peg_in_hole(1.0, 1.1727, 0.8054, 0.5947)
+    f = np.array([0.0, -1.0])
+    ax = plot_peg_in_hole(peg, insertion=f)
+    strip = jamming_strip(peg, f)
+    dotted = [line for line in ax.lines if line.get_linestyle() == ":"]
+    assert len(dotted) == 1
+    xy = np.c_[dotted[0].get_data()]
+    assert np.allclose(xy[:, 0], -strip.moment_low)  # vertical line x = -m_low (m = -x for f)
+    assert abs(float(simunovic_point(peg)[0]) + strip.moment_low) > 0.4  # not through P
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "Simunovic's point P" in labels and "edge of the jamming strip" in labels
+
+
+def test_function_plots_label_equilibria_and_pi_ticks() -> None:
+    from mechmanip.planning.plots import plot_push_function, plot_radius_function
+
+    rect = [[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]]
+    ax = plot_radius_function(rect)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels == ["radius", "stable (minimum)", "unstable (maximum)"]
+    np.testing.assert_allclose(ax.get_xticks(), np.arange(5) * math.pi / 2)
+    ax = plot_push_function(rect)
+    assert [t.get_text() for t in ax.get_yticklabels()] == ["0", "pi/2", "pi", "3pi/2", "2pi"]
+    lo, hi = ax.get_ylim()
+    assert lo < 0.0 and hi > 2 * math.pi  # the steps at 0 and 2 pi are not clipped
