@@ -411,3 +411,71 @@ def test_allen_wrench_ffff_and_rsrs_both_consistent_is_a_real_indeterminacy() ->
         assert set(modes) == {m_ for m_, ok in (("ffff", static), ("rsrs", rsrs)) if ok}
         both += static and rsrs
     assert both > 5  # the overlap is large, not a boundary effect
+
+
+def _closed_form_modes(
+    body: PlanarBody, wrench: np.ndarray, vel: np.ndarray
+) -> dict[str, np.ndarray]:
+    """One contact, by hand: the contact point's acceleration is ``A f + b`` (Newton-Euler
+    about the centre of mass, centripetal term included); each letter is one linear solve."""
+    (ct,) = body.contacts
+    m, inertia, com = body.mass, body.inertia, body.com
+    n, t = ct.normal, np.array([ct.normal[1], -ct.normal[0]])
+    r = ct.point - com
+
+    def perp(v: np.ndarray) -> np.ndarray:
+        return np.array([-v[1], v[0]])
+
+    force, nc = wrench[:2], wrench[2] - (com[0] * wrench[1] - com[1] * wrench[0])
+    om = vel[2]
+    u = vel[:2] + om * perp(com) + om * perp(r)  # contact-point velocity
+    b = force / m + nc / inertia * perp(r) - om * om * r
+
+    def acc(f: np.ndarray) -> np.ndarray:
+        return np.asarray(f / m + (r[0] * f[1] - r[1] * f[0]) / inertia * perp(r) + b)
+
+    scale = max(1.0, float(np.linalg.norm(u)))
+    if u @ n > 1e-9 * scale:
+        return {"s": np.zeros(2)}
+    resting = abs(u @ t) <= 1e-9 * scale
+    out = {"s": np.zeros(2)} if n @ b > 0 else {}
+    for letter in "lr" if resting else ("r" if u @ t > 0 else "l"):
+        d = n + (ct.mu if letter == "l" else -ct.mu) * t
+        lam = -(n @ b) / (n @ (acc(d) - b))
+        sign = -1.0 if letter == "l" else 1.0
+        if lam >= 0 and (not resting or sign * (t @ acc(lam * d)) > 0):
+            out[letter] = lam * d
+    if resting:
+        cols = np.column_stack([acc(np.array([1.0, 0.0])) - b, acc(np.array([0.0, 1.0])) - b])
+        f = -np.linalg.solve(cols, b)
+        if f @ n >= 0 and abs(f @ t) <= ct.mu * (f @ n):
+            out["f"] = f
+    return out
+
+
+def test_random_single_contacts_at_rest_sliding_or_separating_agree_with_a_closed_form() -> None:
+    """Judged check: consistent modes and their forces against a by-hand case split."""
+    rng = np.random.default_rng(2026)
+    kinds: dict[str, int] = {}
+    answers = set()
+    for _ in range(240):
+        (ct,) = _random_contacts(rng, 1, mu=float(rng.choice([0.0, rng.uniform(0, 3)])))
+        com = rng.uniform(-1, 1, 2)
+        body = PlanarBody(rng.uniform(0.2, 3), rng.uniform(0.05, 3), [ct], com=com)
+        w = rng.normal(size=3) * 3
+        kind = str(rng.choice(["rest", "slide", "separate"]))
+        vel = np.zeros(3)
+        if kind != "rest":  # a body velocity whose contact point does not approach
+            om, vc = rng.normal(), rng.normal(size=2)
+            r = ct.point - com
+            u = vc + om * np.array([-r[1], r[0]])
+            vc = vc - (u @ ct.normal) * ct.normal + (kind == "separate") * ct.normal
+            vel = np.array([vc[0] + om * com[1], vc[1] - om * com[0], om])
+        expected = _closed_form_modes(body, w, vel)
+        got = mode_dynamics(body, w, None if kind == "rest" else vel)
+        assert set(got.modes) == set(expected), (kind, got.modes, sorted(expected))
+        for s in got.solutions:
+            np.testing.assert_allclose(s.forces[0], expected[s.mode], rtol=1e-6, atol=1e-9)
+        kinds[kind] = kinds.get(kind, 0) + 1
+        answers.add(got.status)
+    assert min(kinds.values()) > 50 and len(answers) == 3  # unique, indeterminate, inconsistent
