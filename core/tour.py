@@ -232,8 +232,9 @@ def reuleaux_antiparallel() -> TourResult:
         f"- centres for {strip[:, 0].min():g} <= x <= {strip[:, 0].max():g} and ideal points "
         f"at {', '.join(f'{a:g}' for a in np.degrees(r.ideal[:, 0]))} deg; force dual: - segment "
         f"({d.negative[0, 0]:g}, 0)-({d.negative[1, 0]:g}, 0)",
-        "only clockwise rotations about centres between the normals (and translations along "
-        "them); the force dual is one segment of a single sign, its ends dual to the normals",
+        "only clockwise rotations about centres between the normals (and sideways "
+        "translations, perpendicular to them, both ways: the two ideal points); the force dual "
+        "is one segment of a single sign, its ends dual to the normals",
         ok,
     )
 

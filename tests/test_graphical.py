@@ -588,6 +588,13 @@ def test_two_antiparallel_contacts_figures_2_19a_5_13_5_17() -> None:
     assert r.positive.shape == (0, 2)
     assert np.allclose(r.negative, [[-0.5, -2], [0.5, -2], [0.5, 2], [-0.5, 2]])
     assert np.allclose(r.ideal, [[-math.pi / 2, -math.pi / 2], [math.pi / 2, math.pi / 2]])
+    # the two ideal centres are the sideways translations -x and +x, perpendicular to the
+    # normals (velocity of the body point at the origin for a unit rotation about a far centre)
+    for (a, _), vx in zip(r.ideal, (-1.0, 1.0), strict=True):
+        far = 1e6 * np.array([math.cos(a), math.sin(a)])
+        v = np.array([far[1], -far[0]]) / 1e6  # omega k x (0 - c), omega = 1, scaled
+        assert np.allclose(v, [vx, 0.0], atol=1e-9)
+        assert np.allclose(twist_of_center([math.cos(a), math.sin(a), 0.0]), [vx, 0.0, 0.0])
     d = force_dual_hull(ANTIPARALLEL, box=(-3, 3, -3, 3))
     assert np.allclose(d.negative, [[-2, 0], [2, 0]]) and d.positive.shape == (0, 2)
     # figure 5.14a: upward forces to the left of the strip, downward to the right
