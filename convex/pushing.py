@@ -332,8 +332,10 @@ def peshkin_bound(contact_point: ArrayLike, center: ArrayLike, radius: float) ->
     ``p``. Returns the bound's value ``-a^2`` of the coordinate along
     ``p - c``. The bound rests on Peshkin's (unproven) conjecture that
     dipods give the extreme centres, and the book notes the true locus
-    bulges slightly past the line; the randomized tests here found no
-    violation.
+    bulges slightly past the line: dipods on the circumscribing circle put
+    the centre up to about ``0.03 a^2`` past it (tests/test_pushing.py),
+    while supports spread inside the slider stayed within it in every
+    randomized test.
 
     Examples
     --------

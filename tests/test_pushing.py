@@ -163,6 +163,31 @@ def test_single_support_outside_the_friction_cone_has_no_quasistatic_motion() ->
     assert abs(m.forces[0, 1] / m.forces[0, 0] - 1.0) < 1e-6  # along (-1, 1)
 
 
+def test_peshkin_tip_line_is_slightly_fuzzy_for_dipods() -> None:
+    """The book (section 7.3): the locus of centres bulges slightly past the tip line.
+
+    A dipod (supports at distances 1 and 0.98 on either side of the centre of
+    friction, circumscribing radius a = 1) pushed without friction: the centre
+    lies about 0.028 a^2 past Peshkin's tip line (an independent cvxpy solve
+    of the review found the same), while the bisector and strip bounds hold.
+    The randomized tests above, with supports spread inside the slider, never
+    reach the band.
+    """
+    e = np.array([math.cos(1.2), math.sin(1.2)])
+    s = point_supports([e, -0.98 * e], [0.98, 1.0], 0.5)
+    assert np.allclose(center_of_friction(s), 0.0)
+    p = np.array([-0.61, -0.72])
+    n = np.array([0.13, 0.99]) / np.hypot(0.13, 0.99)
+    m = minimum_power_motion(s, [PusherContact(p, n, n)], 0.0)
+    x = np.array([-m.twist[1], m.twist[0]]) / m.twist[2]
+    excess = -1.0 - float(x @ p)  # (x - c).(p - c) >= -a^2 violated by this much
+    assert 0.02 < excess < 0.04
+    peshkin, bisector, strip = ic_satisfies_bounds(
+        m.twist, p, n, np.array([e, -0.98 * e]), center=[0, 0], radius=1.0
+    )
+    assert (peshkin, bisector, strip) == (False, True, True)
+
+
 def test_bounds_are_not_vacuous() -> None:
     strip = push_bounds([0, -1], [0, 0], 1.0)
     assert strip.contains([3, 0]) and strip.contains([0, 0.6])
