@@ -145,6 +145,16 @@ def _add_common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document (for scripts)")
 
 
+def _file_command(sub: Any, name: str, *, help: str, description: str) -> argparse.ArgumentParser:
+    """A sub-command that reads one scene FILE and takes the common options."""
+    p: argparse.ArgumentParser = sub.add_parser(
+        name, help=help, description=description, epilog=_EPILOG
+    )
+    p.add_argument("file", metavar="FILE", help="scene file (.toml or .json)")
+    _add_common(p)
+    return p
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``mechmanip`` command.
 
@@ -182,7 +192,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--quiet", action="store_true", help="print only disagreements and the summary"
     )
 
-    closure = sub.add_parser(
+    closure = _file_command(
+        sub,
         "closure",
         help="form and force closure of a scene's contacts, with certificate and quality",
         description=(
@@ -193,10 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
             "power. Also prints the Ferrari-Canny quality epsilon (> 0 iff force closure). "
             "Friction model and pyramid edges come from the [analysis] table."
         ),
-        epilog=_EPILOG,
     )
-    closure.add_argument("file", metavar="FILE", help="scene file (.toml or .json)")
-    _add_common(closure)
     closure.add_argument(
         "--check", action="store_true", help="exit 1 when the grasp is not in force closure"
     )
@@ -207,7 +215,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--no-quality", action="store_true", help="skip the Ferrari-Canny quality measure"
     )
 
-    eq = sub.add_parser(
+    eq = _file_command(
+        sub,
         "equilibrium",
         help="can the contacts balance the loads? forces or a proof that they cannot",
         description=(
@@ -216,13 +225,11 @@ def build_parser() -> argparse.ArgumentParser:
             "friction cones; its absence by a twist on which every contact does "
             "non-negative power while the load does positive power (Farkas's lemma)."
         ),
-        epilog=_EPILOG,
     )
-    eq.add_argument("file", metavar="FILE", help="scene file (.toml or .json)")
-    _add_common(eq)
     eq.add_argument("--check", action="store_true", help="exit 1 when there is no equilibrium")
 
-    sim = sub.add_parser(
+    sim = _file_command(
+        sub,
         "simulate",
         help="time-step the scene's bodies and write the trajectory (CSV or JSON)",
         description=(
@@ -234,10 +241,7 @@ def build_parser() -> argparse.ArgumentParser:
             "only when complete, and removed if the run is interrupted or fails. Planar poses "
             "are (x, y, theta) of the file's body frame."
         ),
-        epilog=_EPILOG,
     )
-    sim.add_argument("file", metavar="FILE", help="scene file (.toml or .json)")
-    _add_common(sim)
     sim.add_argument(
         "-o", "--output", metavar="PATH", help="trajectory file, .csv or .json (by its suffix)"
     )

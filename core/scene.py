@@ -1135,29 +1135,9 @@ def _polygon_moments(v: FloatArray) -> tuple[float, FloatArray, float]:
 
 
 def _simple_polygon(v: FloatArray) -> bool:
-    """Whether no two non-adjacent edges of the closed polygon intersect (O(n^2))."""
-    n = v.shape[0]
-    a, b = v, np.roll(v, -1, axis=0)
-    if np.any(np.all(np.abs(b - a) == 0.0, axis=1)):
+    """Whether the closed polygon has no repeated consecutive vertex and no self-intersection."""
+    import shapely  # lazily: only polygon bodies need it
+
+    if np.any(np.all(np.roll(v, -1, axis=0) == v, axis=1)):
         return False
-
-    def orient(p: FloatArray, q: FloatArray, r: FloatArray) -> FloatArray:
-        return np.sign((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1])
-                       - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))  # fmt: skip
-
-    i, j = np.triu_indices(n, k=2)
-    keep = ~((i == 0) & (j == n - 1))
-    i, j = i[keep], j[keep]
-    o1 = orient(a[i], b[i], a[j])
-    o2 = orient(a[i], b[i], b[j])
-    o3 = orient(a[j], b[j], a[i])
-    o4 = orient(a[j], b[j], b[i])
-    crossing = (o1 * o2 <= 0) & (o3 * o4 <= 0)
-    # collinear, disjoint segments also give zero orientations: check their extents overlap
-    collinear = (o1 == 0) & (o2 == 0)
-    if np.any(collinear & crossing):
-        lo_i, hi_i = np.minimum(a[i], b[i]), np.maximum(a[i], b[i])
-        lo_j, hi_j = np.minimum(a[j], b[j]), np.maximum(a[j], b[j])
-        overlap = np.all((lo_i <= hi_j) & (lo_j <= hi_i), axis=1)
-        crossing = np.where(collinear, overlap, crossing)
-    return not bool(np.any(crossing))
+    return bool(shapely.Polygon(v).is_valid)
