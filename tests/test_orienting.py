@@ -435,3 +435,16 @@ def test_plans_are_rechecked_and_a_tampered_plan_fails() -> None:
         _check_plan(tf, dataclasses.replace(plan, pusher_angles=turned))
     with pytest.raises(CertificateError):
         _check_plan(tf, dataclasses.replace(plan, final_orientation=plan.final_orientation + 0.1))
+
+
+def test_diameter_function_does_not_determine_the_shape() -> None:
+    """Exercise 7.12: a polygon and its central symmetral (P - P) / 2 share the diameter function
+    (widths add under Minkowski sums), hence the squeeze function, yet are not congruent."""
+    rng = np.random.default_rng(41)
+    t = np.linspace(0, 2 * math.pi, 2001)
+    for _ in range(5):
+        poly = _random_polygon(rng)
+        sym = convex_hull(0.5 * (poly[:, None, :] - poly[None, :, :]).reshape(-1, 2))
+        assert rotational_symmetry(sym) % 2 == 0 and sym.shape[0] != poly.shape[0]
+        np.testing.assert_allclose(diameter_function(sym)(t), diameter(poly, t), atol=1e-12)
+        np.testing.assert_allclose(squeeze_function(sym)(t), squeeze_function(poly)(t), atol=1e-9)
