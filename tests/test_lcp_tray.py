@@ -124,3 +124,26 @@ def test_geometry_and_bad_input() -> None:
         w.contacts("corner", 0.1)
     with pytest.raises(ValidationError):
         simulate_tilt(w, "nowhere", 0.0)
+
+
+def test_plan_reaches_the_corner_in_a_simulator_set_up_here() -> None:
+    """Judged check, not through simulate_tilt: the Stewart-Trinkle simulator with the
+    outline, walls and in-plane gravity built here, random directions inside the plan,
+    tilts and offsets; both starts end at rest in the corner pose."""
+    from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+
+    w, plan = WRENCH, tilt_plan(WRENCH)
+    a, b, t, c = w.long, w.short, w.thickness, w.chamfer
+    outline = np.array([[c, 0], [a, 0], [a, t], [t, t], [t, b], [0, b], [0, c]], dtype=float)
+    rng = np.random.default_rng(10)
+    for _ in range(3):
+        phi = plan.start + rng.uniform(0.05, 0.95) * plan.width
+        g = 9.81 * math.sin(rng.uniform(0.1, 0.4))
+        for offset in (0.0, rng.uniform(0.01, 0.06)):  # the corner start, then the wall start
+            walls = [HalfSpace([1.0, 0.0], 0.0, mu=w.mu), HalfSpace([0.0, 1.0], 0.0, mu=w.mu)]
+            body = Body(w.mass, [[w.inertia]], outline - w.com, mu=w.mu)
+            sim = Simulator([body], walls, h=2e-3, gravity=[g * math.cos(phi), g * math.sin(phi)])
+            sim.place(0, [w.com[0] + offset, w.com[1], 0.0])
+            final = sim.run(0.8).poses[-1, 0]
+            np.testing.assert_allclose(final[:2], w.com, atol=1e-3)
+            assert abs(final[2]) * a < 1e-3
