@@ -239,7 +239,8 @@ def build_parser() -> argparse.ArgumentParser:
             "step's contact modes) is written to "
             "--output atomically: to a temporary file in the same folder, renamed into place "
             "only when complete, and removed if the run is interrupted or fails. Planar poses "
-            "are (x, y, theta) of the file's body frame."
+            "are (x, y, theta) of the file's body frame; velocities are those of the centre "
+            "of mass."
         ),
     )
     sim.add_argument(
@@ -278,8 +279,20 @@ def build_parser() -> argparse.ArgumentParser:
             "8.100-8.102). Moments and torques are symbols unless given as numbers."
         ),
     )
-    euler.add_argument("--moments", nargs=3, type=_rational, metavar=("I1", "I2", "I3"))
-    euler.add_argument("--torque", nargs=3, type=_rational, metavar=("N1", "N2", "N3"))
+    euler.add_argument(
+        "--moments",
+        nargs=3,
+        type=_rational,
+        metavar=("I1", "I2", "I3"),
+        help="principal moments of inertia, > 0 (numbers such as 2, 0.5 or 1/3)",
+    )
+    euler.add_argument(
+        "--torque",
+        nargs=3,
+        type=_rational,
+        metavar=("N1", "N2", "N3"),
+        help="applied torque in the principal axes",
+    )
     lie = what.add_parser(
         "lie",
         help="Lie brackets and accessibility rank of a named system (section 2.5, 4.2)",
@@ -302,10 +315,22 @@ def build_parser() -> argparse.ArgumentParser:
             "(I_t, I_n), for an initial contact velocity (ct, cn). Symbols unless given."
         ),
     )
-    impact.add_argument("--mass", type=_rational, metavar="M")
-    impact.add_argument("--rho", type=_rational, metavar="RHO")
-    impact.add_argument("--point", nargs=2, type=_rational, metavar=("RT", "RN"))
-    impact.add_argument("--velocity", nargs=2, type=_rational, metavar=("CT", "CN"))
+    impact.add_argument("--mass", type=_rational, metavar="M", help="body mass, > 0")
+    impact.add_argument("--rho", type=_rational, metavar="RHO", help="radius of gyration, > 0")
+    impact.add_argument(
+        "--point",
+        nargs=2,
+        type=_rational,
+        metavar=("RT", "RN"),
+        help="contact point from the centre of mass, tangential and normal components",
+    )
+    impact.add_argument(
+        "--velocity",
+        nargs=2,
+        type=_rational,
+        metavar=("CT", "CN"),
+        help="initial contact velocity, tangential and normal (CN < 0: approaching)",
+    )
     for p in (euler, lie, impact):
         p.epilog = _EPILOG
         _add_common(p)
