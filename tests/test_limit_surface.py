@@ -145,12 +145,11 @@ def test_dinner_plate_exercise_6_8() -> None:
         assert abs(p[1]) < 1e-12
         assert abs(p[0]) + abs(p[2]) >= 0.25 - 1e-9
         assert max(abs(p[0]), abs(p[2])) <= 0.25 + 1e-12
-    # independent check of the ring integral for the IC at (0, 1) (on the ring):
-    # direct quadrature of eq. 6.24-6.25 with another node count
-    fine = ring_support(1.0, 1.0, 0.25, nodes=4096)
-    assert np.allclose(
-        frictional_load(plate, [1, 0, 1]).load, frictional_load(fine, [1, 0, 1]).load, atol=2e-5
-    )
+    # closed form for the IC at (0, 1), on the ring: the point at angle pi/2 + phi
+    # moves along (sin(phi/2), -cos(phi/2)) with moment arm sin(phi/2) about the
+    # origin, so averaging over the ring gives mu w (2/pi, 0, 2/pi)
+    expected = 0.25 * np.array([2 / math.pi, 0.0, 2 / math.pi])
+    assert np.allclose(frictional_load(plate, [1, 0, 1]).load, expected, rtol=0, atol=1e-5)
 
 
 # --- invariants on random distributions --------------------------------------
