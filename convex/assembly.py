@@ -194,6 +194,17 @@ def peg_in_hole(peg_width: float, hole_width: float, depth: float, mu: float) ->
 def nguyen_wedged(peg: PegInHole) -> bool:
     """Closed-form wedging test: ``l < mu d`` and ``h < mu D`` (Nguyen's two-finger condition).
 
+    Independent of the cone computation: the segment joining the contacts must
+    lie strictly inside both friction cones.
+
+    Parameters
+    ----------
+    peg : PegInHole
+
+    Returns
+    -------
+    bool
+
     Examples
     --------
     >>> nguyen_wedged(peg_in_hole(1.0, 1.02, 0.25, mu=0.3))
@@ -563,6 +574,19 @@ def rcc_axis_interval(
     Outside it (e.g. near the tip, where an RCC projects the compliance
     centre) the insertion force cannot be balanced. Returns ``(inf, -inf)``
     when no point of the axis jams and ``(-inf, inf)`` when every one does.
+
+    Parameters
+    ----------
+    peg : PegInHole
+    direction : array_like, shape (2,)
+        Direction of the insertion force.
+    atol : float
+        Tolerance of the strip computation and of a force parallel to the axis.
+
+    Returns
+    -------
+    tuple of float
+        ``(s_low, s_high)``; ``(-inf, inf)`` for a wedged peg.
 
     Examples
     --------

@@ -161,6 +161,18 @@ def radius(polygon: ArrayLike, theta: ArrayLike, centre: ArrayLike = (0.0, 0.0))
 def diameter(polygon: ArrayLike, theta: ArrayLike) -> FloatArray:
     """Diameter function by brute force: width between parallel support lines (exercise 7.11).
 
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+        Vertices (order does not matter).
+    theta : array_like
+        Support-line angles relative to the part.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``rad(theta) + rad(theta + pi)`` (independent of the reference point).
+
     Examples
     --------
     >>> float(diameter([[-2, -1], [2, -1], [2, 1], [-2, 1]], np.pi / 2))
@@ -308,6 +320,18 @@ def radius_function(
 
 def diameter_function(polygon: ArrayLike, *, atol: float = ANGLE_ATOL) -> PiecewiseSinusoid:
     """Piecewise diameter function: a maximum of sinusoids of vertex differences (ex. 7.11).
+
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+        Vertices (the convex hull is used).
+    atol : float
+        Breakpoints closer than this merge.
+
+    Returns
+    -------
+    PiecewiseSinusoid
+        Active vectors are differences of two vertices; period ``pi``.
 
     Examples
     --------
@@ -585,6 +609,19 @@ def push_function(
 
 def squeeze_function(polygon: ArrayLike, *, atol: float = ANGLE_ATOL) -> TransferFunction:
     """Squeeze function of a frictionless parallel-jaw gripper (exercise 7.14).
+
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+        Vertices (the convex hull is used).
+    atol : float
+        Angle tolerance.
+
+    Returns
+    -------
+    TransferFunction
+        Steps closed on the left, open on the right; its order is even (the
+        jaws cannot tell ``theta`` from ``theta + pi``).
 
     Examples
     --------
@@ -943,6 +980,17 @@ def plan_squeezes(polygon: ArrayLike, *, margin: float = PLAN_MARGIN) -> Orienti
     The final orientation is unique modulo the period of the squeeze function
     (at most ``pi``: the jaws cannot tell a part from its half-turn).
 
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+    margin : float
+        See :func:`plan_orienting`.
+
+    Returns
+    -------
+    OrientingPlan
+        Jaw angles in :attr:`OrientingPlan.pusher_angles`.
+
     Examples
     --------
     >>> plan = plan_squeezes([[0, -4], [6, -4], [-6, 8]])
@@ -960,6 +1008,19 @@ def execute_plan(tf: TransferFunction, plan: OrientingPlan, orientations: ArrayL
     """Apply a plan with the push/squeeze function table: final world orientations in ``[0, 2 pi)``.
 
     Each action with pusher angle ``beta`` maps ``phi`` to ``beta - P(beta - phi)``.
+
+    Parameters
+    ----------
+    tf : TransferFunction
+        The push or squeeze function the plan was made for.
+    plan : OrientingPlan
+    orientations : array_like
+        Initial world orientations ``phi``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Final world orientations, same shape as ``orientations``.
 
     Examples
     --------
@@ -1133,6 +1194,21 @@ def simulate_squeeze(
     (the lateral offsets of the two contacts along the jaws); the part turns
     with its sign until it reverses.
 
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+    orientations : array_like
+        Initial world orientations ``phi``.
+    jaw_angle : float
+        World direction of the jaws.
+    step, offset_atol : float
+        See :func:`simulate_push`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Final orientations in ``[0, 2 pi)``.
+
     Examples
     --------
     >>> phi = simulate_squeeze([[-2, -1], [2, -1], [2, 1], [-2, 1]], [0.3])
@@ -1152,6 +1228,22 @@ def simulate_plan(
     step: float = 2e-3,
 ) -> FloatArray:
     """Run a plan with the independent simulator (:func:`simulate_push` / :func:`simulate_squeeze`).
+
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+    plan : OrientingPlan
+    orientations : array_like
+        Initial world orientations ``phi``.
+    centre : array_like, shape (2,)
+        Centre of friction (pushes only).
+    step : float
+        See :func:`simulate_push`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Final orientations in ``[0, 2 pi)``.
 
     Examples
     --------

@@ -398,6 +398,21 @@ def plot_radius_function(
     Stable orientations (minima) are marked with dots, unstable ones (maxima)
     with crosses.
 
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+    centre : array_like, shape (2,)
+        Centre of friction.
+    ax : matplotlib.axes.Axes, optional
+    samples : int
+        Number of angles drawn on ``[0, 2 pi]``.
+    show_sinusoids : bool
+        Also draw each vertex's sinusoid (grey).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+
     Examples
     --------
     >>> ax = plot_radius_function([[-2, -1], [2, -1], [2, 1], [-2, 1]])
@@ -414,6 +429,17 @@ def plot_diameter_function(
     polygon: ArrayLike, ax: Axes | None = None, *, samples: int = 721
 ) -> Axes:
     """Draw the diameter function with its stable (dots) and unstable (crosses) orientations.
+
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+    ax : matplotlib.axes.Axes, optional
+    samples : int
+        Number of angles drawn on ``[0, 2 pi]``.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
 
     Examples
     --------
@@ -471,6 +497,18 @@ def plot_push_function(
     diagonal segments. With ``plan``, the intervals ``Theta_i`` narrower than
     a period are shaded (figures 7.24-7.25).
 
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+    centre : array_like, shape (2,)
+        Centre of friction.
+    ax : matplotlib.axes.Axes, optional
+    plan : OrientingPlan, optional
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+
     Examples
     --------
     >>> from mechmanip.planning.orienting import plan_pushes
@@ -486,6 +524,17 @@ def plot_squeeze_function(
     polygon: ArrayLike, ax: Axes | None = None, *, plan: OrientingPlan | None = None
 ) -> Axes:
     """Draw the squeeze function of a frictionless parallel-jaw gripper (exercise 7.14).
+
+    Parameters
+    ----------
+    polygon : array_like, shape (n, 2)
+    ax : matplotlib.axes.Axes, optional
+    plan : OrientingPlan, optional
+        A squeeze plan whose intervals are shaded.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
 
     Examples
     --------
@@ -514,6 +563,24 @@ def plot_peg_in_hole(
     drawn (figure 7.30).
     With ``forces`` (shape ``(2, 2)``, e.g. ``PegAnalysis.contact_forces``),
     the contact forces are drawn as arrows at the contacts (exercise 7.18).
+
+    Parameters
+    ----------
+    peg : PegInHole
+    ax : matplotlib.axes.Axes, optional
+        A new figure, wide enough for the legend, when None.
+    length : float
+        Length of the peg drawn from its tip.
+    insertion : array_like, shape (2,), optional
+        Direction of the insertion force.
+    cone_length : float
+        Length of the friction-cone edges (and of the largest force arrow).
+    forces : array_like, shape (2, 2), optional
+        Contact forces at the tip and mouth contacts.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
 
     Examples
     --------
