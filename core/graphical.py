@@ -1199,8 +1199,10 @@ def moment_label(wrench: ArrayLike, xy: ArrayLike, *, atol: float = CONE_ATOL) -
     """
     w = as_vector(wrench, 3, name="planar wrench (fx, fy, n)")
     p = as_vector(xy, 2, name="point (x, y)")
+    if not np.any(w):
+        raise ValidationError("Expected a non-zero planar wrench, got (0, 0, 0): it labels nothing")
     m = float(-w[1] * p[0] + w[0] * p[1] + w[2])
-    if abs(m) <= atol * max(float(np.linalg.norm(w)), 1e-300):
+    if abs(m) <= atol * float(np.linalg.norm(w)):
         return BOTH
     return PLUS if m > 0 else MINUS
 

@@ -709,6 +709,8 @@ def test_bad_input_is_rejected() -> None:
     with pytest.raises(ValidationError, match="non-zero homogeneous triples"):
         covers_oriented_plane([OrientedPoint.finite(1, 0), [0.0, 0.0, 0.0]])
     assert moment_labeling([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).contains_wrench([0.0, 2.0, 0.0])
+    with pytest.raises(ValidationError, match="non-zero planar wrench"):
+        moment_label([0.0, 0.0, 0.0], [1.0, 0.0])
     with pytest.raises(ValidationError, match="non-zero normal"):
         zigzag_locus(SQUARE).contains_normal([0.0, -1.0], [0.0, 0.0])
 
