@@ -677,10 +677,6 @@ def limit_surface_gauge(support: SupportDistribution, load: ArrayLike) -> float:
     return twist_from_load(support, load).gauge
 
 
-def _perp_2(v: FloatArray) -> FloatArray:
-    return np.array([-v[1], v[0]])
-
-
 def _cone_generators(
     e_rows: FloatArray, g_rows: FloatArray, hint: FloatArray, rtol: float
 ) -> FloatArray:
@@ -717,7 +713,7 @@ def _cone_generators(
         if np.linalg.norm(gens[0] - gens[1]) <= 1e-9:
             gens = gens[:1]
         elif float(lo @ hi) <= -1.0 + 1e-9:  # a half-plane (a flat limit set's rim)
-            mid = _perp_2(lo)
+            mid = np.array([-lo[1], lo[0]])
             if np.any(g2 @ mid < -rtol):
                 mid = -mid
             gens.insert(1, basis @ mid)

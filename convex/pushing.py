@@ -44,6 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mechmanip._values import ArrayValue
+from mechmanip.contact import planar_cross
 from mechmanip.convex.limit_surface import (
     SupportDistribution,
     dissipated_power,
@@ -91,10 +92,6 @@ def _perp(v: FloatArray) -> FloatArray:
     return np.array([-v[1], v[0]])
 
 
-def _cross(a: FloatArray, b: FloatArray) -> float:
-    return float(a[0] * b[1] - a[1] * b[0])
-
-
 def _point_velocity(twist: FloatArray, point: FloatArray) -> FloatArray:
     return np.array([twist[0] - twist[2] * point[1], twist[1] + twist[2] * point[0]])
 
@@ -136,7 +133,7 @@ class DirectedLine(ArrayValue):
         -1.0
         """
         c = as_vector(center, 2, name="center")
-        return _cross(self.point - c, self.direction) + 0.0
+        return planar_cross(self.point - c, self.direction) + 0.0
 
 
 def line_of_pushing(contact_point: ArrayLike, pusher_velocity: ArrayLike) -> DirectedLine:
@@ -446,8 +443,8 @@ def ic_satisfies_bounds(
     if ic.is_at_infinity(atol=1e-12):
         v = q[:2] / np.linalg.norm(q[:2])
         u = (p - c) / np.linalg.norm(p - c)
-        par = abs(_cross(v, f / np.linalg.norm(f))) <= 1e-6
-        ok_pb = abs(_cross(v, u)) <= 1e-6 or par
+        par = abs(planar_cross(v, f / np.linalg.norm(f))) <= 1e-6
+        ok_pb = abs(planar_cross(v, u)) <= 1e-6 or par
         return ok_pb, ok_pb, par
     x = ic.euclidean
     strip = push_bounds(p, c, a)
@@ -560,7 +557,7 @@ class StablePushingRegion(ArrayValue):
             ok = True
             for i in range(n):
                 e = poly[(i + 1) % n] - poly[i]
-                if _cross(e, x - poly[i]) < -atol * max(1.0, float(np.linalg.norm(e))):
+                if planar_cross(e, x - poly[i]) < -atol * max(1.0, float(np.linalg.norm(e))):
                     ok = False
                     break
             if ok:
@@ -687,7 +684,7 @@ def stable_pushing_region(
             # sign * ((V - s) x n)  with  (V - s) x n = V x n - s x n
             # s x n = s0 n1 - s1 n0  ->  constraint  sign*(s x n) <= sign*(V x n)
             coef = sign * np.array([n[1], -n[0]])
-            base_poly = _clip(base_poly, coef, sign * _cross(v, n))
+            base_poly = _clip(base_poly, coef, sign * planar_cross(v, n))
         if _poly_area(base_poly) <= min_area:
             continue
         for mask in range(1 << len(strips)):
@@ -1127,7 +1124,7 @@ def _check_push(
     for ct, (lam, tau) in zip(cts, forces, strict=True):
         t = _perp(ct.normal)
         f = lam * ct.normal + tau * t
-        wrench += np.array([f[0], f[1], _cross(ct.point, f)])
+        wrench += np.array([f[0], f[1], planar_cross(ct.point, f)])
         w = _point_velocity(q, ct.point) - ct.velocity
         wn, wt = float(w @ ct.normal), float(w @ t)
         if lam < -atol * fscale or abs(tau) > mu * lam + atol * fscale:
