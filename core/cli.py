@@ -432,10 +432,14 @@ def _closure(args: argparse.Namespace) -> int:
     form = form_closure(contacts, torque_scale=a.torque_scale)
     force = force_closure(contacts, friction=a.friction, edges=a.edges, torque_scale=a.torque_scale)
     quality = None
+    quality_failure = None  # the closure answers stand even when the quality solve fails
     if not args.no_quality:
-        quality = ferrari_canny(
-            contacts, norm=args.norm, edges=a.edges, torque_scale=a.torque_scale
-        )
+        try:
+            quality = ferrari_canny(
+                contacts, norm=args.norm, edges=a.edges, torque_scale=a.torque_scale
+            )
+        except SolverError as exc:
+            quality_failure = f"solver failure: quality: {exc}"
     twist_names = "(vx, vy, omega)" if scene.dim == 2 else "(omega, v0)"
     if args.json:
         payload: dict[str, Any] = {
@@ -458,6 +462,8 @@ def _closure(args: argparse.Namespace) -> int:
                 "worst_direction": _floats(quality.worst_direction),
                 "gap": float(quality.gap),
             }
+        elif quality_failure is not None:
+            payload["quality"] = {"measure": "ferrari-canny", "error": quality_failure}
         _emit_json(payload)
     else:
         kind = "planar" if scene.dim == 2 else "spatial"
@@ -476,6 +482,9 @@ def _closure(args: argparse.Namespace) -> int:
                 f"  quality: Ferrari-Canny epsilon ({quality.norm}) = {quality.epsilon:.6g}, "
                 f"worst wrench direction {_vec(quality.worst_direction)}"
             )
+    if quality_failure is not None:
+        _error(quality_failure)
+        return EXIT_SOLVER
     return EXIT_CHECK_FAILED if args.check and not force.holds else EXIT_OK
 
 

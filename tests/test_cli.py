@@ -30,6 +30,7 @@ from mechmanip.cli import (
 )
 from mechmanip.convex import examples as book
 from mechmanip.convex.closure import force_closure
+from mechmanip.errors import SolverError
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -508,6 +509,25 @@ def test_ctrl_c_inside_compiled_code_is_an_interrupt(
     code, _, err = run(capsys, "simulate", scene, "-o", tmp_path / "x.csv")
     assert (code, err) == (EXIT_INTERRUPTED, "mechmanip: error: interrupted\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["drop.toml"]
+
+
+def test_a_failed_quality_still_prints_the_closure_answers(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import mechmanip.convex.quality as quality
+
+    def failing(*args: Any, **kwargs: Any) -> Any:
+        raise SolverError("epsilon: the nearest-point certificate failed")
+
+    monkeypatch.setattr(quality, "ferrari_canny", failing)
+    code, out, err = run(capsys, "closure", EXAMPLES / "square_fingers.toml")
+    assert code == EXIT_SOLVER and "force closure: yes" in out and "quality" not in out
+    expected = "solver failure: quality: epsilon: the nearest-point certificate failed"
+    assert err == f"mechmanip: error: {expected}\n"
+    code, out, _ = run(capsys, "closure", EXAMPLES / "square_fingers.toml", "--json")
+    data = json.loads(out)
+    assert code == EXIT_SOLVER and data["force_closure"]["holds"] is True
+    assert data["quality"]["error"].startswith("solver failure: quality:")
 
 
 def test_solver_failure_has_its_own_exit_code(
