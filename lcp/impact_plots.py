@@ -29,6 +29,7 @@ import numpy as np
 from mechmanip.errors import ValidationError
 from mechmanip.lcp.juggling import JuggleResult
 from mechmanip.lcp.routh import ImpactStatus, RouthImpact
+from mechmanip.plotting import _axes  # the package's "given axes or a new figure"
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -38,15 +39,6 @@ __all__ = ["MODE_COLORS", "plot_impulse_space", "plot_juggle", "plot_juggle_conv
 #: Colour of each contact mode in the impulse-space diagram.
 MODE_COLORS: dict[str, str] = {"l": "tab:blue", "r": "tab:red", "f": "tab:green"}
 _MODE_NAMES = {"l": "left sliding", "r": "right sliding", "f": "fixed (sticking)"}
-
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is not None:
-        return ax
-    import matplotlib.pyplot as plt
-
-    _, new = plt.subplots()
-    return new
 
 
 def _line_in_box(

@@ -34,6 +34,7 @@ from mechmanip.lcp.modes import (
     solve_mode,
 )
 from mechmanip.lcp.tray import STARTS, AllenWrench, TiltModeMap, TiltSimulation
+from mechmanip.plotting import _axes  # the package's "given axes or a new figure"
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_positive, as_vector
 
@@ -50,14 +51,6 @@ __all__ = [
 ]
 
 MINUS = "\N{MINUS SIGN}"
-
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is not None:
-        return ax
-    import matplotlib.pyplot as plt
-
-    return plt.figure().add_subplot()
 
 
 def plot_mode_arrangement(
