@@ -316,6 +316,29 @@ def test_allen_wrench_slides_into_the_corner(
     assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # an ordinary new file, not 0600
 
 
+def test_allen_wrench_activation_below_one_step_of_travel_bounces(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """The tolerance band behind the example's ``activation = 0.01`` (a simulator limit).
+
+    The wrench reaches the wall at 1.6 m/s, 3.2 mm per step of h = 0.002. With the default
+    activation 1e-3 the wall contact enters a step only once the wrench is 1.41 mm inside,
+    and lcp.dynamics' penetration correction (gap / h) throws it back at 0.707 m/s although
+    restitution is 0. If this test fails, the simulator has been fixed: drop the override.
+    """
+    text = (EXAMPLES / "allen_wrench_tray.toml").read_text()
+    scene = tmp_path / "default_activation.toml"
+    scene.write_text(re.sub(r"(?m)^activation = .*$", "", text))
+    out = tmp_path / "w.json"
+    run_json(capsys, "simulate", scene, "-o", out, "--duration", "0.7")
+    doc = json.loads(out.read_text())
+    x = np.array(doc["bodies"]["wrench"]["pose"])[:, 0]
+    vx = np.array(doc["bodies"]["wrench"]["velocity"])[:, 0]
+    k = int(np.argmax(x < 0))  # the first step that ends inside the wall
+    assert -x[k] == pytest.approx(1.414e-3, rel=1e-3)
+    assert vx[k + 1] == pytest.approx(-x[k] / 0.002, rel=1e-6)  # the rebound is gap / h
+
+
 def test_box_on_incline_slides_iff_tan_above_mu(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
