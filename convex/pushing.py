@@ -420,8 +420,8 @@ def ic_satisfies_bounds(
     ``center`` (the centre of friction) defaults to the supports' centroid,
     ``radius`` to the farthest support from it. Ideal centres (translations)
     satisfy the Peshkin and bisector bounds when the translation is along
-    ``p - c`` or the line of force passes through ``c``, and the strip bound
-    when the translation is along the force.
+    ``p - c`` (their strip is then bounded in the IC's direction), and the
+    strip bound when the translation is along the force.
 
     Returns
     -------
@@ -444,7 +444,7 @@ def ic_satisfies_bounds(
         v = q[:2] / np.linalg.norm(q[:2])
         u = (p - c) / np.linalg.norm(p - c)
         par = abs(planar_cross(v, f / np.linalg.norm(f))) <= 1e-6
-        ok_pb = abs(planar_cross(v, u)) <= 1e-6 or par
+        ok_pb = abs(planar_cross(v, u)) <= 1e-6
         return ok_pb, ok_pb, par
     x = ic.euclidean
     strip = push_bounds(p, c, a)

@@ -163,6 +163,17 @@ def test_single_support_outside_the_friction_cone_has_no_quasistatic_motion() ->
     assert abs(m.forces[0, 1] / m.forces[0, 0] - 1.0) < 1e-6  # along (-1, 1)
 
 
+def test_ic_bounds_for_translations() -> None:
+    """Ideal centres: a translation passes a bound only along the bound's axis."""
+    sq = SQUARE
+    # along p - c = (0, -1) (and along the force): every bound holds
+    assert ic_satisfies_bounds([0.0, 1.0, 0.0], [0.0, -1.0], [0, 1], sq) == (True, True, True)
+    # along the force but not along p - c: the Peshkin-bisector strip is crossed
+    assert ic_satisfies_bounds([0.0, 1.0, 0.0], [0.5, -1.0], [0, 1], sq) == (False, False, True)
+    # along neither
+    assert ic_satisfies_bounds([1.0, 1.0, 0.0], [0.0, -1.0], [0, 1], sq) == (False, False, False)
+
+
 def test_peshkin_tip_line_is_slightly_fuzzy_for_dipods() -> None:
     """The book (section 7.3): the locus of centres bulges slightly past the tip line.
 
