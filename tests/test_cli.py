@@ -31,6 +31,7 @@ from mechmanip.cli import (
 from mechmanip.convex import examples as book
 from mechmanip.convex.closure import force_closure
 from mechmanip.errors import SolverError
+from mechmanip.scene import SceneError, load_scene
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -877,3 +878,53 @@ def test_fuzz_mutated_examples_exit_2_with_one_line(
         assert "Traceback" not in err and out == "", context
         assert str(target) in lines[0], context
     assert len(kinds) == 13 and min(kinds.values()) >= 15
+
+
+def test_fuzz_byte_truncation_and_wrong_scalars(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """Other mutations than the test above: a file cut at any byte, and scalars replaced by
+    booleans, integers beyond float range, empty lists, tables, nulls or control characters.
+    A cut that still parses and validates must run (exit 0); every other case exits 2."""
+    rng = np.random.default_rng(20261213)
+    files = sorted(EXAMPLES.glob("*.toml"))
+    counts = {"valid": 0, "rejected": 0}
+    for trial in range(120):
+        f = files[trial % len(files)]
+        raw = f.read_bytes()
+        cut = raw[: int(rng.integers(0, len(raw)))]
+        target = tmp_path / f"cut{trial}.toml"
+        target.write_bytes(cut)
+        doc = tomllib.loads(raw.decode())
+        argv = [_command(doc), target]
+        if "bodies" in doc:
+            argv += ["--duration", "0.004"]  # a couple of steps when the cut still simulates
+        try:
+            load_scene(target)
+            valid = True
+        except SceneError:
+            valid = False
+        code, out, err = run(capsys, *argv)
+        if valid and code == EXIT_OK:
+            counts["valid"] += 1
+            continue
+        counts["rejected"] += 1
+        lines = err.strip().splitlines()
+        assert code == EXIT_USAGE and len(lines) == 1 and str(target) in lines[0], (cut, err)
+    replacements: list[Any] = [True, 10**400, [], {"value": 1.0}, [[1.0]], None, "a\u001bb"]
+    for trial in range(70):
+        f = files[trial % len(files)]
+        doc = tomllib.loads(f.read_text())
+        leaves = [(p, v) for p, v in _leaves(doc) if not isinstance(v, dict)]
+        path, _ = leaves[int(rng.integers(len(leaves)))]
+        bad = replacements[trial % len(replacements)]
+        if bad is None or isinstance(bad, str):  # JSON null; a string only where one was
+            path = next((p for p, v in leaves if isinstance(v, str)), path) if bad else path
+        _set(doc, path, bad)
+        target = tmp_path / f"type{trial}.json"
+        target.write_text(json.dumps(doc))
+        code, out, err = run(capsys, _command(doc), target)
+        lines = err.strip().splitlines()
+        assert code == EXIT_USAGE and out == "", (path, bad, err)
+        assert len(lines) == 1 and lines[0].startswith(f"mechmanip: error: {target}: "), err
+    assert counts["valid"] >= 3 and counts["rejected"] >= 80
