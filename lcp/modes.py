@@ -44,7 +44,12 @@ accelerations vanish; the remaining inequalities (normal accelerations of
 separating contacts positive, sliding directions right, forces in their cones)
 are checked by a small linear programme whose solution is re-checked in NumPy.
 :func:`mode_dynamics` tries every candidate mode and reports inconsistency (no
-mode), a unique mode, or indeterminacy (several modes).
+mode), a unique mode, or indeterminacy (several modes). Indeterminacy is not
+limited to Painlevé's large-friction cases: with several contacts a body at rest
+can be both in equilibrium and able to start moving, e.g. the allen wrench in the
+corner (:mod:`mechmanip.lcp.tray`) under a load with a counter-clockwise moment
+about its centre of mass is consistent with ``ffff`` and with ``rsrs`` for a large
+set of loads (each solution re-derived independently in the tests).
 
 Force duals (sections 8.9-8.10). For a body at rest the applied wrenches that
 produce a mode are ``D a - c`` with ``a`` one of the mode's acceleration twists
