@@ -441,6 +441,12 @@ def _closure(args: argparse.Namespace) -> int:
         except SolverError as exc:
             quality_failure = f"solver failure: quality: {exc}"
     twist_names = "(vx, vy, omega)" if scene.dim == 2 else "(omega, v0)"
+    # the quality measure always uses friction pyramids for spatial Coulomb contacts
+    pyramid = (
+        f", friction pyramids of {a.edges} edges"
+        if scene.dim == 3 and any(c.mu > 0 for c in scene.contacts)
+        else ""
+    )
     if args.json:
         payload: dict[str, Any] = {
             "file": scene.source,
@@ -457,6 +463,7 @@ def _closure(args: argparse.Namespace) -> int:
             payload["quality"] = {
                 "measure": "ferrari-canny",
                 "norm": quality.norm,
+                "pyramid_edges": a.edges if pyramid else None,
                 "epsilon": float(quality.epsilon),
                 "status": quality.status.value,
                 "worst_direction": _floats(quality.worst_direction),
@@ -479,7 +486,8 @@ def _closure(args: argparse.Namespace) -> int:
                 print(f"    certificate: escape twist {twist_names} = {_vec(r.escape_twist)}")
         if quality is not None:
             print(
-                f"  quality: Ferrari-Canny epsilon ({quality.norm}) = {quality.epsilon:.6g}, "
+                f"  quality: Ferrari-Canny epsilon ({quality.norm}{pyramid}) = "
+                f"{quality.epsilon:.6g}, "
                 f"worst wrench direction {_vec(quality.worst_direction)}"
             )
     if quality_failure is not None:
