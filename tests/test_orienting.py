@@ -448,3 +448,36 @@ def test_diameter_function_does_not_determine_the_shape() -> None:
         assert rotational_symmetry(sym) % 2 == 0 and sym.shape[0] != poly.shape[0]
         np.testing.assert_allclose(diameter_function(sym)(t), diameter(poly, t), atol=1e-12)
         np.testing.assert_allclose(squeeze_function(sym)(t), squeeze_function(poly)(t), atol=1e-9)
+
+
+def test_centre_of_friction_at_a_vertex_of_random_triangles() -> None:
+    """Regressions: neutral flats made the planner drop an interval whose image just fit (rounding)
+    and mis-measure the image of the whole circle (a point sorted after the flat covering it)."""
+    triangles = [
+        [[0.7985772407445816, 1.8055160455755968], [-0.43896804269319256, 0.4346922957158767]],
+        [[1.5872020418501882, 0.541934427888489], [-0.564624832490052, 0.4476691420543222]],
+    ]
+    thirds = [
+        [0.3107767758519966, -0.21525501724251445],
+        [-0.0675991340950963, -0.6487946242607897],
+    ]
+    phis = np.random.default_rng(5).uniform(0, 2 * math.pi, 300)
+    for (v0, v1), v2, k in zip(triangles, thirds, (1, 0), strict=True):
+        poly = np.array([v0, v1, v2])
+        centre = poly[k]
+        plan = plan_pushes(poly, centre)
+        assert plan.complete
+        assert (
+            _spread(_exact_plan(poly, plan, centre, phis), plan.period, plan.final_orientation)
+            < 1e-8
+        )
+    rng = np.random.default_rng(51)
+    for _ in range(10):
+        poly = _random_polygon(rng)
+        centre = poly[int(rng.integers(len(poly)))]
+        plan = plan_pushes(poly, centre)
+        assert plan.complete
+        assert (
+            _spread(_exact_plan(poly, plan, centre, phis), plan.period, plan.final_orientation)
+            < 1e-8
+        )

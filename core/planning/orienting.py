@@ -771,7 +771,8 @@ class _Unrolled:
                 continue
             break
         b = min(b, a + self.T)
-        return a, b, v0, max(last - v0, 0.0)
+        # last <= v0 + limit by construction; clamp the rounding of (v0 + limit) - v0
+        return a, b, v0, min(max(last - v0, 0.0), limit)
 
     def backward(self, j: int, limit: float) -> tuple[float, float, float, float]:
         """Widest ``(a, b)``, ``b = e_j``, ``P(b-) - P(a+) <= limit``: ``(a, b, P(a+), width)``."""
@@ -793,7 +794,7 @@ class _Unrolled:
                 continue
             break
         a = max(a, b - self.T)
-        return a, b, first, max(v1 - first, 0.0)
+        return a, b, first, min(max(v1 - first, 0.0), limit)
 
     def full_image(self) -> tuple[float, float]:
         """Smallest arc ``[c, c + w]`` (mod T) holding every value of the function."""
@@ -804,13 +805,17 @@ class _Unrolled:
             else:
                 spans.append((float(self.d[r]), float(self.d[r])))
         spans = sorted(((a % self.T, a % self.T + (b - a)) for a, b in spans))
-        best_gap, best_start = -1.0, spans[0][0]
-        for i, (_, hi) in enumerate(spans):
-            nxt = spans[(i + 1) % len(spans)][0] + (self.T if i + 1 == len(spans) else 0.0)
-            gap = nxt - hi
-            if gap > best_gap:
-                best_gap, best_start = gap, nxt
-        return best_start, max(self.T - best_gap, 0.0)
+        # gaps between the covered part so far (running maximum of the ends: a point may
+        # sort after a span that already covers it) and the next start, then the wrap-around
+        cover = spans[0][1]
+        best_gap, best_start = -math.inf, spans[0][0]
+        for lo, hi in spans[1:]:
+            if lo - cover > best_gap:
+                best_gap, best_start = lo - cover, lo
+            cover = max(cover, hi)
+        if spans[0][0] + self.T - cover > best_gap:
+            best_gap, best_start = spans[0][0] + self.T - cover, spans[0][0]
+        return best_start, min(max(self.T - best_gap, 0.0), self.T)
 
 
 def _check_plan(tf: TransferFunction, plan: OrientingPlan, edge: float = 1e-9) -> None:
