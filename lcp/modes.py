@@ -514,6 +514,8 @@ class ModeSolution(ArrayValue):
     margin : float
         The smallest slack of the mode's strict inequalities, scaled by the load
         (``inf`` when the mode has none; NaN when inconsistent).
+    iterations : int
+        Solver statistics: the HiGHS iterations of the mode's linear programme.
 
     Examples
     --------
@@ -528,6 +530,7 @@ class ModeSolution(ArrayValue):
     acceleration: FloatArray
     forces: FloatArray
     margin: float
+    iterations: int = 0
 
     @property
     def acceleration_center(self) -> OrientedPoint | None:
@@ -718,10 +721,9 @@ def _check_mode(body: PlanarBody, mode: str) -> str:
     return mode
 
 
-def _nan_solution(mode: str, k: int) -> ModeSolution:
-    return ModeSolution(
-        mode, False, frozen_copy(np.full(3, np.nan)), frozen_copy(np.full((k, 2), np.nan)), math.nan
-    )
+def _nan_solution(mode: str, k: int, iterations: int) -> ModeSolution:
+    nan3, nank = frozen_copy(np.full(3, np.nan)), frozen_copy(np.full((k, 2), np.nan))
+    return ModeSolution(mode, False, nan3, nank, math.nan, iterations)
 
 
 def _solve(
@@ -761,14 +763,15 @@ def _solve(
     cost[-1] = -1.0 if ngt else 0.0
     bounds = [(None, None)] * n + [(None, 1.0 if ngt else 0.0)]
     res = linprog(cost, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds, method="highs")
+    nit = int(getattr(res, "nit", 0) or 0)
     if res.status == 2:  # infeasible: the mode's equalities and inequalities exclude each other
-        return _nan_solution(mode, k)
+        return _nan_solution(mode, k, nit)
     if res.status != 0:
         raise SolverError(f"mode {mode!r}: linprog ended with status {res.status}: {res.message}")
     x = np.asarray(res.x[:n], dtype=np.float64) * load
     margin = float(res.x[n]) if ngt else math.inf
     if ngt and margin <= atol:
-        return _nan_solution(mode, k)
+        return _nan_solution(mode, k, nit)
     # re-check the certificate in NumPy
     tol = 1e3 * atol * load * (1.0 + float(np.abs(x).max()) / load)
     ok = float(np.abs(prog.eq @ x - prog.beq).max(initial=0.0)) <= tol
@@ -786,7 +789,7 @@ def _solve(
     forces = np.einsum("kdj,j->kd", prog.fmap, x[3:]) if x.shape[0] > 3 else np.zeros((k, 2))
     return ModeSolution(
         mode, True, frozen_copy(acc + 0.0), frozen_copy(forces + 0.0),
-        float(slack.min() / load) if ngt else math.inf,
+        float(slack.min() / load) if ngt else math.inf, nit,
     )  # fmt: skip
 
 
