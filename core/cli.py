@@ -670,39 +670,9 @@ def _simulate(args: argparse.Namespace) -> int:
     data = np.array(rows)
     if output is not None:
         if output.suffix.lower() == ".csv":
-
-            def write(f: IO[Any]) -> None:
-                f.write(",".join(columns) + "\n")
-                for row in rows:
-                    f.write(",".join(repr(x) for x in row) + "\n")
-
+            _atomic_write(output, lambda f: _write_csv(f, columns, rows))
         else:
-
-            def write(f: IO[Any]) -> None:
-                per, npose = (len(columns) - 3) // nb, _pose_n(scene)
-                doc = {
-                    "file": scene.source,
-                    "name": scene.info.name,
-                    "dim": scene.dim,
-                    "h": settings.h,
-                    "method": settings.method,
-                    "columns": columns,
-                    "times": data[:, 0].tolist(),
-                    "bodies": {
-                        b.name: {
-                            "pose": data[:, 1 + i * per : 1 + i * per + npose].tolist(),
-                            "velocity": data[:, 1 + i * per + npose : 1 + (i + 1) * per].tolist(),
-                        }
-                        for i, b in enumerate(scene.bodies)
-                    },
-                    "energy": data[:, -2].tolist(),
-                    "penetration": data[:, -1].tolist(),
-                    "modes": modes,
-                }
-                json.dump(doc, f)
-                f.write("\n")
-
-        _atomic_write(output, write)
+            _atomic_write(output, lambda f: _write_json(f, scene, columns, data, modes))
     if plot is not None:
         figure = _plot_trajectory(scene, data)
         _atomic_write(plot, lambda f: figure.savefig(f, format="png", dpi=100), binary=True)
@@ -748,6 +718,40 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 FloatRow = list[float]
+
+
+def _write_csv(f: IO[Any], columns: list[str], rows: list[FloatRow]) -> None:
+    """The trajectory as CSV: a header, then one row per step (floats in full precision)."""
+    f.write(",".join(columns) + "\n")
+    for row in rows:
+        f.write(",".join(repr(x) for x in row) + "\n")
+
+
+def _write_json(f: IO[Any], scene: Scene, columns: list[str], data: Any, modes: list[str]) -> None:
+    """The trajectory as one JSON document: per-body poses and velocities, energy, modes."""
+    nb = len(scene.bodies)
+    per, npose = (len(columns) - 3) // nb, _pose_n(scene)
+    doc = {
+        "file": scene.source,
+        "name": scene.info.name,
+        "dim": scene.dim,
+        "h": scene.simulation.h,
+        "method": scene.simulation.method,
+        "columns": columns,
+        "times": data[:, 0].tolist(),
+        "bodies": {
+            b.name: {
+                "pose": data[:, 1 + i * per : 1 + i * per + npose].tolist(),
+                "velocity": data[:, 1 + i * per + npose : 1 + (i + 1) * per].tolist(),
+            }
+            for i, b in enumerate(scene.bodies)
+        },
+        "energy": data[:, -2].tolist(),
+        "penetration": data[:, -1].tolist(),
+        "modes": modes,
+    }
+    json.dump(doc, f)
+    f.write("\n")
 
 
 def _pose_n(scene: Scene) -> int:
