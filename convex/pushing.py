@@ -679,10 +679,11 @@ def stable_pushing_region(
     min_area = 1e-12 * big * big
     for sign in (1, -1):
         base_poly = box
-        for v in seg:  # pusher velocity . n > 0 at v:  sign * (n x (s - v))... linear in s
-            # v(V) = sign * perp(V - s);  perp(V - s) . n = (V - s) x n ... keep > 0
-            # sign * ((V - s) x n)  with  (V - s) x n = V x n - s x n
-            # s x n = s0 n1 - s1 n0  ->  constraint  sign*(s x n) <= sign*(V x n)
+        for v in seg:
+            # condition 1 at the end v: the pusher turning about s with this sign
+            # moves v with sign * perp(v - s), whose normal part is
+            # sign * ((v - s) x n); it is positive iff sign * (s x n) < sign * (v x n),
+            # a half-plane in s since s x n = s . (n_y, -n_x)
             coef = sign * np.array([n[1], -n[0]])
             base_poly = _clip(base_poly, coef, sign * planar_cross(v, n))
         if _poly_area(base_poly) <= min_area:
