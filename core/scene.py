@@ -103,7 +103,7 @@ import unicodedata
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, NoReturn
+from typing import TYPE_CHECKING, Any, NamedTuple, NoReturn
 
 import numpy as np
 
@@ -677,6 +677,19 @@ def _type_name(value: Any) -> Any:
     return value
 
 
+class _Geometry(NamedTuple):
+    """One body shape: dimension, area or volume, inertia per unit mass, contact points
+    (from the centre of mass), radius, box size and the centroid in the file's frame."""
+
+    dim: int
+    measure: float
+    unit_inertia: Sequence[Sequence[float]]
+    points: Sequence[tuple[float, ...]]
+    radius: float
+    size: tuple[float, ...]
+    centroid: tuple[float, ...]
+
+
 class _Reader:
     """Validates the parsed document, field by field, naming each path in errors."""
 
@@ -953,79 +966,23 @@ class _Reader:
             self.fail(f"{path}.fixed", "false unless shape = 'box' (fixed geometry has faces)",
                       fixed)  # fmt: skip
 
-        def positive(key: str) -> float:
-            return self.real(t[key], f"{path}.{key}", lo=0.0, lo_open=True)
-
-        radius = 0.0
-        size: tuple[float, ...] = ()
-        centroid: tuple[float, ...]
-        density = positive("density") if "density" in t else None
-        mass = positive("mass") if "mass" in t else None
-        if shape == "box":
-            size = self.vector(t["size"], f"{path}.size", (2, 3))
-            for i, s in enumerate(size):
-                if s <= 0.0:
-                    self.fail(f"{path}.size[{i}]", "a number > 0", s)
-            dim = len(size)
-            half = [s / 2 for s in size]
-            corners = (
-                [(-half[0], -half[1]), (half[0], -half[1]), (half[0], half[1]), (-half[0], half[1])]
-                if dim == 2
-                else [(x, y, z) for x in (-half[0], half[0]) for y in (-half[1], half[1])
-                      for z in (-half[2], half[2])]
-            )  # fmt: skip
-            volume = math.prod(size)
-            m = mass if mass is not None else float(density) * volume  # type: ignore[arg-type]
-            if dim == 2:
-                inertia = [[m * (size[0] ** 2 + size[1] ** 2) / 12]]
-            else:
-                a, b, c = size
-                diagonal = [b * b + c * c, a * a + c * c, a * a + b * b]
-                inertia = [[m * d / 12 if i == j else 0.0 for j in range(3)] for i, d in
-                           enumerate(diagonal)]  # fmt: skip
-            points = [tuple(p) for p in corners]
-            centroid = (0.0,) * dim
-        elif shape in ("disc", "sphere"):
-            radius = positive("radius")
-            dim = 2 if shape == "disc" else 3
-            volume = math.pi * radius**2 if dim == 2 else 4 / 3 * math.pi * radius**3
-            m = mass if mass is not None else float(density) * volume  # type: ignore[arg-type]
-            inertia = (
-                [[0.5 * m * radius**2]] if dim == 2 else (0.4 * m * radius**2 * np.eye(3)).tolist()
-            )
-            points = [(0.0,) * dim]
-            centroid = (0.0,) * dim
-        elif shape == "polygon":
-            rows = self.items(t["vertices"], f"{path}.vertices", max_items=1000)
-            verts = [self.vector(v, f"{path}.vertices[{i}]", (2,)) for i, v in enumerate(rows)]
-            if len(verts) < 3:
-                self.fail(
-                    f"{path}.vertices",
-                    "at least 3 vertices",
-                    _Raw(_count(len(verts), "vertex", "vertices")),
-                )
-            dim = 2
-            area, cxy, j_centroid = _polygon_moments(np.array(verts))
-            if not _simple_polygon(np.array(verts)) or area <= 0.0:
-                self.fail(f"{path}.vertices", "a simple polygon of positive area", rows)
-            m = mass if mass is not None else float(density) * area  # type: ignore[arg-type]
-            inertia = [[m * j_centroid / area]]
-            centroid = (float(cxy[0]), float(cxy[1]))
-            points = [(v[0] - centroid[0], v[1] - centroid[1]) for v in verts]
-        else:  # points
-            rows = self.items(t["points"], f"{path}.points")
-            if not rows:
-                self.fail(f"{path}.points", "at least one point", rows)
-            pts = [self.vector(v, f"{path}.points[{i}]", (2, 3)) for i, v in enumerate(rows)]
-            dim = len(pts[0])
-            for i, p in enumerate(pts):
-                if len(p) != dim:
-                    self.fail(f"{path}.points[{i}]", f"{dim} coordinates like points[0]", rows[i])
-            radius = self.real(t.get("radius", 0.0), f"{path}.radius", lo=0.0)
-            m = float(mass)  # type: ignore[arg-type]
-            points = [tuple(p) for p in pts]
-            centroid = (0.0,) * dim
-            inertia = []
+        mass = self.real(t["mass"], f"{path}.mass", lo=0.0, lo_open=True) if "mass" in t else None
+        density = (
+            self.real(t["density"], f"{path}.density", lo=0.0, lo_open=True)
+            if "density" in t
+            else None
+        )
+        g = self.geometry(t, path, shape)
+        if mass is not None:
+            m = mass
+        else:  # uniform density times the area (planar) or volume (spatial)
+            assert density is not None
+            m = density * g.measure
+            if m > MAX_MAGNITUDE:
+                found = _Raw(f"mass {m:.3g}")
+                self.fail(f"{path}.density", f"a mass of at most {MAX_MAGNITUDE:g}", found)
+        dim, radius, size, centroid, points = g.dim, g.radius, g.size, g.centroid, g.points
+        inertia = [[m * x for x in row] for row in g.unit_inertia]
         self.dimension(dims, f"{path}.shape", dim)
         if "inertia" in t:
             inertia = self.inertia(t["inertia"], f"{path}.inertia", dim)
@@ -1041,6 +998,61 @@ class _Reader:
             mu,
             fixed,
         )
+
+    def geometry(self, t: dict[str, Any], path: str, shape: str) -> _Geometry:
+        """Contact points, size and inertia per unit mass of one body shape."""
+        if shape == "box":
+            size = self.vector(t["size"], f"{path}.size", (2, 3))
+            for i, x in enumerate(size):
+                if x <= 0.0:
+                    self.fail(f"{path}.size[{i}]", "a number > 0", x)
+            half = [x / 2 for x in size]
+            square = [(-1, -1), (1, -1), (1, 1), (-1, 1)]  # counter-clockwise
+            cube = [(i, j, k) for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)]
+            signs = square if len(size) == 2 else cube
+            corners = [tuple(sg * h for sg, h in zip(c, half, strict=True)) for c in signs]
+            sq = [x * x for x in size]
+            unit = (
+                [[(sq[0] + sq[1]) / 12]]
+                if len(size) == 2
+                else [
+                    [(sum(sq) - sq[i]) / 12 if i == j else 0.0 for j in range(3)] for i in range(3)
+                ]
+            )
+            return _Geometry(
+                len(size), math.prod(size), unit, corners, 0.0, size, (0.0,) * len(size)
+            )
+        if shape in ("disc", "sphere"):
+            r = self.real(t["radius"], f"{path}.radius", lo=0.0, lo_open=True)
+            if shape == "disc":
+                return _Geometry(
+                    2, math.pi * r * r, [[0.5 * r * r]], [(0.0, 0.0)], r, (), (0.0, 0.0)
+                )
+            unit = (0.4 * r * r * np.eye(3)).tolist()
+            return _Geometry(3, 4 / 3 * math.pi * r**3, unit, [(0.0,) * 3], r, (), (0.0,) * 3)
+        if shape == "polygon":
+            rows = self.items(t["vertices"], f"{path}.vertices", max_items=1000)
+            verts = [self.vector(v, f"{path}.vertices[{i}]", (2,)) for i, v in enumerate(rows)]
+            if len(verts) < 3:
+                found = _Raw(_count(len(verts), "vertex", "vertices"))
+                self.fail(f"{path}.vertices", "at least 3 vertices", found)
+            area, cxy, j_centroid = _polygon_moments(np.array(verts))
+            if not _simple_polygon(np.array(verts)) or area <= 0.0:
+                self.fail(f"{path}.vertices", "a simple polygon of positive area", rows)
+            c = (float(cxy[0]), float(cxy[1]))
+            points = [(v[0] - c[0], v[1] - c[1]) for v in verts]
+            return _Geometry(2, area, [[j_centroid / area]], points, 0.0, (), c)
+        # points: corner points (and a radius) with mass and inertia given in the file
+        rows = self.items(t["points"], f"{path}.points")
+        if not rows:
+            self.fail(f"{path}.points", "at least one point", rows)
+        pts = [self.vector(v, f"{path}.points[{i}]", (2, 3)) for i, v in enumerate(rows)]
+        dim = len(pts[0])
+        for i, q in enumerate(pts):
+            if len(q) != dim:
+                self.fail(f"{path}.points[{i}]", f"{dim} coordinates like points[0]", rows[i])
+        radius = self.real(t.get("radius", 0.0), f"{path}.radius", lo=0.0)
+        return _Geometry(dim, 0.0, [], pts, radius, (), (0.0,) * dim)
 
     def inertia(self, value: Any, path: str, dim: int) -> list[list[float]]:
         if dim == 2:
