@@ -345,6 +345,10 @@ GOOD = "[[contacts]]\npoint = [1.0, 0.0]\nnormal = [-1.0, 0.0]\nmu = 0.5\n"
             "inertia = [[1, 0, 0], [0, 1, 0], [0, 0, -1]]\n",
             "bodies[0].inertia: expected a positive-definite matrix",
         ),
+        (
+            "[[bodies]]\nname = 'b'\nshape = 'box'\nsize = [1e6, 1e6, 1e6]\ndensity = 2.0\n",
+            "bodies[0].density: expected a mass of at most 1e+09, got mass 2e+18",
+        ),
     ],
 )
 def test_errors_name_file_field_and_expectation(text: str, message: str) -> None:
