@@ -961,12 +961,10 @@ def limit_surface_vertices(
             out.append(LimitSurfaceVertex(frictional_load(support, q).load, frozen_copy(gens)))
         normal = np.array([-d[1], d[0]]) * w
         q = np.array([normal[0], normal[1], 0.0])
-        # translation along `normal`: centres beyond the top end turning one way ...
-        g_top = twist_at(float(pos[-1]), 1.0)
-        g_bot = twist_at(float(pos[0]), -1.0)
-        if float(g_top @ q) < 0:
-            g_top, g_bot = twist_at(float(pos[-1]), -1.0), twist_at(float(pos[0]), 1.0)
-        gens = np.array([g_top, g_bot])
+        # translation along `normal` = w perp(d): every support moves along it for
+        # centres on the line beyond the ends; about the top end (supports at
+        # s < top) the rate must be -w, about the bottom end +w
+        gens = np.array([twist_at(float(pos[-1]), -w), twist_at(float(pos[0]), w)])
         gens /= np.linalg.norm(gens, axis=1, keepdims=True)
         out.append(LimitSurfaceVertex(frictional_load(support, q).load, frozen_copy(gens)))
     return out

@@ -124,6 +124,34 @@ def test_barbell_facets_and_vertices_figure_6_15() -> None:
         assert got == sorted(tuple(np.round(g, 6)) for g in v.generators)
 
 
+def test_collinear_vertices_cones_map_to_their_loads() -> None:
+    """Every twist of each vertex's cone gives the vertex load (independent eq. 6.24-6.25).
+
+    Regression: the translation vertices' generators were chosen by the sign
+    of a dot product of twists and came out negated for some line directions.
+    """
+    rng = np.random.default_rng(RNG_SEED + 5)
+    checked = 0
+    for _ in range(12):
+        k = int(rng.integers(2, 6))
+        d = rng.normal(size=2)
+        d /= np.linalg.norm(d)
+        pts = rng.normal(size=2) + np.sort(rng.uniform(-2, 2, k))[:, None] * d
+        s = point_supports(pts, rng.uniform(0.1, 1, k), rng.uniform(0.2, 1))
+        vertices = limit_surface_vertices(s)
+        assert len(vertices) == 2 * k
+        for v in vertices:
+            for w in np.linspace(0.05, 0.95, 5):
+                q = w * v.generators[0] + (1 - w) * v.generators[1]
+                assert np.allclose(_independent_load(s, q), v.load, rtol=0, atol=1e-10)
+            cone = twist_from_load(s, v.load)
+            assert cone.is_vertex and cone.generators.shape == (2, 3)
+            for g in v.generators:
+                assert np.min(np.linalg.norm(cone.generators - g, axis=1)) < 1e-5
+            checked += 1
+    assert checked >= 2 * 2 * 12
+
+
 def test_barbell_sections_circle_and_square() -> None:
     bar = barbell()
     square = limit_surface_section(bar, (0, 2), count=16)  # fy = 0: |fx| + |n| <= 2
