@@ -385,6 +385,11 @@ def test_spatial_soft_fingers_with_exact_cones(
     hard = run_json(capsys, "closure", f, "--no-quality")["force_closure"]
     t = np.array(hard["escape_twist"])  # (omega, v0): the rotation about the finger axis
     assert not hard["holds"] and abs(t[0]) == pytest.approx(np.linalg.norm(t), rel=1e-6)
+    # the quality measure of spatial Coulomb contacts uses pyramids, and says so
+    f.write_text(base.replace("MODEL", "model = 'soft_finger'\ntorsion = 0.1"))
+    code, out, _ = run(capsys, "closure", f)
+    assert code == EXIT_OK and "epsilon (L1, friction pyramids of 8 edges)" in out
+    assert run_json(capsys, "closure", f)["quality"]["pyramid_edges"] == 8
 
 
 def test_trajectory_plot_draws_paths_walls_and_outlines() -> None:
