@@ -788,7 +788,8 @@ class PushedMotion(ArrayValue):
         ``(normal, tangential)`` force of each pusher contact on the slider
         (tangential along the left tangent).
     modes : str
-        One of ``s f l r`` per contact.
+        One of ``s f l r`` per contact; a loaded contact sticks (``f``) when
+        its slip is at most ``10 atol`` times the fastest pusher speed.
     power : float
         Frictional power of the support, ``h(q)``.
     residual : float
@@ -1135,7 +1136,7 @@ def _check_push(
             continue
         if abs(wn) > 1e3 * atol * scale_u:
             raise CertificateError(f"A loaded contact separates or penetrates (w.n = {wn:.3g})")
-        if abs(wt) <= 1e3 * atol * scale_u:
+        if abs(wt) <= 10 * atol * scale_u:
             modes.append("f")
         else:
             if abs(tau + np.sign(wt) * mu * lam) > 1e2 * atol * fscale:

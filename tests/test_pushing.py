@@ -340,8 +340,8 @@ def test_minimum_power_matches_independent_mode_enumeration() -> None:
             assert f @ normal > 0 and abs(f @ t) <= mu * (f @ normal) + 1e-9
         else:
             assert f_contact[0] > 0
-        # at mu = 0 sticking and sliding carry the same force; the labels may differ
-        agree += int(m.modes == name or mu == 0.0)
+        # the labels agree too, even at mu = 0 (a slip of 6e-5 |v| was once called 'f')
+        agree += int(m.modes == name)
     assert agree == trials
 
 
