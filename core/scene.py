@@ -63,9 +63,8 @@ Format (every table optional; each command says what it needs)::
     gravity = [-4.7, -8.6]       # default zero
     method = "stewart-trinkle"   # or "anitescu-qp", "anitescu-socp"
     edges = 4                    # friction-pyramid edges of spatial contacts
-    activation = 0.001           # contacts with a smaller gap enter a step; make it
-                                 # larger than a step's travel (speed * h), or fast
-                                 # contacts are found only after they penetrate
+    activation = 0.001           # contacts with a smaller gap (plus the step's
+                                 # travel toward the surface) enter a step
     impact_speed = 0.001         # faster approaches use Newton restitution
 
     [analysis]                   # closure and equilibrium settings

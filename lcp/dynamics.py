@@ -11,7 +11,9 @@ another body's faces (:meth:`Body.planar_box` has four, :meth:`Body.box` six);
 :meth:`Simulator.apply` adds a constant applied wrench.
 
 Each step of length ``h`` is posed, on the contacts whose gap is below
-``activation``, as
+``activation`` plus the distance the point would travel toward the surface in
+the step at its free-flight velocity (so a fast body is caught before it
+penetrates), as
 
 ``"stewart-trinkle"``
     the LCP in normal impulses ``c_n``, pyramid friction impulses ``beta`` and
@@ -625,18 +627,24 @@ class Simulator:
             rows[:, :, k + 3 : k + 6] = _cross(r[:, None, :], directions[None, :, :])
         return rows
 
-    def _active(self, v: FloatArray) -> _Contacts | None:
+    def _active(self, v: FloatArray, v_star: FloatArray) -> _Contacts | None:
         gaps = self.gaps()
         parts: list[tuple[np.ndarray, ...]] = []
         for i, body in enumerate(self.bodies):
             offsets = self._world_points(i)
             for j, plane in enumerate(self.halfspaces):
-                idx = np.nonzero(gaps[i, : body.points.shape[0], j] <= self.activation)[0]
+                n = plane.normal
+                r_all = offsets - body.radius * n
+                jn_all = self._rows(i, r_all, n[None, :])[:, 0, :]
+                # a point that would close its gap within this step (at the free-flight
+                # velocity) is a contact now, so fast bodies are caught before they
+                # penetrate (a later gap / h correction would throw them back out)
+                reach = self.activation + self.h * np.maximum(0.0, -(jn_all @ v_star))
+                idx = np.nonzero(gaps[i, : body.points.shape[0], j] <= reach)[0]
                 if idx.size == 0:
                     continue
-                n = plane.normal
-                r = offsets[idx] - body.radius * n
-                jn = self._rows(i, r, n[None, :])[:, 0, :]
+                r = r_all[idx]
+                jn = jn_all[idx]
                 target = gaps[i, idx, j] / self.h
                 if plane.restitution > 0.0:
                     un = jn @ v
@@ -743,7 +751,7 @@ class Simulator:
         minv = self._mass_matrix(inverse=True)
         v = self.velocity.reshape(-1)
         v_star = v + self.h * (minv @ self._forces())
-        contacts = self._active(v)
+        contacts = self._active(v, v_star)
         if contacts is None:
             self._integrate(v_star)
             empty = np.zeros((0, self.dim - 1))

@@ -317,27 +317,25 @@ def test_allen_wrench_slides_into_the_corner(
     assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # an ordinary new file, not 0600
 
 
-def test_allen_wrench_activation_below_one_step_of_travel_bounces(
+def test_allen_wrench_meets_the_wall_without_penetrating_or_bouncing(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
-    """The tolerance band behind the example's ``activation = 0.01`` (a simulator limit).
-
-    The wrench reaches the wall at 1.6 m/s, 3.2 mm per step of h = 0.002. With the default
-    activation 1e-3 the wall contact enters a step only once the wrench is 1.41 mm inside,
-    and lcp.dynamics' penetration correction (gap / h) throws it back at 0.707 m/s although
-    restitution is 0. If this test fails, the simulator has been fixed: drop the override.
-    """
-    text = (EXAMPLES / "allen_wrench_tray.toml").read_text()
-    scene = tmp_path / "default_activation.toml"
-    scene.write_text(re.sub(r"(?m)^activation = .*$", "", text))
+    """The wrench reaches the wall at 1.6 m/s, 3.2 mm per step of h = 0.002, more than the
+    default activation distance 1e-3. The wall contact must enter the step that would cross
+    it (the simulator predicts the step's travel): no penetration, and with restitution 0 no
+    rebound. (With activation alone the wrench once entered 1.41 mm and was thrown back at
+    gap / h = 0.707 m/s.)"""
     out = tmp_path / "w.json"
-    run_json(capsys, "simulate", scene, "-o", out, "--duration", "0.7")
+    run_json(
+        capsys, "simulate", EXAMPLES / "allen_wrench_tray.toml", "-o", out, "--duration", "0.8"
+    )
     doc = json.loads(out.read_text())
     x = np.array(doc["bodies"]["wrench"]["pose"])[:, 0]
     vx = np.array(doc["bodies"]["wrench"]["velocity"])[:, 0]
-    k = int(np.argmax(x < 0))  # the first step that ends inside the wall
-    assert -x[k] == pytest.approx(1.414e-3, rel=1e-3)
-    assert vx[k + 1] == pytest.approx(-x[k] / 0.002, rel=1e-6)  # the rebound is gap / h
+    assert float(x.min()) > -1e-9  # never inside the left wall
+    k = int(np.argmax(x < 1e-9))  # the first step at the wall
+    assert k > 0 and float(vx[k - 1]) < -1.0  # it arrived fast
+    assert np.all(np.abs(vx[k + 1 :]) < 1e-9)  # and stayed: no rebound
 
 
 def test_box_on_incline_slides_iff_tan_above_mu(

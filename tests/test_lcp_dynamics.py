@@ -256,3 +256,22 @@ def test_planar_sliding_modes_follow_the_symbolic_convention() -> None:
         sim.place(0, [0.0, 0.05, 0.0], [v, 0.0, 0.0])
         sim.step()
         assert set(sim.step().modes) == {mode}
+
+
+@pytest.mark.parametrize("method", ["stewart-trinkle", "anitescu-qp"])
+def test_a_fast_plastic_body_is_caught_before_it_penetrates(method: str) -> None:
+    """A disc falls at 20 m/s, 0.2 m per step, 200 times the activation distance. The floor
+    contact enters the step that would cross it, so the disc stops on the floor: no
+    penetration and, with restitution 0, no rebound (a contact found only after it
+    penetrated was once pushed out at gap / h)."""
+    floor = HalfSpace([0.0, 1.0], 0.0, mu=0.5)
+    sim = Simulator([Body.disc(0.1)], [floor], h=0.01, gravity=[0, -9.81], method=method)
+    sim.place(0, [0.0, 0.55, 0.0], velocity=[0.0, -20.0, 0.0])
+    heights, speeds = [], []
+    for _ in range(10):
+        sim.step()
+        heights.append(float(sim.position[0, 1]))
+        speeds.append(float(sim.velocity[0, 1]))
+    assert min(heights) >= 0.1 - 1e-9  # the disc's centre never sinks below its radius
+    landed = int(np.argmax(np.array(heights) < 0.1 + 1e-9))
+    assert landed > 0 and np.allclose(speeds[landed + 1 :], 0.0, atol=1e-6)  # interior point
