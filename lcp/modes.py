@@ -80,6 +80,7 @@ import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -89,6 +90,9 @@ from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.planar import OrientedPoint, force_dual, instantaneous_center
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_positive, as_vector, frozen_copy
+
+if TYPE_CHECKING:
+    from mechmanip.convex.cones import ConeMembership
 
 __all__ = [
     "MODE_LETTERS",
@@ -1005,8 +1009,134 @@ class ModeWrenchCone(ArrayValue):
         rho = self.radius_of_gyration
         return tuple(force_dual(g * [1.0, 1.0, 1.0 / rho]) for g in self.about_com())
 
+    def _unit_generators(self) -> tuple[FloatArray, FloatArray]:
+        norms = np.linalg.norm(self.generators, axis=1)
+        return self.generators / norms[:, None], norms
+
+    @staticmethod
+    def _tolerance(w: FloatArray, atol: float) -> float:
+        return 1e3 * atol * max(1.0, float(np.linalg.norm(w)))
+
+    def membership(self, wrench: ArrayLike, *, atol: float = MODE_ATOL) -> ConeMembership:
+        """Whether ``wrench`` is in the (closed) cone, with a certificate either way.
+
+        Decided by :func:`mechmanip.convex.cones.cone_contains` on the unit
+        generators, at the residual tolerance ``1e3 * atol * max(1, |w|)``. Inside,
+        the certificate is non-negative :attr:`~ConeMembership.multipliers` ``x`` of
+        :attr:`generators` (not normalised) with ``generators.T @ x = w``; outside,
+        it is a unit :attr:`~ConeMembership.separating` direction ``s`` (a twist)
+        with ``g . s <= 0`` for every generator and ``s . w > 0`` (Farkas's lemma).
+        The certificate is re-checked by :meth:`check_membership` before it is
+        returned.
+
+        Parameters
+        ----------
+        wrench : array_like, shape (3,)
+            Applied wrench ``(fx, fy, n)``, moment about the world origin.
+        atol : float
+            Relative tolerance (as for :meth:`contains`).
+
+        Returns
+        -------
+        mechmanip.convex.cones.ConeMembership
+
+        Raises
+        ------
+        CertificateError
+            If the certificate fails its re-check (a solver failure, never an answer).
+
+        Examples
+        --------
+        >>> from mechmanip.contact import Contact
+        >>> body = PlanarBody(1.0, 1.0, [Contact([0, -1], [0, 1], mu=1.0)])
+        >>> cone = mode_wrench_cone(body, "f")  # the negated friction cone
+        >>> inside = cone.membership([0.5, -1.0, 0.0])
+        >>> inside.holds, bool(inside.multipliers.min() >= 0.0)
+        (True, True)
+        >>> outside = cone.membership([0.0, 1.0, 0.0])
+        >>> outside.holds, bool(outside.separating @ [0.0, 1.0, 0.0] > 0)
+        (False, True)
+        """
+        from mechmanip.convex.cones import ConeMembership, cone_contains
+
+        w = as_vector(wrench, 3, name="wrench")
+        tol = self._tolerance(w, atol)
+        if self.generators.shape[0] == 0:  # the cone {0}
+            size = float(np.linalg.norm(w))
+            sep = None if size <= tol else frozen_copy(w / size + 0.0)
+            result = ConeMembership(sep is None, frozen_copy(np.zeros(0)), sep, size)
+        else:
+            unit, norms = self._unit_generators()
+            # unit generators: cone_contains's tolerance atol * max(1, |w|) is then ``tol``
+            found = cone_contains(unit, w, atol=1e3 * atol)
+            x = np.maximum(found.multipliers, 0.0) / norms + 0.0
+            res = float(np.linalg.norm(self.generators.T @ x - w))
+            result = ConeMembership(found.holds, frozen_copy(x), found.separating, res)
+        if not self.check_membership(w, result, atol=atol):
+            raise CertificateError(
+                f"mode {self.mode!r}: the wrench-cone membership certificate fails its re-check"
+            )
+        return result
+
+    def check_membership(
+        self, wrench: ArrayLike, membership: ConeMembership, *, atol: float = MODE_ATOL
+    ) -> bool:
+        """Re-check a membership certificate of ``wrench`` in NumPy.
+
+        With ``tol = 1e3 * atol * max(1, |w|)`` and the generators ``g_i`` scaled to
+        unit length: a claim of membership needs multipliers ``x >= 0`` (one per
+        generator) with ``|generators.T @ x - w| <= 10 tol`` (the slack of
+        :func:`~mechmanip.convex.cones.cone_contains`'s linear-programming fallback);
+        a claim of non-membership needs a non-zero finite ``s`` whose unit
+        direction has ``g_i . s <= sqrt(3) tol`` and ``s . w > 0``.
+
+        Parameters
+        ----------
+        wrench : array_like, shape (3,)
+        membership : mechmanip.convex.cones.ConeMembership
+            A certificate, e.g. from :meth:`membership`.
+        atol : float
+
+        Returns
+        -------
+        bool
+            Whether the certificate proves its claim.
+
+        Examples
+        --------
+        >>> import dataclasses
+        >>> from mechmanip.contact import Contact
+        >>> body = PlanarBody(1.0, 1.0, [Contact([0, -1], [0, 1], mu=1.0)])
+        >>> cone = mode_wrench_cone(body, "f")
+        >>> m = cone.membership([0.0, 1.0, 0.0])
+        >>> cone.check_membership([0.0, 1.0, 0.0], m)
+        True
+        >>> cone.check_membership([0.0, 1.0, 0.0], dataclasses.replace(m, holds=True))
+        False
+        """
+        w = as_vector(wrench, 3, name="wrench")
+        tol = self._tolerance(w, atol)
+        k = self.generators.shape[0]
+        if membership.holds:
+            x = np.asarray(membership.multipliers, dtype=np.float64)
+            if x.shape != (k,) or not np.all(np.isfinite(x)) or (k and float(x.min()) < 0.0):
+                return False
+            fit = self.generators.T @ x if k else np.zeros(3)
+            return bool(float(np.linalg.norm(fit - w)) <= 10.0 * tol)
+        if membership.separating is None:
+            return False
+        s = np.asarray(membership.separating, dtype=np.float64)
+        if s.shape != (3,) or not np.all(np.isfinite(s)) or not np.any(s):
+            return False
+        s = s / float(np.linalg.norm(s))
+        if k and float((self._unit_generators()[0] @ s).max()) > math.sqrt(3.0) * tol:
+            return False
+        return bool(float(s @ w) > 0.0)
+
     def contains(self, wrench: ArrayLike, *, atol: float = MODE_ATOL) -> bool:
         """Whether ``wrench`` is a non-negative combination of the generators (closure).
+
+        The decision of :meth:`membership`, whose certificate has been re-checked.
 
         Examples
         --------
@@ -1015,14 +1145,7 @@ class ModeWrenchCone(ArrayValue):
         >>> mode_wrench_cone(body, "f").contains([0.5, -1.0, 0.0])
         True
         """
-        from scipy.optimize import nnls
-
-        w = as_vector(wrench, 3, name="wrench")
-        if self.generators.shape[0] == 0:
-            return bool(np.linalg.norm(w) <= atol)
-        g = self.generators / np.linalg.norm(self.generators, axis=1)[:, None]
-        _, resid = nnls(g.T, w)
-        return bool(resid <= 1e3 * atol * max(1.0, float(np.linalg.norm(w))))
+        return self.membership(wrench, atol=atol).holds
 
 
 def mode_wrench_cone(

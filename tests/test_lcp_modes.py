@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 
@@ -10,7 +11,8 @@ import pytest
 import sympy as sp
 
 from mechmanip.contact import Contact
-from mechmanip.errors import ValidationError
+from mechmanip.convex.cones import ConeMembership
+from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.lcp.lemke import all_lcp_solutions
 from mechmanip.lcp.modes import (
     DynamicsStatus,
@@ -479,3 +481,116 @@ def test_random_single_contacts_at_rest_sliding_or_separating_agree_with_a_close
         kinds[kind] = kinds.get(kind, 0) + 1
         answers.add(got.status)
     assert min(kinds.values()) > 50 and len(answers) == 3  # unique, indeterminate, inconsistent
+
+
+# -- certificates of wrench-cone membership ------------------------------------------
+
+
+def _check_certificate_by_hand(g: np.ndarray, w: np.ndarray, m: ConeMembership) -> None:
+    """The certificate's inequalities, written out again (Farkas's lemma)."""
+    scale = max(1.0, float(np.linalg.norm(w)))
+    if m.holds:
+        assert m.separating is None
+        assert m.multipliers.shape == (g.shape[0],) and np.all(m.multipliers >= 0.0)
+        np.testing.assert_allclose(g.T @ m.multipliers, w, atol=1e-5 * scale)
+    else:
+        assert m.separating is not None
+        s = m.separating
+        np.testing.assert_allclose(np.linalg.norm(s), 1.0, atol=1e-12)
+        unit = g / np.linalg.norm(g, axis=1)[:, None]
+        assert float((unit @ s).max()) <= 2e-6 * scale  # no generator has a part along s
+        assert float(s @ w) > 0.0  # ... but the wrench has
+
+
+def test_wrench_cone_certificates_agree_with_solve_mode_on_random_bodies() -> None:
+    """Every mode of random bodies (1-3 contacts, some frictionless): the certified
+    membership agrees with the mode's linear programme, and the certificate holds."""
+    rng = np.random.default_rng(11)
+    counts = {True: 0, False: 0}
+    for trial in range(12):
+        k = 1 + trial % 3
+        contacts = _random_contacts(rng, k, mu=0.0 if trial % 4 == 3 else None)
+        com = rng.uniform(-0.5, 0.5, 2)
+        body = PlanarBody(rng.uniform(0.5, 2.0), rng.uniform(0.2, 2.0), contacts, com=com)
+        arr = contact_mode_arrangement(body.contacts)
+        for mode in sorted({*arr.modes, "f" * k}):
+            cone = mode_wrench_cone(body, mode, arrangement=arr)
+            g = cone.generators
+            for _ in range(8):
+                w = rng.normal(size=3)
+                if rng.random() < 0.5:  # a generic point inside
+                    w = g.T @ rng.exponential(size=g.shape[0])
+                m = cone.membership(w)
+                assert m.holds == solve_mode(body, mode, w).consistent, (trial, mode, w)
+                assert cone.contains(w) == m.holds
+                assert cone.check_membership(w, m)
+                _check_certificate_by_hand(g, w, m)
+                counts[m.holds] += 1
+    assert min(counts.values()) > 150  # both kinds of certificate are exercised
+
+
+def test_tampered_wrench_cone_certificates_fail_the_check() -> None:
+    body = allen_wrench().planar_body("corner")
+    cone = mode_wrench_cone(body, "rsrs")
+    g = cone.generators
+    inside = g.T @ np.array([1.0, 0.5, 2.0])
+    outside = -inside
+    m_in, m_out = cone.membership(inside), cone.membership(outside)
+    assert m_in.holds and not m_out.holds
+    assert cone.check_membership(inside, m_in) and cone.check_membership(outside, m_out)
+    x, s = m_in.multipliers, m_out.separating
+    assert s is not None
+    tampered = [
+        (inside, dataclasses.replace(m_in, holds=False)),  # no separating direction
+        (inside, dataclasses.replace(m_in, multipliers=x * 1.5)),  # the wrong combination
+        (inside, dataclasses.replace(m_in, multipliers=x[:-1])),  # the wrong length
+        (inside, dataclasses.replace(m_in, multipliers=x - 2 * x.max() * np.eye(3)[0])),
+        (inside, dataclasses.replace(m_in, multipliers=np.full(3, np.nan))),
+        (outside, dataclasses.replace(m_out, holds=True)),  # zero multipliers do not fit
+        (outside, dataclasses.replace(m_out, separating=-s)),  # s . w < 0
+        (outside, dataclasses.replace(m_out, separating=np.zeros(3))),
+        (outside, dataclasses.replace(m_out, separating=g[0] / np.linalg.norm(g[0]))),
+        (inside, m_out),  # a certificate for another wrench
+    ]
+    for w, m in tampered:
+        assert not cone.check_membership(w, m)
+
+
+def test_wrench_cone_membership_reports_a_failed_certificate_as_a_solver_failure(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import mechmanip.convex.cones as cones
+
+    body = allen_wrench().planar_body("corner")
+    cone = mode_wrench_cone(body, "ssrr")
+    w = cone.generators.T @ np.ones(cone.generators.shape[0])
+    honest = cones.cone_contains
+
+    def lying(*args: object, **kwargs: object) -> ConeMembership:
+        m = honest(*args, **kwargs)  # type: ignore[arg-type]
+        return dataclasses.replace(m, holds=not m.holds, separating=np.array([1.0, 0.0, 0.0]))
+
+    monkeypatch.setattr(cones, "cone_contains", lying)
+    with pytest.raises(CertificateError):
+        cone.membership(w)
+    with pytest.raises(CertificateError):
+        cone.contains(w)
+
+
+def test_wrench_cone_membership_edge_cases() -> None:
+    # zero friction: the static cone of one floor contact is the ray of the negated normal,
+    # with the pure rotations about the contact point (the "f" cells) added
+    body = PlanarBody(1.0, 1.0, [Contact([0.0, -1.0], [0.0, 1.0], mu=0.0)])
+    cone = mode_wrench_cone(body, "f")
+    zero = cone.membership([0.0, 0.0, 0.0])  # the apex
+    assert zero.holds and np.all(zero.multipliers == 0.0)
+    sideways = cone.membership([0.3, -1.0, 0.3])  # a sideways push needs friction ...
+    assert not sideways.holds and not solve_mode(body, "f", [0.3, -1.0, 0.3]).consistent
+    _check_certificate_by_hand(cone.generators, np.array([0.3, -1.0, 0.3]), sideways)
+    # ... and a tiny one too: the decision is relative to the load, certified either way
+    tiny = np.array([0.0, -1.0, 0.0]) * 1e-9
+    assert cone.membership(tiny).holds and cone.check_membership(tiny, cone.membership(tiny))
+    with pytest.raises(ValidationError):
+        cone.membership([1.0, 0.0])
+    with pytest.raises(ValidationError):
+        cone.membership([np.nan, 0.0, 0.0])
