@@ -38,6 +38,7 @@ Examples
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -599,7 +600,7 @@ def stable_pushing_region(
     center: ArrayLike | None = None,
     radius: float | None = None,
     extent: float | None = None,
-    samples: int = 400,
+    samples: int | None = None,
 ) -> StablePushingRegion:
     """The rotation centres of stable edge-edge pushing (section 7.3, figure 7.19).
 
@@ -620,6 +621,21 @@ def stable_pushing_region(
     inside the friction cone and the line through the centre of friction
     along it crosses the open contact segment (theorem 6.1).
 
+    Condition 3 is exact, with no sampling of the contact: let
+    ``p(t) = p0 + t (p1 - p0)``, ``u(t) = p(t) - c`` and ``y = x - c`` for a
+    centre ``x``. The strip of ``p(t)`` is ``g1(t) >= 0`` and ``g2(t) >= 0``
+    with ``g1(t) = y . u(t) + a^2`` (Peshkin's tip line), linear in ``t``, and
+    ``g2(t) = |u(t)|^2 / 2 - y . u(t)`` (the bisector), a convex quadratic.
+    Let ``x`` be outside both end strips. If ``g1 < 0`` at both ends it is
+    negative on all of ``[0, 1]``; if ``g1 >= 0`` at both ends then ``g2 < 0``
+    at both ends, hence on ``[0, 1]`` by convexity: no interior strip holds
+    ``x``. Otherwise ``g1`` changes sign at a unique ``t*`` in ``(0, 1)``, and
+    there ``g2(t*) = |u(t*)|^2 / 2 + a^2 > 0``: ``x`` is in the strip of
+    ``p(t*)``. So condition 3 holds exactly when ``x`` is beyond Peshkin's
+    line of one end and beyond the bisector of the other (figure 7.18: two
+    wedges swept by the rotating tip line). The code keeps exactly these
+    cells and re-checks the witness ``t*`` at a point of every piece.
+
     Parameters
     ----------
     contact_segment : array_like, shape (2, 2)
@@ -638,8 +654,14 @@ def stable_pushing_region(
         region vertex from ``center``.
     extent : float, optional
         Half-size of the clipping square; default ``50 * radius``.
-    samples : int
-        Points of the contact used to test condition 3's "some interior point".
+    samples : int, optional
+        Deprecated and ignored (a ``DeprecationWarning`` is issued): condition
+        3 once tested this many points of the contact; it is now exact.
+
+    Raises
+    ------
+    CertificateError
+        If a kept piece fails the re-check of its no-roll witness ``t*``.
 
     Examples
     --------
@@ -660,6 +682,13 @@ def stable_pushing_region(
     big = 50.0 * a if extent is None else as_positive(extent, name="extent")
     if float(np.linalg.norm(seg[1] - seg[0])) <= GEOMETRY_ATOL:
         raise ValidationError("Expected a contact segment of positive length")
+    if samples is not None:
+        warnings.warn(
+            "stable_pushing_region(samples=...) is deprecated and ignored: the no-roll "
+            "condition is computed exactly",
+            DeprecationWarning,
+            stacklevel=2,
+        )
     t = _perp(n)
     phi = math.atan(m)
     d_left = n * math.cos(phi) + t * math.sin(phi)
@@ -674,10 +703,10 @@ def stable_pushing_region(
         strips.append((u, -(a**2) + base, 0.5 * float(u @ u) + base))
     box = c + big * np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])
     pieces: list[tuple[int, FloatArray]] = []
-    ts = (np.arange(samples) + 0.5) / samples
-    interior = seg[0] + ts[:, None] * (seg[1] - seg[0])
     min_area = 1e-12 * big * big
-    for sign in (1, -1):
+    # an end at the centre of friction: its strip -a^2 <= 0 <= 0 is the whole plane
+    degenerate = min(float(np.linalg.norm(v - c)) for v in seg) <= GEOMETRY_ATOL * max(1.0, a)
+    for sign in () if degenerate else (1, -1):
         base_poly = box
         for v in seg:
             # condition 1 at the end v: the pusher turning about s with this sign
@@ -689,6 +718,10 @@ def stable_pushing_region(
         if _poly_area(base_poly) <= min_area:
             continue
         for mask in range(1 << len(strips)):
+            # roll (condition 3, exact; see the docstring): beyond Peshkin's tip line
+            # (bit 1) at one end of the contact and beyond the bisector (bit 0) at the other
+            if (mask >> 2 & 1) == (mask >> 3 & 1):
+                continue
             poly = base_poly
             for k, (d, lo, hi) in enumerate(strips):
                 poly = _clip(poly, d, lo) if mask >> k & 1 else _clip(poly, -d, -hi)
@@ -705,17 +738,46 @@ def stable_pushing_region(
                 cosang = abs(float(ln @ n))
                 if cosang <= math.cos(phi):
                     continue
-            # roll: inside the Peshkin-bisector strip of some interior contact point
-            u = interior - c
-            sval = (probe - c) @ u.T
-            ok = (sval >= -(a**2)) & (sval <= 0.5 * np.einsum("ij,ij->i", u, u))
-            if not np.any(ok):
-                continue
+            # roll: re-check the witness, an interior contact point whose strip holds probe
+            if _roll_witness(probe, seg, c, a) is None:
+                raise CertificateError(
+                    "A no-roll cell has no interior contact point whose strip contains it"
+                )
             pieces.append((sign, frozen_copy(poly)))
     trans = _stable_translations(seg, n, phi, c)
     return StablePushingRegion(
         tuple(pieces), trans, frozen_copy(seg), frozen_copy(n), m, frozen_copy(c + 0.0), big
     )
+
+
+def _roll_witness(
+    x: FloatArray, seg: FloatArray, c: FloatArray, a: float, *, rtol: float = 1e-9
+) -> float | None:
+    """The ``t*`` in ``(0, 1)`` whose Peshkin-bisector strip holds ``x``, if ``x`` is
+    outside both end strips and some interior strip holds it (else None).
+
+    ``t*`` is the root of the linear ``g1(t) = (x - c) . u(t) + a^2``; the strip
+    holds ``x`` there when ``g2(t*) = |u(t*)|^2 / 2 - (x - c) . u(t*) >= 0``,
+    which is re-evaluated here rather than assumed.
+    """
+    y = x - c
+    u0, u1 = seg[0] - c, seg[1] - c
+    tol = rtol * max(1.0, a * a, float(np.linalg.norm(y)) * a)
+
+    def inside(u: FloatArray) -> bool:
+        s = float(y @ u)
+        return bool(-(a**2) - tol <= s <= 0.5 * float(u @ u) + tol)
+
+    if inside(u0) or inside(u1):
+        return None
+    g0, g1 = float(y @ u0) + a**2, float(y @ u1) + a**2
+    if (g0 < 0) == (g1 < 0):
+        return None
+    ts = g0 / (g0 - g1)
+    if not 0.0 < ts < 1.0:
+        return None
+    u = u0 + ts * (u1 - u0)
+    return ts if 0.5 * float(u @ u) - float(y @ u) >= -tol else None
 
 
 def _polygon_centroid(poly: FloatArray) -> FloatArray:
