@@ -79,7 +79,7 @@ import enum
 import itertools
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -354,20 +354,32 @@ def contact_mode_arrangement(
     jn, jr = _rows(cs, np.zeros(2))
     funcs = np.vstack((jn, jr))
     funcs = funcs / np.linalg.norm(funcs, axis=1)[:, None]
-    k = len(cs)
     planes = _distinct_planes(funcs, atol)
+    verts = _arrangement_vertices(planes, atol)
+    arcs = _arrangement_arcs(planes, verts, atol)
+    regions = _arrangement_regions(planes, arcs)
+    found = _cells_by_sign(funcs, planes, (verts, [a for a, _ in arcs], regions), atol)
+    counts = [sum(1 for d, _ in found.values() if d == dim) for dim in (0, 1, 2)]
+    cells = _feasible_cells(found, len(cs))
+    return ContactModeArrangement(cs, tuple(cells), counts[0], counts[1], counts[2])
 
-    def sign_vector(x: FloatArray) -> tuple[int, ...]:
-        return _signs(funcs @ x, atol)
 
-    # vertices: pairs of planes meet in two antipodal unit twists
+def _arrangement_vertices(planes: FloatArray, atol: float) -> list[FloatArray]:
+    """The vertices on the sphere of unit twists: pairs of planes meet in two antipodal points."""
     verts: list[FloatArray] = []
     for a, b in itertools.combinations(range(planes.shape[0]), 2):
         d = _unit(np.cross(planes[a], planes[b]))
         for x in (d, -d):
             if all(np.linalg.norm(x - y) > 1e3 * atol for y in verts):
                 verts.append(x)
-    # arcs: midpoints between consecutive vertices on each circle
+    return verts
+
+
+def _arrangement_arcs(
+    planes: FloatArray, verts: list[FloatArray], atol: float
+) -> list[tuple[FloatArray, int]]:
+    """A point inside each arc (the midpoint between consecutive vertices on each plane's
+    great circle), with the index of its plane."""
     arcs: list[tuple[FloatArray, int]] = []
     for j, h in enumerate(planes):
         u1 = _unit(np.cross(h, np.eye(3)[int(np.argmin(np.abs(h)))]))
@@ -379,36 +391,63 @@ def contact_mode_arrangement(
             a1 = angles[(i + 1) % angles.shape[0]] + (2 * math.pi if i + 1 == len(angles) else 0)
             mid = 0.5 * (a0 + a1)
             arcs.append((math.cos(mid) * u1 + math.sin(mid) * u2, j))
-    # regions: step off each arc to both sides, by less than the distance to other circles
+    return arcs
+
+
+def _arrangement_regions(
+    planes: FloatArray, arcs: list[tuple[FloatArray, int]]
+) -> list[FloatArray]:
+    """A point of the region on either side of each arc: a step off the arc's plane by less
+    than the distance to the other planes."""
     regions: list[FloatArray] = []
     for x, j in arcs:
         others = np.abs(np.delete(planes, j, axis=0) @ x)
         eps = 0.5 * min(float(others.min()) if others.size else 1.0, 1.0)
         regions.extend(_unit(x + s * eps * planes[j]) for s in (1.0, -1.0))
+    return regions
 
-    # Sign vectors name the cells, except that when every plane contains one line (a single
-    # contact point) its two ends have the same signs: the side of that line's direction
-    # tells them apart.
+
+def _cells_by_sign(
+    funcs: FloatArray,
+    planes: FloatArray,
+    points: tuple[list[FloatArray], list[FloatArray], list[FloatArray]],
+    atol: float,
+) -> dict[tuple[int, ...], tuple[int, FloatArray]]:
+    """One representative ``(dimension, twist)`` per sign vector of ``funcs``, lowest
+    dimension first, from the vertices, arc points and region points ``points``.
+
+    Sign vectors name the cells, except that when every plane contains one line (a single
+    contact point) its two ends have the same signs: the side of that line's direction
+    tells them apart (an extra sign).
+    """
     common = _unit(np.cross(planes[0], planes[1]))
     essential = bool(np.abs(planes @ common).max() > 1e3 * atol)
     found: dict[tuple[int, ...], tuple[int, FloatArray]] = {}
-    for dim, pts in ((0, verts), (1, [a for a, _ in arcs]), (2, regions)):
+    for dim, pts in enumerate(points):
         for x in pts:
             extra = () if essential else _signs(np.array([common @ x]), 1e3 * atol)
-            found.setdefault(sign_vector(x) + extra, (dim, x))
-    counts = [sum(1 for d, _ in found.values() if d == dim) for dim in (0, 1, 2)]
+            found.setdefault(_signs(funcs @ x, atol) + extra, (dim, x))
+    return found
+
+
+def _mode_of_signs(sn: Sequence[int], st: Sequence[int]) -> str:
+    """The mode string of the signs of the normal and right-tangential speeds."""
+    return "".join(
+        "p" if a < 0 else "s" if a > 0 else "r" if b > 0 else "l" if b < 0 else "f"
+        for a, b in zip(sn, st, strict=True)
+    )
+
+
+def _feasible_cells(found: dict[tuple[int, ...], tuple[int, FloatArray]], k: int) -> list[ModeCell]:
+    """The cells without a penetrating contact, regions first, each with the rays of its
+    closure: the representatives of the cells on its boundary (signs zero or its own)."""
     items = list(found.items())
     cells: list[ModeCell] = []
     for sig, (dim, x) in sorted(items, key=lambda kv: -kv[1][0]):
-        s = np.array(sig[: 2 * k])
-        sn, st = s[:k], s[k:]
-        mode = "".join(
-            "p" if a < 0 else "s" if a > 0 else "r" if b > 0 else "l" if b < 0 else "f"
-            for a, b in zip(sn, st, strict=True)
-        )
+        own = sig[: 2 * k]
+        mode = _mode_of_signs(own[:k], own[k:])
         if "p" in mode:
             continue
-        own = sig[: 2 * k]
         rays = (
             [x]
             if dim == 0
@@ -420,7 +459,7 @@ def contact_mode_arrangement(
             ]
         )
         cells.append(ModeCell(mode, dim, frozen_copy(x), frozen_copy(np.array(rays))))
-    return ContactModeArrangement(cs, tuple(cells), counts[0], counts[1], counts[2])
+    return cells
 
 
 # ---------------------------------------------------------------------------
@@ -631,18 +670,12 @@ def _options(
     return out
 
 
-def _program(
-    body: PlanarBody, mode: str, wc: FloatArray, omega: float, r: FloatArray, opts: list[str]
-) -> _Program:
-    k = len(body.contacts)
-    cols: list[FloatArray] = []  # force directions (world) of the force variables, with contact
+def _force_columns(body: PlanarBody, mode: str) -> tuple[list[FloatArray], list[int]]:
+    """World directions of the force variables and the contact each belongs to: one
+    friction-cone edge (opposing the sliding) for ``l``/``r``, the normal and right tangent
+    for ``f``, none for ``s``."""
+    cols: list[FloatArray] = []
     owner: list[int] = []
-    eq: list[FloatArray] = []
-    beq: list[float] = []
-    ge: list[FloatArray] = []
-    bge: list[float] = []
-    gt: list[FloatArray] = []
-    bgt: list[float] = []
     for i, (ct, letter) in enumerate(zip(body.contacts, mode, strict=True)):
         n, tr = ct.normal, _right(ct.normal)
         if letter in "lr":
@@ -651,67 +684,118 @@ def _program(
         elif letter == "f":
             cols.extend((n, tr))
             owner.extend((i, i))
-    nf = len(cols)
-    size = 3 + nf
+    return cols, owner
 
-    def acc_row(i: int, d: FloatArray) -> tuple[FloatArray, float]:
-        """Row and constant of the contact point's acceleration along ``d``."""
-        row = np.zeros(size)
-        row[:3] = [d[0], d[1], r[i, 0] * d[1] - r[i, 1] * d[0]]
-        return row, -(omega**2) * float(d @ r[i])
 
-    # Newton: m a - sum f = F; I alpha - sum r x f = N
-    newton = np.zeros((3, size))
+@dataclass(slots=True)
+class _Rows:
+    """The rows of a :class:`_Program` as they are collected, in ``x = (a_c, forces)``."""
+
+    size: int
+    eq: list[FloatArray] = field(default_factory=list)
+    beq: list[float] = field(default_factory=list)
+    ge: list[FloatArray] = field(default_factory=list)
+    bge: list[float] = field(default_factory=list)
+    gt: list[FloatArray] = field(default_factory=list)
+    bgt: list[float] = field(default_factory=list)
+
+    def unit(self, j: int, value: float = 1.0) -> FloatArray:
+        """The row selecting force variable ``j`` (times ``value``)."""
+        row = np.zeros(self.size)
+        row[3 + j] = value
+        return row
+
+    def program(self, fmap: FloatArray) -> _Program:
+        def arr(rows: list[FloatArray]) -> FloatArray:
+            return np.array(rows).reshape(len(rows), self.size)
+
+        return _Program(
+            arr(self.eq), np.array(self.beq), arr(self.ge), np.array(self.bge),
+            arr(self.gt), np.array(self.bgt), fmap,
+        )  # fmt: skip
+
+
+def _acceleration_row(
+    size: int, r: FloatArray, omega: float, d: FloatArray
+) -> tuple[FloatArray, float]:
+    """Row and constant of the acceleration along ``d`` of the body point at offset ``r``
+    from the centre of mass: ``d . (a_c + alpha k x r - omega^2 r)`` (eq. 8.114)."""
+    row = np.zeros(size)
+    row[:3] = [d[0], d[1], r[0] * d[1] - r[1] * d[0]]
+    return row, -(omega**2) * float(d @ r)
+
+
+def _newton_rows(
+    body: PlanarBody, cols: list[FloatArray], owner: list[int], r: FloatArray
+) -> FloatArray:
+    """Newton-Euler about the centre of mass: ``m a - sum f = F``, ``I alpha - sum r x f = N``."""
+    newton = np.zeros((3, 3 + len(cols)))
     newton[:, :3] = np.diag([body.mass, body.mass, body.inertia])
     for j, (d, i) in enumerate(zip(cols, owner, strict=True)):
         newton[:, 3 + j] = -_wrench(r[i], d)
-    eq.extend(newton)
-    beq.extend(wc)
+    return newton
+
+
+def _sliding_rows(
+    rows: _Rows, ct: Contact, letter: str, j: int, r: FloatArray, omega: float, resting: bool
+) -> None:
+    """``l``/``r`` with force variable ``j``: zero normal acceleration, ``fn >= 0``, and, when
+    starting to slide from rest, tangential acceleration strictly in the sliding direction."""
+    n, tr = ct.normal, _right(ct.normal)
+    rn, cn = _acceleration_row(rows.size, r, omega, n)
+    rows.eq.append(rn)
+    rows.beq.append(-cn)
+    rows.ge.append(rows.unit(j))
+    rows.bge.append(0.0)
+    if resting:
+        rt, ctt = _acceleration_row(rows.size, r, omega, tr if letter == "r" else -tr)
+        rows.gt.append(rt)
+        rows.bgt.append(-ctt)
+
+
+def _fixed_rows(rows: _Rows, ct: Contact, j: int, r: FloatArray, omega: float) -> None:
+    """``f`` with force variables ``j`` (normal) and ``j + 1`` (right tangent): zero contact
+    acceleration and the force in the friction cone, ``|ft| <= mu fn``, ``fn >= 0``."""
+    n, tr = ct.normal, _right(ct.normal)
+    rn, cn = _acceleration_row(rows.size, r, omega, n)
+    rt, ctt = _acceleration_row(rows.size, r, omega, tr)
+    rows.eq.extend((rn, rt))
+    rows.beq.extend((-cn, -ctt))
+    for sgn in (1.0, -1.0):
+        row = rows.unit(j, ct.mu)
+        row[3 + j + 1] = -sgn
+        rows.ge.append(row)
+        rows.bge.append(0.0)
+    rows.ge.append(rows.unit(j))
+    rows.bge.append(0.0)
+
+
+def _program(
+    body: PlanarBody, mode: str, wc: FloatArray, omega: float, r: FloatArray, opts: list[str]
+) -> _Program:
+    """The mode's linear conditions (section 8.8): Newton-Euler, then each contact's rows."""
+    k = len(body.contacts)
+    cols, owner = _force_columns(body, mode)
+    rows = _Rows(3 + len(cols))
+    rows.eq.extend(_newton_rows(body, cols, owner, r))
+    rows.beq.extend(wc)
     j = 0
     for i, (ct, letter) in enumerate(zip(body.contacts, mode, strict=True)):
-        n, tr = ct.normal, _right(ct.normal)
-        rn, cn = acc_row(i, n)
         if letter == "s":
             if opts[i] != "s":  # in touch: it must accelerate away
-                gt.append(rn)
-                bgt.append(-cn)
-            continue
-        if letter in "lr":
-            eq.append(rn)
-            beq.append(-cn)
-            row = np.zeros(size)
-            row[3 + j] = 1.0
-            ge.append(row)
-            bge.append(0.0)
-            if opts[i] == "slrf":  # starting to slide from rest
-                rt, ctt = acc_row(i, tr if letter == "r" else -tr)
-                gt.append(rt)
-                bgt.append(-ctt)
+                rn, cn = _acceleration_row(rows.size, r[i], omega, ct.normal)
+                rows.gt.append(rn)
+                rows.bgt.append(-cn)
+        elif letter in "lr":
+            _sliding_rows(rows, ct, letter, j, r[i], omega, resting=opts[i] == "slrf")
             j += 1
-            continue
-        # fixed
-        rt, ctt = acc_row(i, tr)
-        eq.extend((rn, rt))
-        beq.extend((-cn, -ctt))
-        for sgn in (1.0, -1.0):
-            row = np.zeros(size)
-            row[3 + j] = ct.mu
-            row[3 + j + 1] = -sgn
-            ge.append(row)
-            bge.append(0.0)
-        row = np.zeros(size)
-        row[3 + j] = 1.0
-        ge.append(row)
-        bge.append(0.0)
-        j += 2
-    fmap = np.zeros((k, 2, nf))
+        else:
+            _fixed_rows(rows, ct, j, r[i], omega)
+            j += 2
+    fmap = np.zeros((k, 2, len(cols)))
     for jj, (d, i) in enumerate(zip(cols, owner, strict=True)):
         fmap[i, :, jj] = d
-
-    def arr(rows: list[FloatArray]) -> FloatArray:
-        return np.array(rows).reshape(len(rows), size)
-
-    return _Program(arr(eq), np.array(beq), arr(ge), np.array(bge), arr(gt), np.array(bgt), fmap)
+    return rows.program(fmap)
 
 
 def _check_mode(body: PlanarBody, mode: str) -> str:
