@@ -57,7 +57,10 @@ produce a mode are ``D a - c`` with ``a`` one of the mode's acceleration twists
 combination of the mode's contact wrenches: a convex cone
 (:func:`mode_wrench_cone`), whose force duals are the convex hull of the
 acceleration centres' duals and the negated contact forces' duals (eq. 8.141,
-figure 8.9).
+figure 8.9). Membership in the cone (:meth:`ModeWrenchCone.membership`) is decided
+by :func:`mechmanip.convex.cones.cone_contains` and carries a certificate either
+way, re-checked before it is returned: non-negative multipliers of the generators,
+or a separating twist that no generator has a positive part along.
 
 Examples
 --------

@@ -566,8 +566,8 @@ def test_wrench_cone_membership_reports_a_failed_certificate_as_a_solver_failure
     w = cone.generators.T @ np.ones(cone.generators.shape[0])
     honest = cones.cone_contains
 
-    def lying(*args: object, **kwargs: object) -> ConeMembership:
-        m = honest(*args, **kwargs)  # type: ignore[arg-type]
+    def lying(generators: np.ndarray, v: np.ndarray, *, atol: float) -> ConeMembership:
+        m = honest(generators, v, atol=atol)
         return dataclasses.replace(m, holds=not m.holds, separating=np.array([1.0, 0.0, 0.0]))
 
     monkeypatch.setattr(cones, "cone_contains", lying)
