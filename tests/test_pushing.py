@@ -539,3 +539,185 @@ def test_simulation_without_contact_leaves_the_slider() -> None:
     assert traj.modes == ("",) and np.allclose(traj.slider_poses, 0.0)
     with pytest.raises(ShapeError):
         simulate_pushing(SQUARE, s, [[0.0, 0.0, 0.0]], 0.3)
+
+
+# --- the exact no-roll condition vs brute force (issue #5) ----------------------
+
+
+def _brute_stable(
+    xs: np.ndarray,
+    sign: int,
+    seg: np.ndarray,
+    n: np.ndarray,
+    mu: float,
+    region: np.ndarray,
+    c: np.ndarray,
+    a: float,
+    contacts: int = 10_000,
+    directions: int = 1440,
+) -> np.ndarray:
+    """Figure 7.19's three conditions by brute force, for centres ``xs`` turning ``sign``.
+
+    1. both contact ends move into the slider; 2. no slip: the lines through
+    ``x`` that meet the region have normals (the force directions whose strips
+    hold ``x``, sampled at ``directions`` angles) all strictly inside the
+    friction cone (also those through each vertex), and neither cone edge's strip
+    holds ``x``; 3. no roll: the
+    Peshkin-bisector strips of the ends do not hold ``x`` and the strip of one
+    of ``contacts`` evenly spread interior points does.
+    """
+    out = np.ones(len(xs), dtype=bool)
+    for v in seg:  # rotation sign about x moves v by sign * perp(v - x)
+        r = v - xs
+        out &= sign * (r[:, 0] * n[1] - r[:, 1] * n[0]) > 0
+    phi = math.atan(mu)
+
+    def in_strip(d: np.ndarray) -> np.ndarray:  # d: (k, 2); returns (len(xs), k)
+        proj = region @ d.T
+        s = xs @ d.T
+        return (s >= proj.min(0)) & (s <= proj.max(0))
+
+    t = np.array([-n[1], n[0]])
+    edges = np.array([n * math.cos(phi) + t * math.sin(phi), n * math.cos(phi) - t * math.sin(phi)])
+    out &= ~in_strip(edges).any(axis=1)
+    ang = np.arange(directions) * math.pi / directions
+    dirs = np.stack([np.cos(ang), np.sin(ang)], axis=1)
+    inside_cone = np.abs(dirs @ n) > math.cos(phi)
+    out &= ~(in_strip(dirs) & ~inside_cone).any(axis=1)
+    # and the lines through x and each vertex (they meet the region; the extreme
+    # ones bound the set of such lines, however narrow it is seen from far away)
+    for r in region:
+        w = xs - r
+        k = np.hypot(w[:, 0], w[:, 1])
+        out &= np.abs(w[:, 0] * n[0] + w[:, 1] * n[1]) < math.sin(phi) * k
+    ts = (np.arange(contacts) + 0.5) / contacts
+    us = seg[0] + ts[:, None] * (seg[1] - seg[0]) - c
+    half = 0.5 * np.einsum("ij,ij->i", us, us)
+    ends = seg - c
+    for lo in range(0, len(xs), 256):
+        y = xs[lo : lo + 256] - c
+        s = y @ us.T
+        some = ((s >= -(a**2)) & (s <= half)).any(axis=1)
+        se = y @ ends.T
+        at_end = ((se >= -(a**2)) & (se <= 0.5 * np.sum(ends**2, axis=1))).any(axis=1)
+        out[lo : lo + 256] &= some & ~at_end
+    return out
+
+
+def _boundary_distance(
+    xs: np.ndarray, seg: np.ndarray, n: np.ndarray, mu: float, region: np.ndarray, c, a
+) -> np.ndarray:
+    """Distance from each centre to the nearest line that bounds a condition."""
+    lines = [(np.array([n[1], -n[0]]), float(np.array([n[1], -n[0]]) @ v)) for v in seg]
+    phi = math.atan(mu)
+    t = np.array([-n[1], n[0]])
+    for d in (n * math.cos(phi) + t * math.sin(phi), n * math.cos(phi) - t * math.sin(phi)):
+        proj = region @ d
+        lines += [(d, float(proj.min())), (d, float(proj.max()))]
+    for v in seg:
+        u = v - c
+        k = float(np.linalg.norm(u))
+        lines += [(u / k, float(u @ c - a * a) / k), (u / k, float(u @ c + 0.5 * u @ u) / k)]
+    return np.min([np.abs(xs @ d - b) for d, b in lines], axis=0)
+
+
+def _random_convex(rng: np.random.Generator) -> np.ndarray:
+    pts = rng.normal(size=(int(rng.integers(3, 9)), 2)) * rng.uniform(0.5, 2.0, 2)
+    return pts[ConvexHull(pts).vertices]
+
+
+def _cases() -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray, float]]:
+    cases = [
+        ("rectangle", RECT, np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0]), 0.5),
+        ("brost", BROST, *_intermediate_edge(BROST), 0.5),
+    ]
+    rng = np.random.default_rng(5)
+    for k in range(8):
+        hull = _random_convex(rng)
+        i = int(rng.integers(len(hull)))
+        a, b = hull[i], hull[(i + 1) % len(hull)]
+        e = b - a
+        cases.append(
+            (
+                f"random-{k}",
+                hull,
+                np.array([a, b]),
+                np.array([-e[1], e[0]]) / np.linalg.norm(e),
+                float(rng.uniform(0.05, 1.2)),
+            )
+        )
+    return cases
+
+
+@pytest.mark.parametrize(("name", "region", "seg", "normal", "mu"), _cases())
+def test_stable_region_matches_dense_brute_force(
+    name: str, region: np.ndarray, seg: np.ndarray, normal: np.ndarray, mu: float
+) -> None:
+    """The exact region against brute force with 10^4 contact points and 1440 force
+    directions, on 2 x 2300 centres (1500 within 6 a, 800 within 45 a, 200 from the
+    region): they may disagree only within 1e-6 a of a bounding line, at most twice
+    per sense (measured: no disagreement in 50 000 classifications)."""
+    reg = stable_pushing_region(seg, normal, mu, region)
+    x, y = region[:, 0], region[:, 1]  # the area centroid (the default centre of friction)
+    cr = x * np.roll(y, -1) - np.roll(x, -1) * y
+    c = np.array([(x + np.roll(x, -1)) @ cr, (y + np.roll(y, -1)) @ cr]) / (3.0 * cr.sum())
+    assert np.allclose(reg.center, c)
+    a = float(np.max(np.linalg.norm(region - c, axis=1)))
+    rng = np.random.default_rng(sum(map(ord, name)))
+    near = c + rng.uniform(-6 * a, 6 * a, size=(1500, 2))
+    far = c + rng.uniform(-45 * a, 45 * a, size=(800, 2))
+    xs = np.vstack([near, far] + [p.euclidean[None] for p in reg.sample(200, seed=3)])
+    stable_total = 0
+    for sign in (1, -1):
+        brute = _brute_stable(xs, sign, seg, normal, mu, region, c, a)
+        exact = np.array(
+            [reg.contains(OrientedPoint.finite(float(x), float(y), sign=sign)) for x, y in xs]
+        )
+        differ = brute != exact
+        dist = _boundary_distance(xs, seg, normal, mu, region, c, a)
+        assert np.all(dist[differ] < 1e-6 * a), (name, sign, int(differ.sum()))
+        assert int(differ.sum()) <= 2, (name, sign, int(differ.sum()))
+        stable_total += int(exact.sum())
+    if reg.pieces:
+        assert stable_total >= 200  # the sampled centres at least: the test is not vacuous
+
+
+def test_stable_region_is_exact_far_from_the_slider() -> None:
+    """Far centres need contact points closer than 10^-4 apart: sampling would miss them.
+
+    400 sampled contact points once dropped every rotation piece of the rectangle
+    for ``extent=1e4``; 10^6 points still find the witnesses of these centres.
+    """
+    seg, normal = np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0])
+    reg = stable_pushing_region(seg, normal, 0.5, RECT, extent=1e4)
+    assert {s for s, _ in reg.pieces} == {1, -1}
+    centres = reg.sample(2000, seed=9)
+    far = [p for p in centres if np.linalg.norm(p.euclidean) > 3e3][:12]
+    assert len(far) == 12
+    a = math.sqrt(5.0)
+    for p in far:
+        brute = _brute_stable(
+            p.euclidean[None], p.sign, seg, normal, 0.5, RECT, np.zeros(2), a, contacts=10**6
+        )
+        assert brute[0]
+    # far centres that slip (33.7 deg off the tangent, past the 26.6 deg cone) or
+    # turn the wrong way (the ends would leave the pusher) are out, by brute force too
+    for x, y, sign in ((-3000.0, -2000.0, 1), (-3000.0, 40.0, -1)):
+        assert not reg.contains(OrientedPoint.finite(x, y, sign=sign))
+        assert not _brute_stable(np.array([[x, y]]), sign, seg, normal, 0.5, RECT, np.zeros(2), a)[
+            0
+        ]
+    assert reg.contains(OrientedPoint.finite(-3000.0, 40.0, sign=1))
+
+
+def test_stable_region_samples_is_deprecated_and_degenerate_end() -> None:
+    seg, normal = np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0])
+    with pytest.warns(DeprecationWarning, match="samples"):
+        old = stable_pushing_region(seg, normal, 0.5, RECT, samples=400)
+    new = stable_pushing_region(seg, normal, 0.5, RECT)
+    assert [s for s, _ in old.pieces] == [s for s, _ in new.pieces]
+    assert all(np.array_equal(p, q) for (_, p), (_, q) in zip(old.pieces, new.pieces, strict=True))
+    # a contact end at the centre of friction: its strip is the whole plane, no centre
+    # is outside it, so no rotation rolls safely
+    at_end = stable_pushing_region(seg, normal, 0.5, RECT, center=[-2.0, -1.0])
+    assert at_end.pieces == ()
