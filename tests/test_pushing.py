@@ -32,7 +32,7 @@ from mechmanip.convex.pushing import (
     vertical_strip_bound,
     voting_theorem,
 )
-from mechmanip.errors import ShapeError, ValidationError
+from mechmanip.errors import CertificateError, ShapeError, ValidationError
 from mechmanip.planar import OrientedPoint, twist_from_center
 
 SQUARE = np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])
@@ -721,3 +721,17 @@ def test_stable_region_samples_is_deprecated_and_degenerate_end() -> None:
     # is outside it, so no rotation rolls safely
     at_end = stable_pushing_region(seg, normal, 0.5, RECT, center=[-2.0, -1.0])
     assert at_end.pieces == ()
+
+
+def test_stable_region_rechecks_the_no_roll_witness(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The per-piece certificate is live: a witness that fails is an error."""
+    import mechmanip.convex.pushing as pushing
+
+    seg, normal = np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0])
+    reg = stable_pushing_region(seg, normal, 0.5, RECT)
+    for sign, poly in reg.pieces:  # the real witness exists at every vertex-mean too
+        t = pushing._roll_witness(poly.mean(axis=0), seg, np.zeros(2), math.sqrt(5.0))
+        assert t is not None and 0.0 < t < 1.0, sign
+    monkeypatch.setattr(pushing, "_roll_witness", lambda *args, **kwargs: None)
+    with pytest.raises(CertificateError, match="no-roll"):
+        stable_pushing_region(seg, normal, 0.5, RECT)
