@@ -632,19 +632,26 @@ class Simulator:
         parts: list[tuple[np.ndarray, ...]] = []
         for i, body in enumerate(self.bodies):
             offsets = self._world_points(i)
+            k = i * self.dof
+            # no point moves faster than |v| (1 + max |r|) at the free-flight velocity
+            reach = self.h * float(np.linalg.norm(v_star[k : k + self.dof]))
+            reach *= 1.0 + float(np.max(np.linalg.norm(offsets, axis=1), initial=0.0))
             for j, plane in enumerate(self.halfspaces):
                 n = plane.normal
-                r_all = offsets - body.radius * n
-                jn_all = self._rows(i, r_all, n[None, :])[:, 0, :]
+                g = gaps[i, : body.points.shape[0], j]
+                idx = np.nonzero(g <= self.activation + reach)[0]
+                if idx.size == 0:
+                    continue
+                r = offsets[idx] - body.radius * n
+                jn = self._rows(i, r, n[None, :])[:, 0, :]
                 # a point that would close its gap within this step (at the free-flight
                 # velocity) is a contact now, so fast bodies are caught before they
                 # penetrate (a later gap / h correction would throw them back out)
-                reach = self.activation + self.h * np.maximum(0.0, -(jn_all @ v_star))
-                idx = np.nonzero(gaps[i, : body.points.shape[0], j] <= reach)[0]
-                if idx.size == 0:
-                    continue
-                r = r_all[idx]
-                jn = jn_all[idx]
+                near = g[idx] <= self.activation + self.h * np.maximum(0.0, -(jn @ v_star))
+                if not np.all(near):
+                    idx, r, jn = idx[near], r[near], jn[near]
+                    if idx.size == 0:
+                        continue
                 target = gaps[i, idx, j] / self.h
                 if plane.restitution > 0.0:
                     un = jn @ v
