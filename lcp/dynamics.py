@@ -473,6 +473,12 @@ class Simulator:
         self._bases = [_tangents(p.normal, 0) for p in self.halfspaces]
         self._inertia_inverse = [np.linalg.inv(b.inertia) for b in self.bodies]
         self._pyramids = [_tangents(p.normal, pyramid) for p in self.halfspaces]
+        # per half-space: the normal, the tangent basis and the pyramid edges, stacked, so
+        # one Jacobian evaluation gives all three row blocks of a contact
+        self._directions = [
+            np.vstack((p.normal[None, :], t, e))
+            for p, t, e in zip(self.halfspaces, self._bases, self._pyramids, strict=True)
+        ]
         nb = len(self.bodies)
         self.position = np.zeros((nb, self.dim))
         self.angle = np.zeros(nb)  # planar
@@ -642,16 +648,17 @@ class Simulator:
                 idx = np.nonzero(g <= self.activation + reach)[0]
                 if idx.size == 0:
                     continue
-                r = offsets[idx] - body.radius * n
-                jn = self._rows(i, r, n[None, :])[:, 0, :]
+                rows = self._rows(i, offsets[idx] - body.radius * n, self._directions[j])
+                jn = rows[:, 0, :]
                 # a point that would close its gap within this step (at the free-flight
                 # velocity) is a contact now, so fast bodies are caught before they
                 # penetrate (a later gap / h correction would throw them back out)
                 near = g[idx] <= self.activation + self.h * np.maximum(0.0, -(jn @ v_star))
                 if not np.all(near):
-                    idx, r, jn = idx[near], r[near], jn[near]
+                    idx, rows, jn = idx[near], rows[near], jn[near]
                     if idx.size == 0:
                         continue
+                nt = self._bases[j].shape[0]
                 target = gaps[i, idx, j] / self.h
                 if plane.restitution > 0.0:
                     un = jn @ v
@@ -662,9 +669,9 @@ class Simulator:
                     (
                         np.column_stack((np.full(c, i), idx, np.full(c, j))),
                         jn,
-                        self._rows(i, r, self._bases[j]),
+                        rows[:, 1 : 1 + nt, :],
                         np.broadcast_to(self._bases[j], (c, *self._bases[j].shape)),
-                        self._rows(i, r, self._pyramids[j]),
+                        rows[:, 1 + nt :, :],
                         np.broadcast_to(self._pyramids[j], (c, *self._pyramids[j].shape)),
                         np.full(c, plane.mu),
                         target,
