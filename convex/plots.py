@@ -15,7 +15,8 @@ Examples
 from __future__ import annotations
 
 import math
-from typing import Any
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -28,6 +29,9 @@ from mechmanip.convex.limit_surface import (
 )
 from mechmanip.convex.pushing import PushTrajectory, StablePushingRegion, push_bounds
 from mechmanip.errors import ValidationError
+
+if TYPE_CHECKING:
+    from mechmanip.convex.push_planning import PushPlan
 from mechmanip.typing import ArrayLike
 from mechmanip.validation import as_finite_array, as_vector
 
@@ -35,6 +39,7 @@ __all__ = [
     "plot_ic_bounds",
     "plot_limit_surface",
     "plot_limit_surface_section",
+    "plot_push_plan",
     "plot_push_trajectory",
     "plot_stable_pushing_region",
 ]
@@ -311,4 +316,82 @@ def plot_push_trajectory(
             seg = face @ rot.T + np.array([x, y])
             ax.plot(seg[:, 0], seg[:, 1], "k-", linewidth=2)
     ax.set_aspect("equal", adjustable="datalim")
+    return ax
+
+
+def plot_push_plan(
+    plan: PushPlan,
+    obstacles: Sequence[ArrayLike] = (),
+    *,
+    goal: ArrayLike | None = None,
+    per_step: int = 1,
+    ax: Any = None,
+) -> Any:
+    """Plot a stable pushing plan (figure 7.20): obstacles, slider outlines, pusher.
+
+    Obstacles are grey patches; the slider's outline is drawn at every
+    ``per_step``-th fraction of each NHP step (darker later), the pusher as a
+    thick segment on the pushed edge at the same instants, the path of the
+    contact midpoint as a dashed line, and the goal outline in red.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from mechmanip.convex.push_planning import plan_stable_pushes
+    >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
+    >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 3, 0], dt=1.0)
+    >>> ax = plot_push_plan(plan, goal=[0, 3, 0])
+    >>> len(ax.lines)    # 4 outlines, 4 pusher segments, the contact path, the goal
+    10
+    """
+    from matplotlib.patches import Polygon
+
+    if not isinstance(per_step, int) or per_step < 1:
+        raise ValidationError(f"Expected per_step >= 1, got {per_step!r}")
+    ax = _axes(ax)
+    for k, ob in enumerate(obstacles):
+        pts = as_finite_array(ob, name=f"obstacles[{k}]", shape=(None, 2))
+        ax.add_patch(
+            Polygon(pts, closed=True, color="0.55", label="obstacle" if k == 0 else "_obstacle")
+        )
+    poly = plan.slider
+    seg = plan.region.contact_segment
+    mid = seg.mean(axis=0)
+
+    def place(q: Any, pts: Any) -> Any:
+        rot = np.array([[math.cos(q[2]), -math.sin(q[2])], [math.sin(q[2]), math.cos(q[2])]])
+        return pts @ rot.T + q[:2]
+
+    poses = plan.sample(per_step) if plan.found else np.zeros((0, 3))
+    for k, q in enumerate(poses):
+        outline = place(q, np.vstack([poly, poly[:1]]))
+        shade = 0.25 + 0.75 * k / max(1, len(poses) - 1)
+        ax.plot(
+            outline[:, 0],
+            outline[:, 1],
+            "-",
+            color="C0",
+            alpha=shade,
+            label="slider" if k == 0 else "_slider",
+        )
+        blade = place(q, seg)
+        ax.plot(
+            blade[:, 0],
+            blade[:, 1],
+            "-",
+            color="k",
+            linewidth=3,
+            label="pusher" if k == 0 else "_pusher",
+        )
+    if poses.shape[0]:
+        track = np.array([place(q, mid[None, :])[0] for q in poses])
+        ax.plot(track[:, 0], track[:, 1], "k--", linewidth=0.8, label="contact path")
+    if goal is not None:
+        qg = as_vector(goal, 3, name="goal")
+        outline = place(qg, np.vstack([poly, poly[:1]]))
+        ax.plot(outline[:, 0], outline[:, 1], "r-", linewidth=1.5, label="goal")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.autoscale_view()
+    ax.legend(loc="best", fontsize="small", framealpha=0.8)
     return ax

@@ -287,6 +287,8 @@ class PushPlan(ArrayValue):
     actions : tuple of PushAction
         The action set searched.
     region : StablePushingRegion
+    slider : numpy.ndarray, shape (m, 2)
+        The slider polygon (slider frame).
     pusher_offset : numpy.ndarray, shape (3,)
         The pusher frame's pose in the slider frame.
     dt : float
@@ -312,6 +314,7 @@ class PushPlan(ArrayValue):
     segments: tuple[tuple[PushAction, float], ...]
     actions: tuple[PushAction, ...]
     region: StablePushingRegion
+    slider: FloatArray
     pusher_offset: FloatArray
     dt: float
     cost: float
@@ -543,7 +546,18 @@ def plan_stable_pushes(
 
     def result(status: PlanStatus, expanded: int = 0) -> PushPlan:
         return PushPlan(
-            status, empty, empty, (), acts, region, frozen_copy(offset), step, 0.0, expanded, 0.0
+            status,
+            empty,
+            empty,
+            (),
+            acts,
+            region,
+            frozen_copy(poly),
+            frozen_copy(offset),
+            step,
+            0.0,
+            expanded,
+            0.0,
         )
 
     if not acts:
@@ -592,6 +606,7 @@ def plan_stable_pushes(
         segments,
         acts,
         region,
+        frozen_copy(poly),
         frozen_copy(offset),
         step,
         float(nhp.cost),

@@ -284,3 +284,38 @@ def test_bad_input() -> None:
         stable_push_actions(region, speed=0.0)
     with pytest.raises(ValidationError):
         stable_push_actions("region")  # type: ignore[arg-type]
+
+
+# --- plot --------------------------------------------------------------------------------
+
+
+def test_plot_push_plan_draws_obstacles_outlines_and_pusher() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon
+
+    from mechmanip.convex.plots import plot_push_plan
+
+    plan = _wall_plan()
+    ax = plot_push_plan(plan, [WALL], goal=[0, 14, 0], per_step=2)
+    ax.figure.canvas.draw()
+    patches = [p for p in ax.patches if isinstance(p, Polygon)]
+    assert len(patches) == 1 and np.allclose(patches[0].get_xy()[:4], WALL)
+    poses = plan.sample(2)
+    outlines = [ln for ln in ax.lines if ln.get_color() == "C0"]
+    blades = [ln for ln in ax.lines if ln.get_linewidth() == 3]
+    assert len(outlines) == len(blades) == poses.shape[0]
+    # the last outline is the slider at the plan's end; each blade lies on the outline's edge 0
+    x, y = outlines[-1].get_data()
+    assert np.allclose(np.c_[x, y][:4], _place(plan.path[-1]), atol=1e-12)
+    bx, by = blades[-1].get_data()
+    assert np.allclose(np.c_[bx, by], _place(plan.path[-1])[:2], atol=1e-12)
+    labels = {t.get_text() for t in ax.get_legend().get_texts()}
+    assert {"obstacle", "slider", "pusher", "goal", "contact path"} <= labels
+    _fig, given = plt.subplots()
+    assert plot_push_plan(plan, ax=given) is given
+    with pytest.raises(ValidationError):
+        plot_push_plan(plan, per_step=0)
+    plt.close("all")
