@@ -170,6 +170,7 @@ def stable_push_actions(
     max_radius: float | None = None,
     margin: float = 1e-3,
     straight: bool = True,
+    axle: ArrayLike | None = None,
 ) -> tuple[PushAction, ...]:
     """A small set of NHP actions from a stable pushing region (section 7.3).
 
@@ -200,6 +201,13 @@ def stable_push_actions(
         Inward offset of the centres, as a fraction of the contact length.
     straight : bool
         Include the straight push (if any translation is stable).
+    axle : array_like, shape (2, 2), optional
+        ``(point, direction)`` of a line in the slider frame on which the
+        centres must lie: the rear axle of a wheeled pusher rigidly holding
+        the slider (figure 7.20). The region's pieces are then cut to this
+        line ("a line segment in the oriented plane"), and the straight push
+        is the translation perpendicular to the axle (towards the slider), if
+        stable.
 
     Returns
     -------
@@ -228,16 +236,26 @@ def stable_push_actions(
     rmax = 0.5 * region.extent if max_radius is None else as_positive(max_radius, name="max_radius")
     inset = as_positive(margin, name="margin") * length
     out: list[PushAction] = []
+    line = None
+    if axle is not None:
+        ax_ = as_finite_array(axle, name="axle", shape=(2, 2))
+        dirn = ax_[1] / as_positive(float(np.linalg.norm(ax_[1])), name="axle direction length")
+        reach = 4.0 * (rmax + float(np.linalg.norm(ax_[0] - mid)))
+        line = shapely.LineString([ax_[0] - reach * dirn, ax_[0] + reach * dirn])
     if straight and region.translation_angles is not None:
         n = region.normal
+        if line is not None:
+            head = np.array([-dirn[1], dirn[0]])
+            n = head if float(head @ n) >= 0 else -head
         w = np.array([-n[1], n[0]])
-        if not region.contains(OrientedPoint.at_infinity(w)):
+        if not region.contains(OrientedPoint.at_infinity(w)) and line is None:
             lo, hi = region.translation_angles
             ang = 0.5 * (lo + hi)
             n = np.array([math.cos(ang), math.sin(ang)])
             w = np.array([-n[1], n[0]])
-        twist = np.array([v * n[0], v * n[1], 0.0])
-        out.append(_make_action("straight", twist, v, OrientedPoint.at_infinity(w)))
+        if region.contains(OrientedPoint.at_infinity(w)):
+            twist = np.array([v * n[0], v * n[1], 0.0])
+            out.append(_make_action("straight", twist, v, OrientedPoint.at_infinity(w)))
     centre = shapely.Point(mid)
     disc = centre.buffer(rmax, quad_segs=64)
     for sign, tag in ((1, "ccw"), (-1, "cw")):
@@ -245,6 +263,8 @@ def stable_push_actions(
         if not polys or count == 0:
             continue
         usable = shapely.unary_union(polys).intersection(disc).buffer(-inset, join_style="mitre")
+        if line is not None:
+            usable = usable.intersection(line)
         if usable.is_empty:
             continue
         near = np.array(shapely.get_coordinates(shapely.shortest_line(usable, centre))[0])
@@ -255,11 +275,12 @@ def stable_push_actions(
         if count > 2 and len(points) == 2:
             for r in np.linspace(r0, r1, count)[1:-1]:
                 arcs = usable.intersection(centre.buffer(float(r), quad_segs=256).exterior)
-                if arcs.is_empty or arcs.length <= 0:
+                if arcs.is_empty:
                     continue
                 parts = list(getattr(arcs, "geoms", [arcs]))
                 best = max(parts, key=lambda g: g.length)
-                points.insert(-1, np.array(best.interpolate(0.5, normalized=True).coords[0]))
+                pick = best.interpolate(0.5, normalized=True) if best.length > 0 else best
+                points.insert(-1, np.array(shapely.get_coordinates(pick)[0]))
         chosen = [
             p
             for p in points
@@ -372,6 +393,22 @@ class PushPlan(ArrayValue):
             q = out[-1]
         return np.array(out)
 
+    def sample_pusher(self, per_step: int = 8) -> FloatArray:
+        """Pusher-frame poses at the instants of :meth:`sample` (a path for
+        :func:`~mechmanip.convex.pushing.simulate_pushing` with the line pusher
+        ``[[-L/2, 0], [L/2, 0]]``).
+
+        Examples
+        --------
+        >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
+        >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 1, 0], dt=0.5)
+        >>> plan.sample_pusher(1)[:, 1]
+        array([-1. , -0.5,  0. ])
+        """
+        return np.array([_compose(q, self.pusher_offset) for q in self.sample(per_step)]).reshape(
+            -1, 3
+        )
+
 
 def _compose(pose: FloatArray, offset: FloatArray) -> FloatArray:
     c, s = math.cos(pose[2]), math.sin(pose[2])
@@ -409,6 +446,7 @@ def plan_stable_pushes(
     count: int = 2,
     speed: float = 1.0,
     max_radius: float | None = None,
+    axle: ArrayLike | None = None,
     dt: float | None = None,
     resolution: ArrayLike | None = None,
     goal_tolerance: float | None = None,
@@ -451,8 +489,9 @@ def plan_stable_pushes(
     workspace : polygon or shapely geometry, optional
     center, radius : optional
         Centre of friction and Peshkin radius (see :func:`stable_pushing_region`).
-    count, speed, max_radius :
-        Passed to :func:`stable_push_actions`.
+    count, speed, max_radius, axle :
+        Passed to :func:`stable_push_actions` (``axle``: the centres of a
+        wheeled pusher lie on its rear axle, figure 7.20).
     dt : float, optional
         NHP step; default ``D / (4 speed)``.
     resolution : array_like, shape (3,), optional
@@ -514,7 +553,7 @@ def plan_stable_pushes(
     region = stable_pushing_region(
         np.array([a, b]), normal, mu_, support_region, center=center, radius=radius
     )
-    acts = stable_push_actions(region, count=count, speed=speed, max_radius=max_radius)
+    acts = stable_push_actions(region, count=count, speed=speed, max_radius=max_radius, axle=axle)
     diam = float(np.max(np.linalg.norm(poly[:, None] - poly[None], axis=2)))
     v = as_positive(speed, name="speed")
     step = 0.25 * diam / v if dt is None else as_positive(dt, name="dt")

@@ -427,6 +427,76 @@ def friction_measuring_pusher() -> TourResult:
     )
 
 
+def mobile_robot_stable_pushing_plan() -> TourResult:
+    """Figure 7.20: NHP plans stable pushes of a box by a mobile robot around an obstacle.
+
+    The 4 x 2 box of figure 7.19 (pusher friction 0.5) is held on its long
+    edge by a robot whose rear axle is 1.5 behind the edge; the centres are
+    cut to the axle and, as in the book, the actions are "the sharpest
+    turning radius to the left, the sharpest turning radius to the right,
+    and straight". The plan is executed by the quasistatic simulator (line
+    pusher, minimum-power motion) on a random support distribution with the
+    centre of friction at the box's centre.
+
+    Examples
+    --------
+    >>> mobile_robot_stable_pushing_plan().agrees
+    True
+    """
+    from mechmanip.convex.limit_surface import point_supports
+    from mechmanip.convex.push_planning import plan_stable_pushes
+    from mechmanip.convex.pushing import simulate_pushing
+
+    box = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
+    block = np.array([[-3.0, 16.0], [5.0, 16.0], [5.0, 20.0], [-3.0, 20.0]])
+    goal = np.array([0.0, 32.0, 0.0])
+    plan = plan_stable_pushes(
+        box,
+        0,
+        0.5,
+        box,
+        [0.0, 0.0, 0.0],
+        goal,
+        [block],
+        count=1,
+        axle=[[0.0, -2.5], [1.0, 0.0]],
+        dt=1.5,
+        resolution=[0.75, 0.75, math.pi / 12],
+    )
+    if not plan.found:
+        return TourResult(
+            "mobile robot pushing plan",
+            "section 7.3, figure 7.20",
+            plan.status.name,
+            "a stable collision-free pushing path to the goal",
+            False,
+        )
+    rng = np.random.default_rng(7)
+    pts = rng.uniform([-2.0, -1.0], [2.0, 1.0], size=(5, 2))
+    wts = rng.uniform(0.1, 1.0, 5)
+    support = point_supports(np.vstack([pts, -pts]), np.concatenate([wts, wts]), 0.6)
+    poses = plan.sample(3)
+    pusher = plan.sample_pusher(3)
+    traj = simulate_pushing(
+        box, support, pusher, 0.5, pusher=[[-2.0, 0.0], [2.0, 0.0]], slider_pose=poses[0]
+    )
+    err = traj.slider_poses - poses
+    err[:, 2] = np.remainder(err[:, 2] + math.pi, 2 * math.pi) - math.pi
+    dev = float(np.abs(err).max())
+    used = sorted({a.name for a, _ in plan.segments})
+    radius = min(a.turning_radius for a, _ in plan.segments)
+    miss = float(np.linalg.norm(plan.path[-1][:2] - goal[:2]))
+    return TourResult(
+        "mobile robot pushing plan",
+        "section 7.3, figure 7.20",
+        f"found with actions {used} (sharpest radius {radius:.3f}), {len(plan.segments)} "
+        f"segments, clearance {plan.clearance:.3f}, ends {miss:.3f} from the goal; simulated "
+        f"modes {sorted(set(traj.modes))}, deviation from the plan {dev:.1e}",
+        "a collision-free path of stable pushes to the goal: the box stays fixed on the pusher",
+        bool(set(traj.modes) == {"ff"} and dev < 1e-6 and plan.clearance > 0 and len(used) >= 2),
+    )
+
+
 EXAMPLES: list[TourExample] = [
     square_and_pinwheel,
     minimum_frictionless_fingers,
@@ -440,4 +510,5 @@ EXAMPLES: list[TourExample] = [
     dinner_plate_section,
     brost_triangle_stable_pushing,
     friction_measuring_pusher,
+    mobile_robot_stable_pushing_plan,
 ]

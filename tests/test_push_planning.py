@@ -14,7 +14,6 @@ from scipy.spatial import ConvexHull
 from mechmanip.convex.limit_surface import SupportDistribution, point_supports
 from mechmanip.convex.push_planning import (
     _certify,
-    _compose,
     _rotation_action,
     plan_stable_pushes,
     stable_push_actions,
@@ -40,6 +39,17 @@ def _symmetric_supports(rng: np.random.Generator, half: np.ndarray, k: int) -> S
     pts = rng.uniform(-half, half, size=(k, 2))
     w = rng.uniform(0.05, 1.0, k)
     return point_supports(np.vstack([pts, -pts]), np.concatenate([w, w]), rng.uniform(0.2, 1.0))
+
+
+def _compose(pose: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """The pusher frame's world pose: the slider pose times the offset (homogeneous matrices)."""
+
+    def mat(q: np.ndarray) -> np.ndarray:
+        c, s = math.cos(q[2]), math.sin(q[2])
+        return np.array([[c, -s, q[0]], [s, c, q[1]], [0.0, 0.0, 1.0]])
+
+    m = mat(pose) @ mat(offset)
+    return np.array([m[0, 2], m[1, 2], math.atan2(m[1, 0], m[0, 0])])
 
 
 def _execute(
@@ -130,6 +140,31 @@ def test_action_steps_are_rigid_motions_about_the_centre() -> None:
             assert step(q, 1.0)[2] == q[2]
 
 
+def test_axle_centres_are_the_extreme_points_of_the_axle_segment() -> None:
+    """Figure 7.20: with the centres cut to a rear axle (the line y = -2.5), the sharpest
+    turns are the ends of the stable segment of the axle nearest the contact: moving the
+    centre along the axle towards the contact by 1% of the edge leaves the region."""
+    region = stable_pushing_region(RECT[:2], [0, 1], 0.5, RECT)
+    acts = stable_push_actions(region, count=3, axle=[[0.0, -2.5], [1.0, 0.0]])
+    names = [a.name for a in acts]
+    assert names == ["straight", "ccw0", "ccw1", "ccw2", "cw0", "cw1", "cw2"]
+    radii = []
+    for act in acts[1:]:
+        c = act.center
+        assert region.contains(c) and c.euclidean[1] == pytest.approx(-2.5, abs=1e-9)
+        radii.append(act.turning_radius)
+        if act.name.endswith("0"):
+            toward = c.euclidean - np.array([0.04 * np.sign(c.euclidean[0]), 0.0])
+            assert not region.contains(OrientedPoint.finite(*toward, sign=c.sign))
+    assert radii[0] < radii[1] < radii[2] and radii[3] < radii[4] < radii[5]
+    # the straight push of a robot is along its heading, perpendicular to the axle
+    assert np.allclose(acts[0].twist, [0.0, 1.0, 0.0])
+    # an axle along the pushing direction admits no stable straight push
+    along = stable_push_actions(region, count=1, axle=[[-8.0, 0.0], [0.0, 1.0]])
+    assert [a.name for a in along] == ["ccw0"]
+    assert along[0].center.euclidean[0] == pytest.approx(-8.0)
+
+
 def test_zero_friction_has_no_stable_push_and_plans_nothing() -> None:
     region = stable_pushing_region(RECT[:2], [0, 1], 0.0, RECT)
     assert stable_push_actions(region) == ()
@@ -193,6 +228,9 @@ def test_plan_goes_around_an_obstacle() -> None:
     assert np.linalg.norm((plan.path[-1] - [0, 14, 0]) * [1, 1, math.sqrt(20) / 2]) < 0.6
     q = plan.path[-1]
     assert np.allclose(plan.pusher_path[-1][:2], _place(q)[:2].mean(axis=0), atol=1e-12)
+    pushers = plan.sample_pusher(2)
+    assert pushers.shape == plan.sample(2).shape
+    assert np.allclose(pushers[-1], _compose(q, plan.pusher_offset), atol=1e-12)
     assert plan.duration == pytest.approx(plan.dt * (plan.path.shape[0] - 1))
 
 
