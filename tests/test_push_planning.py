@@ -197,6 +197,33 @@ def test_plan_executes_without_slip_or_roll_on_random_supports() -> None:
     assert time.perf_counter() - t0 < 15
 
 
+def test_random_scenes_execute_as_planned() -> None:
+    """8 random scenes (a box obstacle ahead, a random goal pose beyond it): every plan
+    found is collision free by its certificate and executes with 'ff' at every step on a
+    random support distribution, ending on the planned pose."""
+    rng = np.random.default_rng(21)
+    found = executed = 0
+    for _ in range(8):
+        goal = np.array([rng.uniform(-8, 8), rng.uniform(14, 22), rng.uniform(-1, 1)])
+        c, h = np.array([rng.uniform(-3, 3), rng.uniform(6, 9)]), rng.uniform(1, 2.5, 2)
+        flip = h * np.array([1.0, -1.0])
+        block = np.array([c - h, c + flip, c + h, c - flip])
+        plan = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 0, 0], goal, [block], max_expansions=5000)
+        assert plan.status in (PlanStatus.FOUND, PlanStatus.NO_PATH, PlanStatus.LIMIT)
+        if not plan.found:
+            continue
+        found += 1
+        assert plan.clearance > 0
+        poses = plan.sample(2)
+        got, modes = _execute(
+            RECT, _symmetric_supports(rng, np.array([2.0, 1.0]), 4), poses, plan.pusher_offset
+        )
+        err = got - poses
+        err[:, 2] = np.remainder(err[:, 2] + math.pi, 2 * math.pi) - math.pi
+        executed += set(modes) == {"ff"} and float(np.abs(err).max()) < 1e-6
+    assert found >= 4 and executed == found
+
+
 def test_simulation_detects_an_unstable_centre() -> None:
     """The check above can fail: turning about a centre outside the stable region
     (CCW about (-5, -5)) makes the slider slip on the pusher."""
