@@ -285,6 +285,20 @@ def test_enclosed_goal_is_not_found() -> None:
     )
     assert plan.status is PlanStatus.NO_PATH and plan.path.shape == (0, 3) and plan.expanded > 10
     assert time.perf_counter() - t0 < 10
+    # control: the same ring with a doorway in its bottom wall lets the slider in
+    door = ring.difference(shapely.box(-3.2, 7, 3.2, 11))
+    opened = plan_stable_pushes(
+        RECT,
+        0,
+        0.5,
+        RECT,
+        [0, 0, 0],
+        [0, 14, 0],
+        door,
+        workspace=room,
+        resolution=[1.0, 1.0, math.pi / 8],
+    )
+    assert opened.found and opened.clearance > 0
     blocked = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 8.5, 0], [0, 14, 0], [WALL])
     assert blocked.status is PlanStatus.START_IN_COLLISION
 
