@@ -21,6 +21,8 @@ The main entry points, importable from here or from their modules:
 * pushing: :func:`voting_theorem`, :func:`stable_pushing_region`,
   :func:`minimum_power_motion`, :func:`simulate_pushing`
   (:mod:`mechmanip.convex.pushing`; plots in :mod:`mechmanip.convex.plots`);
+* planning stable pushes with NHP: :func:`plan_stable_pushes`,
+  :func:`stable_push_actions` (:mod:`mechmanip.convex.push_planning`);
 * peg-in-hole wedging and jamming: :func:`peg_in_hole`, :func:`analyse_peg`,
   :class:`PegStatus` (:mod:`mechmanip.convex.assembly`).
 
@@ -48,6 +50,7 @@ from mechmanip.convex.limit_surface import (
     twist_from_load,
 )
 from mechmanip.convex.modeling import closure_problem, equilibrium_problem
+from mechmanip.convex.push_planning import plan_stable_pushes, stable_push_actions
 from mechmanip.convex.pushing import (
     minimum_power_motion,
     simulate_pushing,
@@ -77,10 +80,12 @@ __all__ = [
     "grasp_synthesis",
     "minimum_power_motion",
     "peg_in_hole",
+    "plan_stable_pushes",
     "point_supports",
     "polygon_support",
     "ring_support",
     "simulate_pushing",
+    "stable_push_actions",
     "stable_pushing_region",
     "supplementary_cone",
     "twist_cone",
