@@ -904,8 +904,19 @@ class Simulator:
             return np.column_stack((self.position, self.angle))
         return np.hstack((self.position, self.rotation.reshape(len(self.bodies), 9)))
 
-    def run(self, duration: float, *, record_steps: bool = False) -> Trajectory:
+    def run(
+        self, duration: float, *, record_steps: bool = False, progress: bool = False
+    ) -> Trajectory:
         """Step for ``duration`` seconds and record the trajectory.
+
+        Parameters
+        ----------
+        duration : float
+            Simulated time, rounded to a whole number of steps.
+        record_steps : bool
+            Keep every step's :class:`StepResult` (contacts, impulses, modes).
+        progress : bool
+            Show a tqdm progress bar over the steps (on stderr).
 
         Examples
         --------
@@ -914,6 +925,8 @@ class Simulator:
         >>> float(run.velocities[-1, 0, 1])
         -2.0
         """
+        from tqdm import tqdm
+
         steps_n = round(as_positive(duration, name="duration", allow_zero=True) / self.h)
         times = [self.time]
         poses = [self._pose_rows()]
@@ -921,7 +934,7 @@ class Simulator:
         energy = [self.energy()]
         pen = [max(0.0, -float(np.min(self.gaps()))) if self.halfspaces else 0.0]
         steps: list[StepResult] = []
-        for _ in range(steps_n):
+        for _ in tqdm(range(steps_n), desc="simulate", unit="step", disable=not progress):
             r = self.step()
             if record_steps:
                 steps.append(r)

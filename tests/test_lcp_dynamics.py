@@ -275,3 +275,12 @@ def test_a_fast_plastic_body_is_caught_before_it_penetrates(method: str) -> None
     assert min(heights) >= 0.1 - 1e-9  # the disc's centre never sinks below its radius
     landed = int(np.argmax(np.array(heights) < 0.1 + 1e-9))
     assert landed > 0 and np.allclose(speeds[landed + 1 :], 0.0, atol=1e-6)  # interior point
+
+
+def test_run_shows_a_progress_bar_on_request(capsys: pytest.CaptureFixture[str]) -> None:
+    sim = Simulator([Body.disc(1.0)], [], h=0.1, gravity=[0.0, -1.0])
+    quiet = sim.run(1.0)
+    assert capsys.readouterr().err == ""
+    loud = sim.run(1.0, progress=True)
+    assert "10/10" in capsys.readouterr().err
+    assert loud.times.shape == quiet.times.shape == (11,)
