@@ -21,6 +21,7 @@ import argparse
 import os
 import time
 from collections.abc import Callable
+from functools import partial
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -88,9 +89,9 @@ def main() -> None:
         sym_impulse = np.array([float(x) for x in symbolic.impulse], dtype=np.float64)
         assert np.allclose(numeric.impulse, sym_impulse, atol=1e-9), (numeric, symbolic)
         assert np.allclose(numeric.impulse, reference, rtol=1e-2, atol=1e-2), (numeric, reference)
-        t_num = timed(lambda: routh_impact(1.0, rho, r, c0, e, mu), 200)
-        t_sym = timed(lambda: symbolic_routh_impact(1.0, rho, r, c0, e, mu), 3)
-        t_ivp = timed(lambda: integrated(k, c0, e, mu, step), 1)
+        t_num = timed(partial(routh_impact, 1.0, rho, r, c0, e, mu), 200)
+        t_sym = timed(partial(symbolic_routh_impact, 1.0, rho, r, c0, e, mu), 3)
+        t_ivp = timed(partial(integrated, k, c0, e, mu, step), 1)
         rows.append((t_num, t_sym, t_ivp, numeric.modes))
     print("Routh's method, one impact (best of 3):")
     print(f"  {'modes':8s} {'mechmanip':>11s} {'symbolic':>11s} {'fine-step':>11s}   ratios")
