@@ -434,14 +434,13 @@ def _solve(
 
 
 def _pair(v: ArrayLike, name: str) -> tuple[float, float]:
-    if isinstance(v, tuple | list) and len(v) == 2:
-        try:
-            a, b = float(v[0]), float(v[1])
-        except (TypeError, ValueError):
-            pass
-        else:
-            if math.isfinite(a) and math.isfinite(b):
-                return a, b
+    # fast path for plain pairs of finite numbers; anything else is validated below
+    if (
+        isinstance(v, tuple | list)
+        and len(v) == 2
+        and all(isinstance(t, int | float) and math.isfinite(t) for t in v)
+    ):
+        return float(v[0]), float(v[1])
     x = as_vector(v, 2, name=name)
     return float(x[0]), float(x[1])
 

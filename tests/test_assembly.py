@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from typing import Any
 
 import numpy as np
@@ -13,6 +13,7 @@ from scipy.optimize import linprog
 from mechmanip import Contact
 from mechmanip.contact import wrench_matrix
 from mechmanip.convex.assembly import (
+    PegInHole,
     PegStatus,
     analyse_peg,
     compliance_centre_jams,
@@ -28,7 +29,7 @@ from mechmanip.errors import FrictionError, ValidationError
 from mechmanip.planning.assembly import and_or_graph, dressing_separable, egg_separable
 
 
-def _random_peg(rng: np.random.Generator):  # type: ignore[no-untyped-def]
+def _random_peg(rng: np.random.Generator) -> PegInHole:
     d = 1.0
     big = d * (1.0 + rng.uniform(0.002, 0.15))
     ell_min = math.sqrt(max(big**2 - d**2, 0.0))
@@ -217,8 +218,8 @@ def test_stable_predicate_and_bad_input() -> None:
     # a chain a-b-c-d: only connected subassemblies are stable
     order = "abcd"
 
-    def connected(s: frozenset) -> bool:  # type: ignore[type-arg]
-        idx = sorted(order.index(p) for p in s)
+    def connected(s: frozenset[Hashable]) -> bool:
+        idx = sorted(order.index(str(p)) for p in s)
         return idx == list(range(idx[0], idx[0] + len(idx)))
 
     g = and_or_graph(order, lambda a, b: True, stable=connected)
@@ -330,9 +331,9 @@ def test_simunovic_point_at_infinity_raises() -> None:
 
 def _random_predicate(rnd: Any, p_true: float) -> Callable[..., bool]:
     """A memoised random predicate of one subassembly or an unordered pair (singletons stable)."""
-    table: dict[frozenset, bool] = {}  # type: ignore[type-arg]
+    table: dict[frozenset[frozenset[Any]], bool] = {}
 
-    def pred(*sets: frozenset) -> bool:  # type: ignore[type-arg]
+    def pred(*sets: frozenset[Any]) -> bool:
         if len(sets) == 1 and len(sets[0]) == 1:
             return True
         return table.setdefault(frozenset(sets), rnd.random() < p_true)
@@ -357,7 +358,7 @@ def test_and_or_graph_against_brute_force_enumeration_of_binary_trees() -> None:
             out += [(u, t[1]) for u in insert(t[0], x)] + [(t[0], u) for u in insert(t[1], x)]
         return out
 
-    def leaves(t: object) -> frozenset:  # type: ignore[type-arg]
+    def leaves(t: object) -> frozenset[object]:
         return leaves(t[0]) | leaves(t[1]) if isinstance(t, tuple) else frozenset([t])
 
     def canon(t: object) -> object:

@@ -15,6 +15,7 @@ import pytest
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.planning.cspace import convex_hull
 from mechmanip.planning.orienting import (
+    OrientingPlan,
     PlanAction,
     diameter,
     diameter_function,
@@ -353,7 +354,9 @@ def _exact_action(v: np.ndarray, phi: float, beta: float, squeeze: bool) -> floa
     raise AssertionError("the reference simulation did not come to rest")
 
 
-def _exact_plan(poly: np.ndarray, plan, centre: np.ndarray, phis: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
+def _exact_plan(
+    poly: np.ndarray, plan: OrientingPlan, centre: np.ndarray, phis: np.ndarray
+) -> np.ndarray:
     v = np.asarray(poly, dtype=float) - centre
     out = []
     for phi in phis:

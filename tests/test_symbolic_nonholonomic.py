@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -90,7 +92,9 @@ def _poly_field(rng: np.random.Generator, q: list[sp.Symbol]) -> sp.Matrix:
     return sp.Matrix(out)
 
 
-def _numeric_jacobian(fn, x: np.ndarray, h: float = 1e-6) -> np.ndarray:  # type: ignore[no-untyped-def]
+def _numeric_jacobian(
+    fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, h: float = 1e-6
+) -> np.ndarray:
     n = len(x)
     J = np.zeros((n, n))
     for j in range(n):
