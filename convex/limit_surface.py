@@ -82,6 +82,13 @@ __all__ = [
     "twist_from_load",
 ]
 
+# Internal thresholds on unit vectors: two normal-cone rays closer than _RAY_ATOL are
+# one ray (or opposite: a half-plane); _CONE_ATOL is the generator tolerance of the
+# inverse map's normal cone; section samples below _SNAP_ATOL print as 0.
+_RAY_ATOL = 1e-9
+_CONE_ATOL = 1e-7
+_SNAP_ATOL = 1e-9
+
 
 # ---------------------------------------------------------------------------
 # Support distributions
@@ -710,9 +717,9 @@ def _cone_generators(
         ang = [math.atan2(h2[0] * c[1] - h2[1] * c[0], float(h2 @ c)) for c in feas]
         lo, hi = feas[int(np.argmin(ang))], feas[int(np.argmax(ang))]
         gens = [basis @ lo, basis @ hi]
-        if np.linalg.norm(gens[0] - gens[1]) <= 1e-9:
+        if np.linalg.norm(gens[0] - gens[1]) <= _RAY_ATOL:
             gens = gens[:1]
-        elif float(lo @ hi) <= -1.0 + 1e-9:  # a half-plane (a flat limit set's rim)
+        elif float(lo @ hi) <= -1.0 + _RAY_ATOL:  # a half-plane (a flat limit set's rim)
             mid = np.array([-lo[1], lo[0]])
             if np.any(g2 @ mid < -rtol):
                 mid = -mid
@@ -832,7 +839,7 @@ def twist_from_load(
     if float(hint @ p) < 0:
         hint = -hint
     gens = _cone_generators(
-        np.array(e_rows).reshape(-1, 3), np.array(g_rows).reshape(-1, 3), hint, 1e-7
+        np.array(e_rows).reshape(-1, 3), np.array(g_rows).reshape(-1, 3), hint, _CONE_ATOL
     )
     if gens.shape[0] == 0:
         gens = np.array([hint])
@@ -1011,7 +1018,7 @@ def limit_surface_section(
         d = np.zeros(3)
         d[i], d[j] = math.cos(th), math.sin(th)
         out[k] = d / limit_surface_gauge(support, d)
-    out[np.abs(out) < 1e-9] = 0.0
+    out[np.abs(out) < _SNAP_ATOL] = 0.0
     return out
 
 

@@ -68,6 +68,9 @@ __all__ = [
     "stable_push_actions",
 ]
 
+#: Relative slack of the goal check in the certificate (the search's own test is exact).
+_GOAL_RTOL = 1e-9
+
 
 def _advance(q: FloatArray, twist: FloatArray, t: float) -> FloatArray:
     """The pose reached from ``q`` by the constant body twist ``twist`` for time ``t`` (exact)."""
@@ -718,6 +721,6 @@ def _certify(
                 raise CertificateError(f"The slider leaves the workspace during step {k}")
     d = path[-1] - goal
     d[2] = math.remainder(float(d[2]), 2 * math.pi)
-    if float(np.linalg.norm(weights * d)) > tol * (1 + 1e-9):
+    if float(np.linalg.norm(weights * d)) > tol * (1.0 + _GOAL_RTOL):
         raise CertificateError("The plan does not end within the goal tolerance")
     return clearance

@@ -88,6 +88,18 @@ __all__ = [
     "voting_theorem",
 ]
 
+# Internal thresholds: a secant step needs a residual change above _SECANT_RTOL of the
+# scale; contacts carrying less than _LOADED_RTOL of the friction scale are unloaded;
+# a contact sticks when its tangential force is below (1 - _STICK_RTOL) of the cone's
+# edge; segment parameters within _SEGMENT_ATOL of [0, 1] are on the segment; normals
+# within _PARALLEL_ATOL are parallel; contact points closer than _SAME_POINT_ATOL are one.
+_SECANT_RTOL = 1e-14
+_LOADED_RTOL = 1e-7
+_STICK_RTOL = 1e-6
+_SEGMENT_ATOL = 1e-9
+_PARALLEL_ATOL = 1e-6
+_SAME_POINT_ATOL = 1e-7
+
 
 def _perp(v: FloatArray) -> FloatArray:
     return np.array([-v[1], v[0]])
@@ -1027,7 +1039,7 @@ def minimum_power_motion(
         if prev is not None and its < max_iterations // 2:
             # secant step per contact on resid(g) = 0, safeguarded
             dg, dr = bounds - prev[0], resid - prev[1]
-            ok = np.abs(dr) > 1e-14 * ref
+            ok = np.abs(dr) > _SECANT_RTOL * ref
             sec = np.where(ok, bounds - resid * dg / np.where(ok, dr, 1.0), new)
             new = np.where(sec >= 0.0, sec, new)
         elif its >= max_iterations // 2:
@@ -1090,9 +1102,9 @@ def _polish_motion(
     # per loaded contact: (index, sticking?, sense of friction when sliding)
     plan: list[tuple[int, bool, float]] = []
     for k, (lam, tau) in enumerate(forces0):
-        if lam <= 1e-7 * fscale:
+        if lam <= _LOADED_RTOL * fscale:
             continue
-        sticking = abs(tau) < mu * lam * (1.0 - 1e-6)
+        sticking = abs(tau) < mu * lam * (1.0 - _STICK_RTOL)
         plan.append((k, sticking, 1.0 if tau >= 0 else -1.0))
 
     def unpack(x: FloatArray) -> FloatArray:
@@ -1311,7 +1323,7 @@ def _point_contacts(
     if depths[k] < -tol:
         return []
     s = float((pusher_pt - poly[k]) @ edges[k]) / float(lengths[k] ** 2)
-    if not -1e-9 <= s <= 1 + 1e-9 and n > 2:
+    if not -_SEGMENT_ATOL <= s <= 1 + _SEGMENT_ATOL and n > 2:
         return []
     point = poly[k] + min(max(s, 0.0), 1.0) * edges[k]
     return [(point, inward[k])]
@@ -1330,12 +1342,12 @@ def _line_contacts(
     for v in poly:
         gap = float((v - a) @ normal)
         s = float((v - a) @ e) / length2
-        if gap <= tol and -1e-9 <= s <= 1 + 1e-9:
+        if gap <= tol and -_SEGMENT_ATOL <= s <= 1 + _SEGMENT_ATOL:
             out.append((v.copy(), normal.copy()))
     for end in (a, b):
         for pt, nrm in _point_contacts(poly, end, tol):
-            if abs(float(nrm @ normal)) > 1 - 1e-6 and all(
-                float(np.linalg.norm(pt - o[0])) > 1e-7 for o in out
+            if abs(float(nrm @ normal)) > 1 - _PARALLEL_ATOL and all(
+                float(np.linalg.norm(pt - o[0])) > _SAME_POINT_ATOL for o in out
             ):
                 out.append((pt, normal.copy()))
     return out
@@ -1438,7 +1450,7 @@ def simulate_pushing(
             nrm = _perp(e) / np.linalg.norm(e)
             gaps = (new_poly - ends[0]) @ nrm
             s = (new_poly - ends[0]) @ e / float(e @ e)
-            inside = (s >= -1e-9) & (s <= 1 + 1e-9)
+            inside = (s >= -_SEGMENT_ATOL) & (s <= 1 + _SEGMENT_ATOL)
             depth = float(-np.min(gaps[inside])) if np.any(inside) else 0.0
             depth_fix = nrm * depth if (depth > 0 or loaded) else np.zeros(2)
         new_pose[:2] += depth_fix

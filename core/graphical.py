@@ -100,6 +100,7 @@ from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, planar_cross, validate_contacts
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.planar import OrientedPoint
+from mechmanip.tolerances import GEOMETRY_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_positive, as_vector, frozen_copy
 
@@ -135,6 +136,14 @@ Box = tuple[float, float, float, float]
 
 #: Smallest ``|g_i x g_j|`` of a generator pair that defines a candidate facet.
 _PAIR_MIN = 1e-6
+
+# Presentation and bookkeeping thresholds (not decisions): noise below _NOISE is zeroed
+# in results, _PRINT_SNAP snaps polygon vertices, _SIGN_ATOL picks canonical signs and
+# _ANGLE_ATOL keeps arc starts in (-pi, pi].
+_NOISE = 1e-15
+_PRINT_SNAP = 1e-13
+_SIGN_ATOL = 1e-12
+_ANGLE_ATOL = 1e-12
 
 PLUS, MINUS, BOTH = "+", "-", "+/-"
 
@@ -273,7 +282,7 @@ def _dedupe(rows: FloatArray, tol: float) -> FloatArray:
 
 def _clean(rows: FloatArray) -> FloatArray:
     """Round away signed zeros and 1e-17 noise so that results print and compare cleanly."""
-    out = np.where(np.abs(rows) < 1e-15, 0.0, rows) + 0.0
+    out = np.where(np.abs(rows) < _NOISE, 0.0, rows) + 0.0
     return np.asarray(out, dtype=np.float64)
 
 
@@ -285,7 +294,7 @@ def _complement(basis: FloatArray) -> FloatArray:
     _, _, vt = np.linalg.svd(np.vstack([basis, np.zeros((3 - r, 3))]) if r < 3 else basis)
     comp = vt[r:]
     for i in range(comp.shape[0]):  # canonical sign: first large entry positive
-        j = int(np.argmax(np.abs(comp[i]) > 1e-12))
+        j = int(np.argmax(np.abs(comp[i]) > _SIGN_ATOL))
         if comp[i, j] < 0:
             comp[i] = -comp[i]
     return np.asarray(comp, dtype=np.float64)
@@ -474,7 +483,7 @@ def _clip_polygon(facets: FloatArray, box: Box, atol: float) -> FloatArray:
         v = v[np.lexsort((v[:, 1], v[:, 0]))]
     # snap rounding noise (1e-16 relative) so that vertices print as the numbers they are
     snapped = np.round(v, 12)
-    return np.asarray(np.where(np.abs(snapped) < 1e-13, 0.0, snapped) + 0.0, dtype=np.float64)
+    return np.asarray(np.where(np.abs(snapped) < _PRINT_SNAP, 0.0, snapped) + 0.0, dtype=np.float64)
 
 
 def _ideal_arcs(facets: FloatArray, atol: float) -> FloatArray:
@@ -501,7 +510,7 @@ def _ideal_arcs(facets: FloatArray, atol: float) -> FloatArray:
         uniq.pop()
     n = len(uniq)
     if n == 1:
-        a0 = uniq[0] + (2 * math.pi if uniq[0] <= -math.pi + 1e-12 else 0.0)
+        a0 = uniq[0] + (2 * math.pi if uniq[0] <= -math.pi + _ANGLE_ATOL else 0.0)
         return np.array([[a0, a0]])
     # gap k runs from uniq[k] to uniq[k + 1] (cyclically); it is inside or outside
     inside = []
@@ -520,7 +529,7 @@ def _ideal_arcs(facets: FloatArray, atol: float) -> FloatArray:
         start, end = uniq[k], uniq[(k + steps) % n]
         while end < start:
             end += 2 * math.pi
-        if start <= -math.pi + 1e-12:  # keep starts in (-pi, pi]
+        if start <= -math.pi + _ANGLE_ATOL:  # keep starts in (-pi, pi]
             start, end = start + 2 * math.pi, end + 2 * math.pi
         arcs.append([start, end])
         visited += steps + 1
@@ -1596,10 +1605,10 @@ def zigzag_locus(vertices: ArrayLike) -> ZigzagLocus:
         v = v[::-1].copy()
     e = np.roll(v, -1, axis=0) - v
     lengths = np.linalg.norm(e, axis=1)
-    if np.any(lengths <= 1e-12):
+    if np.any(lengths <= GEOMETRY_ATOL):
         raise ValidationError("Expected a polygon without repeated vertices")
     turns = e[:, 0] * np.roll(e, -1, axis=0)[:, 1] - e[:, 1] * np.roll(e, -1, axis=0)[:, 0]
-    if np.any(turns < -1e-12 * lengths * np.roll(lengths, -1)):
+    if np.any(turns < -GEOMETRY_ATOL * lengths * np.roll(lengths, -1)):
         raise ValidationError("Expected a convex polygon, got one with a reflex vertex")
     normals = np.column_stack([-e[:, 1], e[:, 0]]) / lengths[:, None]  # inward (left) normals
     dual = _normal_dual

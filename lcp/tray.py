@@ -71,6 +71,9 @@ __all__ = [
     "tilt_plan",
 ]
 
+#: Arcs of tilt directions whose ends meet within this many radians are merged.
+_ARC_ATOL = 1e-12
+
 #: The two starting configurations of figure 10.4.
 STARTS: tuple[str, ...] = ("corner", "wall")
 
@@ -425,13 +428,14 @@ def tilt_plan(wrench: AllenWrench) -> TiltPlan:
             continue
         mid = 0.5 * (a + b)
         if corner.modes_at(mid) == ("ffff",) and wall.modes_at(mid) == ("ll",):
-            if good and abs(good[-1][0] + good[-1][1] - a) < 1e-12:
+            if good and abs(good[-1][0] + good[-1][1] - a) < _ARC_ATOL:
                 good[-1] = (good[-1][0], good[-1][1] + b - a)
             else:
                 good.append((a, b - a))
     if not good:
         raise ValidationError("Expected some tilt direction to reach the corner from both starts")
-    if len(good) > 1 and good[0][0] == 0.0 and abs(good[-1][0] + good[-1][1] - 2 * math.pi) < 1e-12:
+    wraps = abs(good[-1][0] + good[-1][1] - 2 * math.pi) < _ARC_ATOL
+    if len(good) > 1 and good[0][0] == 0.0 and wraps:
         first = good.pop(0)
         good[-1] = (good[-1][0], good[-1][1] + first[1])
     best = max(good, key=lambda s: s[1])

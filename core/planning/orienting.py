@@ -102,11 +102,16 @@ ANGLE_ATOL: float = 1e-9
 #: interval in a plan: the plan tolerates orientation errors of half of it.
 PLAN_MARGIN: float = 1e-6
 
+# Angles within _WRAP_ATOL of the period wrap to 0; the reference simulator probes the
+# contact just past a rest angle, by _PROBE radians.
+_WRAP_ATOL = 1e-12
+_PROBE = 1e-9
+
 
 def _wrap(angle: ArrayLike, period: float = TWO_PI) -> FloatArray:
     """Angles reduced to ``[0, period)`` (values within 1e-12 of ``period`` become 0)."""
     a = np.mod(np.asarray(angle, dtype=np.float64), period)
-    return np.asarray(np.where(a >= period - 1e-12, 0.0, a), dtype=np.float64)
+    return np.asarray(np.where(a >= period - _WRAP_ATOL, 0.0, a), dtype=np.float64)
 
 
 def _u(theta: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -1114,7 +1119,7 @@ def _simulate(
             root = np.arctan2(-dv[:, 1], dv[:, 0]) + beta
             root = a0 + sg * np.mod(sg * (root - a0), math.pi)
             b = root
-            _, nl, nh = contacts(b + sg * 1e-9)
+            _, nl, nh = contacts(b + sg * _PROBE)
             stop = np.abs(lever(b, nl, nh)) <= switch_tol
             g = idx[switched[stop]]
             phi[g] = b[stop]
