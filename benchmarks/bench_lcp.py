@@ -18,7 +18,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
-from mechmanip.lcp.lemke import lemke, solve_lcp
+from mechmanip.lcp.complementarity import lemke, solve_lcp
 
 
 def timed(fn: Callable[[], object], repeat: int) -> float:

@@ -4,8 +4,7 @@ The main entry points, importable from here or from their modules:
 
 * :func:`form_closure`, :func:`force_closure`, :func:`force_closure_batch`
   (:mod:`mechmanip.convex.closure`);
-* ``equilibrium.equilibrium`` (the module :mod:`mechmanip.convex.equilibrium` keeps the
-  package attribute ``equilibrium``, so import the function from the module);
+* :func:`equilibrium` (:mod:`mechmanip.convex.static_equilibrium`);
 * :func:`cone_contains`, :func:`cone_is_full_space` (:mod:`mechmanip.convex.cones`),
   :func:`cone_faces`, :func:`cone_edges`, :func:`supplementary_cone`,
   :func:`twist_cone` (:mod:`mechmanip.convex.duality`);
@@ -21,8 +20,6 @@ The main entry points, importable from here or from their modules:
 * pushing: :func:`voting_theorem`, :func:`stable_pushing_region`,
   :func:`minimum_power_motion`, :func:`simulate_pushing`
   (:mod:`mechmanip.convex.pushing`; plots in :mod:`mechmanip.convex.plots`);
-* planning stable pushes with NHP: :func:`plan_stable_pushes`,
-  :func:`stable_push_actions` (:mod:`mechmanip.convex.push_planning`);
 * peg-in-hole wedging and jamming: :func:`peg_in_hole`, :func:`analyse_peg`,
   :class:`PegStatus` (:mod:`mechmanip.convex.assembly`).
 
@@ -36,6 +33,7 @@ True
 
 from __future__ import annotations
 
+from mechmanip import _deprecation
 from mechmanip.convex.assembly import PegStatus, analyse_peg, peg_in_hole
 from mechmanip.convex.closure import force_closure, force_closure_batch, form_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
@@ -50,7 +48,6 @@ from mechmanip.convex.limit_surface import (
     twist_from_load,
 )
 from mechmanip.convex.modeling import closure_problem, equilibrium_problem
-from mechmanip.convex.push_planning import plan_stable_pushes, stable_push_actions
 from mechmanip.convex.pushing import (
     minimum_power_motion,
     simulate_pushing,
@@ -58,6 +55,7 @@ from mechmanip.convex.pushing import (
     voting_theorem,
 )
 from mechmanip.convex.quality import ferrari_canny
+from mechmanip.convex.static_equilibrium import equilibrium
 from mechmanip.convex.synthesis import closure_exists_on_polygon, grasp_synthesis
 
 __all__ = [
@@ -70,6 +68,7 @@ __all__ = [
     "cone_edges",
     "cone_faces",
     "cone_is_full_space",
+    "equilibrium",
     "equilibrium_problem",
     "ferrari_canny",
     "fit_ellipsoid",
@@ -80,15 +79,27 @@ __all__ = [
     "grasp_synthesis",
     "minimum_power_motion",
     "peg_in_hole",
-    "plan_stable_pushes",
     "point_supports",
     "polygon_support",
     "ring_support",
     "simulate_pushing",
-    "stable_push_actions",
     "stable_pushing_region",
     "supplementary_cone",
     "twist_cone",
     "twist_from_load",
     "voting_theorem",
 ]
+
+# The module ``mechmanip.convex.equilibrium`` is now ``static_equilibrium``, so
+# that the package attribute ``equilibrium`` is the function; the old module
+# path stays for one release as a deprecated alias.
+_deprecation.install_moved_modules("mechmanip.convex")
+
+# Planning stable pushes moved to the planning layer (mechmanip.planning.push_planning).
+__getattr__ = _deprecation.module_getattr(
+    "mechmanip.convex",
+    {
+        "plan_stable_pushes": ("mechmanip.planning.push_planning", "plan_stable_pushes"),
+        "stable_push_actions": ("mechmanip.planning.push_planning", "stable_push_actions"),
+    },
+)

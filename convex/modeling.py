@@ -1,7 +1,7 @@
 """The closure and equilibrium problems as cvxpy problems, for users who add constraints.
 
 The fast paths of :mod:`mechmanip.convex.closure` and
-:mod:`mechmanip.convex.equilibrium` call NNLS and Clarabel directly. The same
+:mod:`mechmanip.convex.static_equilibrium` call NNLS and Clarabel directly. The same
 problems are built here with cvxpy, so that a user can add constraints (force
 limits, a preferred contact, an objective) and solve with any cvxpy solver;
 ``backend="cvxpy"`` in :func:`force_closure` and :func:`equilibrium` solves these
@@ -36,7 +36,7 @@ import numpy as np
 
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
 from mechmanip.convex.closure import ClosureResult, ClosureStatus, _scaled
-from mechmanip.convex.equilibrium import EquilibriumResult, EquilibriumStatus, _per_contact
+from mechmanip.convex.static_equilibrium import EquilibriumResult, EquilibriumStatus, _per_contact
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.screws import power_covector
 from mechmanip.tolerances import RANK_RTOL

@@ -31,7 +31,7 @@ from mechmanip.convex.pushing import PushTrajectory, StablePushingRegion, push_b
 from mechmanip.errors import ValidationError
 
 if TYPE_CHECKING:
-    from mechmanip.convex.push_planning import PushPlan
+    from mechmanip.planning.push_planning import PushPlan
 from mechmanip.typing import ArrayLike
 from mechmanip.validation import as_finite_array, as_vector
 
@@ -338,7 +338,7 @@ def plot_push_plan(
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
-    >>> from mechmanip.convex.push_planning import plan_stable_pushes
+    >>> from mechmanip.planning.push_planning import plan_stable_pushes
     >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
     >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 3, 0], dt=1.0)
     >>> ax = plot_push_plan(plan, goal=[0, 3, 0])

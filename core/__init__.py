@@ -15,6 +15,10 @@ Examples
 
 from __future__ import annotations
 
+import sys
+from typing import Any
+
+from mechmanip import _deprecation
 from mechmanip.contact import Contact, ContactModel, wrench_matrix
 from mechmanip.errors import (
     CertificateError,
@@ -30,6 +34,19 @@ from mechmanip.errors import (
 from mechmanip.screws import Line, PlanarTwist, PlanarWrench, Twist, Wrench
 
 __version__ = "0.1.0"
+
+# Modules that moved to the application layer (mechmanip.app) keep their old
+# names for one release, as deprecated aliases (mechmanip._deprecation).
+_deprecation.install_moved_modules("mechmanip")
+
+
+def __getattr__(name: str) -> Any:
+    """Resolve ``mechmanip.cli``, ``mechmanip.scene`` and ``mechmanip.tour`` (deprecated)."""
+    old = f"mechmanip.{name}"
+    if old in _deprecation.MOVED_MODULES:
+        return sys.modules[old]
+    raise AttributeError(f"module 'mechmanip' has no attribute {name!r}")
+
 
 __all__ = [
     "CertificateError",

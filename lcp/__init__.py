@@ -1,7 +1,7 @@
 """mechmanip.lcp: complementarity problems, multi-contact time stepping and contact modes.
 
-* :func:`solve_lcp`, :func:`all_lcp_solutions` and ``lemke.lemke``
-  (:mod:`mechmanip.lcp.lemke`: the package attribute ``lemke`` stays the module);
+* :func:`lemke`, :func:`solve_lcp`, :func:`all_lcp_solutions`
+  (:mod:`mechmanip.lcp.complementarity`);
 * :class:`Simulator`, :class:`Body`, :class:`HalfSpace` (:mod:`mechmanip.lcp.dynamics`);
 * contact modes (:mod:`mechmanip.lcp.modes`): :func:`contact_mode_arrangement`,
   :class:`PlanarBody`, :func:`solve_mode`, :func:`mode_dynamics`,
@@ -23,9 +23,10 @@ array([2.])
 
 from __future__ import annotations
 
+from mechmanip import _deprecation
+from mechmanip.lcp.complementarity import all_lcp_solutions, lemke, solve_lcp
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
 from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
-from mechmanip.lcp.lemke import all_lcp_solutions, solve_lcp
 from mechmanip.lcp.modes import (
     DynamicsStatus,
     PlanarBody,
@@ -59,6 +60,7 @@ __all__ = [
     "body_impact",
     "contact_mode_arrangement",
     "juggle",
+    "lemke",
     "mode_dynamics",
     "mode_of_twist",
     "mode_wrench_cone",
@@ -70,3 +72,8 @@ __all__ = [
     "tilt_mode_map",
     "tilt_plan",
 ]
+
+# The module ``mechmanip.lcp.lemke`` is now ``complementarity``, so that the
+# package attribute ``lemke`` is the function; the old module path stays for
+# one release as a deprecated alias.
+_deprecation.install_moved_modules("mechmanip.lcp")

@@ -3,7 +3,7 @@ installed, compiled with numba (same source, same arithmetic).
 
 The kernel works on the tableau ``[I | -M | -d | q]`` of ``w - M z - d z0 = q``
 and returns the final basis, the tableau's right-hand side, the pivot count and
-a termination code. It is private: :func:`mechmanip.lcp.lemke.lemke` validates
+a termination code. It is private: :func:`mechmanip.lcp.complementarity.lemke` validates
 input, calls it, and re-checks the answer.
 
 Examples

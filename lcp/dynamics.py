@@ -18,7 +18,7 @@ penetrates), as
 ``"stewart-trinkle"``
     the LCP in normal impulses ``c_n``, pyramid friction impulses ``beta`` and
     sliding speeds ``lambda`` (Stewart and Trinkle 1996), solved by
-    :func:`mechmanip.lcp.lemke.lemke`;
+    :func:`mechmanip.lcp.complementarity.lemke`;
 ``"anitescu-qp"``
     Anitescu's convex relaxation with pyramid friction:
     ``min 1/2 v^T M v - v^T M v*`` subject to ``(J_n + mu D_j) v + phi/h >= 0``
@@ -63,7 +63,7 @@ import numpy as np
 from mechmanip._values import ArrayValue
 from mechmanip.contact import _check_edges
 from mechmanip.errors import SolverError, ValidationError
-from mechmanip.lcp.lemke import LCPStatus, lemke
+from mechmanip.lcp.complementarity import LCPStatus, lemke
 from mechmanip.rotation import rotation_from_axis_angle
 from mechmanip.tolerances import SYMMETRY_RTOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray

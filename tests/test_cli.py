@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from mechmanip.cli import (
+from mechmanip.app.cli import (
     EXIT_CHECK_FAILED,
     EXIT_INTERRUPTED,
     EXIT_OK,
@@ -28,10 +28,10 @@ from mechmanip.cli import (
     EXIT_USAGE,
     main,
 )
+from mechmanip.app.scene import SceneError, load_scene
 from mechmanip.convex import examples as book
 from mechmanip.convex.closure import force_closure
 from mechmanip.errors import SolverError
-from mechmanip.scene import SceneError, load_scene
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -391,8 +391,8 @@ def test_spatial_soft_fingers_with_exact_cones(
 
 
 def test_trajectory_plot_draws_paths_walls_and_outlines() -> None:
-    from mechmanip.cli import _plot_trajectory
-    from mechmanip.scene import load_scene
+    from mechmanip.app.cli import _plot_trajectory
+    from mechmanip.app.scene import load_scene
 
     scene = load_scene(EXAMPLES / "allen_wrench_tray.toml")
     t = np.linspace(0, 1, 5)
@@ -574,7 +574,7 @@ def test_solver_failure_has_its_own_exit_code(
 
 def _spawn(*args: str) -> subprocess.Popen[bytes]:
     return subprocess.Popen(
-        [sys.executable, "-m", "mechmanip.cli", *args],
+        [sys.executable, "-m", "mechmanip.app.cli", *args],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
@@ -682,7 +682,7 @@ def test_tour_exit_code_and_output(
     capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """The tour's printing and exit codes, on stand-in results (the doctest runs the real tour)."""
-    import mechmanip.tour as tour
+    import mechmanip.app.tour as tour
 
     good = tour.TourResult("good", "eq. 1", "1", "1", True)
     bad = tour.TourResult("bad", "eq. 2", "2", "3", False)

@@ -10,9 +10,9 @@ from scipy.optimize import linprog
 
 from mechmanip import Contact, ValidationError, wrench_matrix
 from mechmanip.convex.closure import force_closure, form_closure
-from mechmanip.convex.equilibrium import equilibrium
 from mechmanip.convex.examples import block_on_incline, pipe_clamp
 from mechmanip.convex.examples import triangle_grasp as _triangle_grasp
+from mechmanip.convex.static_equilibrium import equilibrium
 from mechmanip.screws import power_covector
 
 

@@ -17,7 +17,7 @@ from mechmanip import Contact
 from mechmanip.convex.closure import force_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
 from mechmanip.convex.duality import twist_cone
-from mechmanip.convex.equilibrium import equilibrium
+from mechmanip.convex.static_equilibrium import equilibrium
 from mechmanip.errors import NormalError, ShapeError, ValidationError
 from mechmanip.graphical import (
     ConeRegion,

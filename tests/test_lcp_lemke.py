@@ -7,7 +7,13 @@ import pytest
 from scipy.optimize import linprog
 
 from mechmanip import ValidationError
-from mechmanip.lcp.lemke import LCPStatus, all_lcp_solutions, lcp_residual, lemke, solve_lcp
+from mechmanip.lcp.complementarity import (
+    LCPStatus,
+    all_lcp_solutions,
+    lcp_residual,
+    lemke,
+    solve_lcp,
+)
 
 
 def _feasible(m: np.ndarray, q: np.ndarray) -> bool:

@@ -13,7 +13,7 @@ import sympy as sp
 from mechmanip.contact import Contact
 from mechmanip.convex.cones import ConeMembership
 from mechmanip.errors import CertificateError, ValidationError
-from mechmanip.lcp.lemke import all_lcp_solutions
+from mechmanip.lcp.complementarity import all_lcp_solutions
 from mechmanip.lcp.modes import (
     DynamicsStatus,
     PlanarBody,

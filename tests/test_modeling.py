@@ -8,8 +8,8 @@ import pytest
 
 from mechmanip import Contact, ValidationError
 from mechmanip.convex.closure import force_closure
-from mechmanip.convex.equilibrium import equilibrium
 from mechmanip.convex.modeling import closure_problem, equilibrium_problem
+from mechmanip.convex.static_equilibrium import equilibrium
 from mechmanip.screws import power_covector
 
 

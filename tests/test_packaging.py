@@ -39,6 +39,8 @@ def test_engine_folders_map_to_subpackages() -> None:
         "mechmanip.symbolic": "symbolic",
         "mechmanip.convex": "convex",
         "mechmanip.lcp": "lcp",
+        "mechmanip.planning": "planning",
+        "mechmanip.app": "app",
     }
 
 
@@ -49,7 +51,7 @@ def test_listed_packages_import_by_full_name(name: str) -> None:
 
 
 def test_console_script_and_typing_marker() -> None:
-    assert PYPROJECT["project"]["scripts"]["mechmanip"] == "mechmanip.cli:main"
+    assert PYPROJECT["project"]["scripts"]["mechmanip"] == "mechmanip.app.cli:main"
     assert (ROOT / "core" / "py.typed").exists()
 
 
@@ -63,7 +65,7 @@ def test_runtime_dependencies_exclude_test_tools() -> None:
 
 def test_bare_engine_imports_are_banned_in_ruff() -> None:
     banned = PYPROJECT["tool"]["ruff"]["lint"]["flake8-tidy-imports"]["banned-api"]
-    assert {"convex", "lcp", "symbolic", "core"} <= set(banned)
+    assert {"convex", "lcp", "symbolic", "core", "planning", "app"} <= set(banned)
     assert "TID" in PYPROJECT["tool"]["ruff"]["lint"]["select"]
 
 
@@ -78,7 +80,14 @@ def test_engine_modules_are_not_shadowed_by_re_exports() -> None:
     import pkgutil
     import types
 
-    for package in ("mechmanip", "mechmanip.convex", "mechmanip.lcp", "mechmanip.symbolic"):
+    for package in (
+        "mechmanip",
+        "mechmanip.convex",
+        "mechmanip.lcp",
+        "mechmanip.symbolic",
+        "mechmanip.planning",
+        "mechmanip.app",
+    ):
         pkg = importlib.import_module(package)
         for info in pkgutil.iter_modules(pkg.__path__):
             importlib.import_module(f"{package}.{info.name}")

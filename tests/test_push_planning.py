@@ -12,15 +12,15 @@ import shapely
 from scipy.spatial import ConvexHull
 
 from mechmanip.convex.limit_surface import SupportDistribution, point_supports
-from mechmanip.convex.push_planning import (
+from mechmanip.convex.pushing import simulate_pushing, stable_pushing_region
+from mechmanip.errors import CertificateError, ShapeError, ValidationError
+from mechmanip.planar import OrientedPoint
+from mechmanip.planning.push_planning import (
     _certify,
     _rotation_action,
     plan_stable_pushes,
     stable_push_actions,
 )
-from mechmanip.convex.pushing import simulate_pushing, stable_pushing_region
-from mechmanip.errors import CertificateError, ShapeError, ValidationError
-from mechmanip.planar import OrientedPoint
 from mechmanip.planning.search import PlanStatus
 
 RECT = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])

@@ -14,10 +14,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from mechmanip.app.scene import MAX_MAGNITUDE, Scene, SceneError, load_scene, parse_scene
 from mechmanip.contact import Contact
 from mechmanip.convex import examples as book
 from mechmanip.errors import ValidationError
-from mechmanip.scene import MAX_MAGNITUDE, Scene, SceneError, load_scene, parse_scene
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -280,7 +280,7 @@ def test_loads_are_wrenches_about_the_origin() -> None:
 
 def test_import_stays_light() -> None:
     code = (
-        "import sys, mechmanip, mechmanip.scene, mechmanip.cli\n"
+        "import sys, mechmanip, mechmanip.app.scene, mechmanip.app.cli\n"
         "heavy = [m for m in sys.modules if m.split('.')[0] in ('sympy', 'cvxpy', 'scipy')"
         " or m.startswith(('mechmanip.lcp', 'mechmanip.convex', 'mechmanip.symbolic'))]\n"
         "assert not heavy, heavy\n"
@@ -407,7 +407,7 @@ def test_magnitude_bound_is_documented() -> None:
 
 
 def test_the_documented_format_is_a_valid_scene() -> None:
-    import mechmanip.scene as module
+    import mechmanip.app.scene as module
 
     doc = module.__doc__ or ""
     text = "\n".join(_indented(doc.split("::\n\n", 1)[1]))

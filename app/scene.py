@@ -78,7 +78,7 @@ only when a simulator is built, so ``import mechmanip`` stays light.
 
 Examples
 --------
->>> from mechmanip.scene import parse_scene
+>>> from mechmanip.app.scene import parse_scene
 >>> scene = parse_scene('''
 ... [[contacts]]
 ... point = [1.0, 0.0]
@@ -90,7 +90,7 @@ Examples
 >>> parse_scene('[[contacts]]\\npoint = [1.0, 0.0]\\nnormal = [0, 0]', source="bad.toml")
 Traceback (most recent call last):
 ...
-mechmanip.scene.SceneError: bad.toml: contacts[0].normal: expected a non-zero vector, got [0, 0]
+mechmanip.app.scene.SceneError: bad.toml: contacts[0].normal: expected a non-zero vector, got [0, 0]
 """
 
 from __future__ import annotations
@@ -622,7 +622,7 @@ def parse_scene(text: str, *, source: str = "<scene>", format: str = "toml") -> 
     ...             source="s.json", format="json")
     Traceback (most recent call last):
     ...
-    mechmanip.scene.SceneError: s.json: contacts[0].mu: expected a number >= 0, got -1
+    mechmanip.app.scene.SceneError: s.json: contacts[0].mu: expected a number >= 0, got -1
     """
     if not isinstance(text, str):
         raise SceneError(f"{source}: expected scene text (str), got {type(text).__name__}")

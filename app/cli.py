@@ -19,7 +19,7 @@ Commands
 ``mechmanip tour``
     Runs every implemented book example beside the book's value.
 
-Scene files are described in :mod:`mechmanip.scene`. Every command takes
+Scene files are described in :mod:`mechmanip.app.scene`. Every command takes
 ``--json`` (one JSON document on stdout, for scripts) and ``--help``.
 
 Exit codes
@@ -46,7 +46,7 @@ Examples
 --------
 Euler's equations of a body with principal moments 1, 2, 3 (eq. 8.56):
 
->>> from mechmanip.cli import main
+>>> from mechmanip.app.cli import main
 >>> main(["derive", "euler", "--moments", "1", "2", "3"])
 Euler's equations in principal axes (Mason 2001, eq. 8.56)
   omega_1' = N_1 - omega_2*omega_3
@@ -78,7 +78,7 @@ from mechmanip import __version__
 from mechmanip.errors import MechmanipError, SolverError, ValidationError
 
 if TYPE_CHECKING:  # pragma: no cover
-    from mechmanip.scene import Scene
+    from mechmanip.app.scene import Scene
 
 __all__ = [
     "EXIT_BROKEN_PIPE",
@@ -171,7 +171,7 @@ def build_parser() -> argparse.ArgumentParser:
             "Mechanics of robotic manipulation (after M. T. Mason, 2001): "
             "check grasps, balance loads, simulate contact and derive the book's "
             "equations from the command line. The scene-file format (TOML or JSON) is "
-            "documented by `python -m pydoc mechmanip.scene`; see the examples/ folder."
+            "documented by `python -m pydoc mechmanip.app.scene`; see the examples/ folder."
         ),
         epilog=_EPILOG,
     )
@@ -374,7 +374,7 @@ def _per_contact(values: Any, owner: Any, n: int) -> list[float]:
 
 
 def _tour(args: argparse.Namespace) -> int:
-    from mechmanip.tour import run_tour
+    from mechmanip.app.tour import run_tour
 
     results = run_tour()
     failures = [r for r in results if not r.agrees]
@@ -421,9 +421,9 @@ def _closure_json(r: Any, n: int) -> dict[str, Any]:
 
 
 def _closure(args: argparse.Namespace) -> int:
+    from mechmanip.app.scene import load_scene
     from mechmanip.convex.closure import force_closure, form_closure
     from mechmanip.convex.quality import ferrari_canny
-    from mechmanip.scene import load_scene
 
     scene = load_scene(args.file)
     contacts = scene.engine_contacts()
@@ -497,8 +497,8 @@ def _closure(args: argparse.Namespace) -> int:
 
 
 def _equilibrium(args: argparse.Namespace) -> int:
-    from mechmanip.convex.equilibrium import equilibrium
-    from mechmanip.scene import load_scene
+    from mechmanip.app.scene import load_scene
+    from mechmanip.convex.static_equilibrium import equilibrium
 
     scene = load_scene(args.file)
     contacts = scene.engine_contacts()
@@ -605,7 +605,7 @@ def _columns(scene: Scene) -> list[str]:
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from mechmanip.scene import load_scene
+    from mechmanip.app.scene import load_scene
 
     scene = load_scene(args.file)
     output = None if args.output is None else _check_output(
@@ -618,7 +618,7 @@ def _simulate(args: argparse.Namespace) -> int:
     duration = settings.duration if args.duration is None else args.duration
     if duration < 0:
         raise ValidationError(f"--duration: expected a number >= 0, got {duration:g}")
-    from mechmanip.scene import MAX_STEPS
+    from mechmanip.app.scene import MAX_STEPS
 
     if duration / settings.h > MAX_STEPS:
         raise ValidationError(

@@ -17,7 +17,7 @@ Examples
 A block resting on two supports holds its weight:
 
 >>> from mechmanip import Contact
->>> from mechmanip.convex.equilibrium import equilibrium
+>>> from mechmanip.convex.static_equilibrium import equilibrium
 >>> supports = [Contact([-1, 0], [0, 1], mu=0.3), Contact([1, 0], [0, 1], mu=0.3)]
 >>> result = equilibrium(supports, [0.0, -2.0, 0.0])
 >>> result.holds, result.contact_forces.sum(axis=0).round(12) + 0.0

@@ -23,7 +23,7 @@ Every answer is re-checked: ``z >= 0``, ``w >= 0``, ``w = M z + q`` and
 Examples
 --------
 >>> import numpy as np
->>> from mechmanip.lcp.lemke import lemke
+>>> from mechmanip.lcp.complementarity import lemke
 >>> r = lemke(np.array([[2.0, 1.0], [1.0, 2.0]]), np.array([-5.0, -6.0]))
 >>> r.status, r.z.round(12) + 0.0
 (<LCPStatus.SOLVED: 'solved'>, array([1.33333333, 2.33333333]))

@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from mechmanip.convex.tour import square_and_pinwheel
+>>> from mechmanip.app.tour_convex import square_and_pinwheel
 >>> square_and_pinwheel().agrees
 True
 """
@@ -13,9 +13,9 @@ import math
 
 import numpy as np
 
+from mechmanip.app.tour import TourExample, TourResult
 from mechmanip.contact import Contact
 from mechmanip.convex.closure import force_closure, form_closure
-from mechmanip.convex.equilibrium import equilibrium
 from mechmanip.convex.examples import (
     beam_in_chasm,
     block_on_incline,
@@ -24,7 +24,7 @@ from mechmanip.convex.examples import (
     square_fingers,
     triangle_grasp,
 )
-from mechmanip.tour import TourExample, TourResult
+from mechmanip.convex.static_equilibrium import equilibrium
 
 __all__ = [
     "EXAMPLES",
@@ -444,8 +444,8 @@ def mobile_robot_stable_pushing_plan() -> TourResult:
     True
     """
     from mechmanip.convex.limit_surface import point_supports
-    from mechmanip.convex.push_planning import plan_stable_pushes
     from mechmanip.convex.pushing import simulate_pushing
+    from mechmanip.planning.push_planning import plan_stable_pushes
 
     box = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
     block = np.array([[-3.0, 16.0], [5.0, 16.0], [5.0, 20.0], [-3.0, 20.0]])

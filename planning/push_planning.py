@@ -27,7 +27,7 @@ the edge.
 
 Examples
 --------
->>> from mechmanip.convex.push_planning import plan_stable_pushes
+>>> from mechmanip.planning.push_planning import plan_stable_pushes
 >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
 >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 8, 0], dt=1.0)
 >>> plan.status.name, [(a.name, d) for a, d in plan.segments]

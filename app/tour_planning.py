@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from mechmanip.planning.tour import square_and_triangle
+>>> from mechmanip.app.tour_planning import square_and_triangle
 >>> square_and_triangle().agrees
 True
 """
@@ -14,6 +14,7 @@ import math
 import numpy as np
 import shapely
 
+from mechmanip.app.tour import TourExample, TourResult
 from mechmanip.planning.assembly import and_or_graph, egg_separable
 from mechmanip.planning.cspace import (
     cspace_obstacle,
@@ -47,7 +48,6 @@ from mechmanip.planning.search import (
     unicycle_constraint,
 )
 from mechmanip.planning.visibility import translating_polygon_path
-from mechmanip.tour import TourExample, TourResult
 
 __all__ = [
     "EXAMPLES",
@@ -286,7 +286,7 @@ def brost_triangle_squeeze() -> TourResult:
     """Exercises 7.11 and 7.14: diameter and squeeze functions of the Brost triangle.
 
     The vertices (0, -4), (6, -4), (-6, 8) (signs restored so that the centroid
-    is the origin, exercise 7.8; the same triangle as ``mechmanip.convex.tour``).
+    is the origin, exercise 7.8; the same triangle as ``mechmanip.app.tour_convex``).
 
     Examples
     --------

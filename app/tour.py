@@ -9,7 +9,7 @@ example disagrees with the book.
 
 Examples
 --------
->>> from mechmanip.tour import run_tour
+>>> from mechmanip.app.tour import run_tour
 >>> results = run_tour()
 >>> all(r.agrees for r in results)
 True
@@ -61,12 +61,12 @@ TourExample = Callable[[], TourResult]
 
 #: Modules holding ``EXAMPLES`` lists, in chapter order. Missing modules are skipped.
 TOUR_MODULES: tuple[str, ...] = (
-    "mechmanip.tour",
-    "mechmanip.planning.tour",
-    "mechmanip.symbolic.tour",
-    "mechmanip.convex.tour",
-    "mechmanip.lcp.tour",
-    "mechmanip.lcp.impact_tour",
+    "mechmanip.app.tour",
+    "mechmanip.app.tour_planning",
+    "mechmanip.app.tour_symbolic",
+    "mechmanip.app.tour_convex",
+    "mechmanip.app.tour_lcp",
+    "mechmanip.app.tour_impact",
 )
 
 

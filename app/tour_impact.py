@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from mechmanip.lcp.impact_tour import EXAMPLES
+>>> from mechmanip.app.tour_impact import EXAMPLES
 >>> all(example().agrees for example in EXAMPLES)
 True
 """
@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from mechmanip.app.tour import TourExample, TourResult
 from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
 from mechmanip.lcp.routh import (
     ImpactStatus,
@@ -22,7 +23,6 @@ from mechmanip.lcp.routh import (
     particle_impact_naive_coulomb,
     routh_impact,
 )
-from mechmanip.tour import TourExample, TourResult
 
 __all__ = [
     "EXAMPLES",

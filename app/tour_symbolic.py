@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from mechmanip.symbolic.tour import unicycle_bracket
+>>> from mechmanip.app.tour_symbolic import unicycle_bracket
 >>> unicycle_bracket().agrees
 True
 """
@@ -13,6 +13,7 @@ import math
 
 import sympy as sp
 
+from mechmanip.app.tour import TourExample, TourResult
 from mechmanip.symbolic.contact_dynamics import (
     sliding_rod,
     sliding_rod_consistency,
@@ -29,7 +30,6 @@ from mechmanip.symbolic.nonholonomic import (
     lie_bracket,
     pfaffian_vector_fields,
 )
-from mechmanip.tour import TourExample, TourResult
 
 __all__ = [
     "EXAMPLES",

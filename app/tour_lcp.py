@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from mechmanip.lcp.tour import sliding_block_on_incline
+>>> from mechmanip.app.tour_lcp import sliding_block_on_incline
 >>> sliding_block_on_incline().agrees
 True
 """
@@ -13,9 +13,10 @@ import math
 
 import numpy as np
 
+from mechmanip.app.tour import TourExample, TourResult
 from mechmanip.contact import Contact
+from mechmanip.lcp.complementarity import all_lcp_solutions, lemke
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
-from mechmanip.lcp.lemke import all_lcp_solutions, lemke
 from mechmanip.lcp.modes import (
     DynamicsStatus,
     PlanarBody,
@@ -24,7 +25,6 @@ from mechmanip.lcp.modes import (
     mode_wrench_cone,
 )
 from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tilt_plan
-from mechmanip.tour import TourExample, TourResult
 
 __all__ = [
     "EXAMPLES",
