@@ -1,10 +1,14 @@
 """mechmanip: the mechanics of robotic manipulation (after M. T. Mason, 2001).
 
 The top-level package holds the shared model: spatial and planar algebra
-(:mod:`mechmanip.spatial`, :mod:`mechmanip.planar`), contacts
-(:class:`Contact`), errors and validators. The engines are sub-packages:
-:mod:`mechmanip.symbolic` (SymPy), :mod:`mechmanip.convex` (convex programs)
-and :mod:`mechmanip.lcp` (complementarity and dynamics).
+(:mod:`mechmanip.spatial`, :mod:`mechmanip.planar`), shapes
+(:mod:`mechmanip.geometry`), the one rigid-body type (:class:`RigidBody`),
+contacts (:class:`Contact`), the result protocol (:mod:`mechmanip.results`),
+the solver seam (:mod:`mechmanip.solvers`), tolerances, errors and
+validators. The engines are sub-packages: :mod:`mechmanip.symbolic` (SymPy),
+:mod:`mechmanip.convex` (convex programs), :mod:`mechmanip.lcp`
+(complementarity and dynamics) and :mod:`mechmanip.planning`; the command
+line, scene files and tour are the application layer, :mod:`mechmanip.app`.
 
 Examples
 --------
@@ -19,6 +23,7 @@ import sys
 from typing import Any
 
 from mechmanip import _deprecation
+from mechmanip.body import RigidBody
 from mechmanip.contact import Contact, ContactModel, wrench_matrix
 from mechmanip.errors import (
     CertificateError,
@@ -31,6 +36,8 @@ from mechmanip.errors import (
     SolverNotAvailableError,
     ValidationError,
 )
+from mechmanip.geometry import Box, Disc, Faces, PointSet, Polygon, Sphere
+from mechmanip.results import NEGATIVE, POSITIVE, UNDECIDED, SolverStats, Status
 from mechmanip.screws import Line, PlanarTwist, PlanarWrench, Twist, Wrench
 
 __version__ = "0.1.0"
@@ -49,9 +56,15 @@ def __getattr__(name: str) -> Any:
 
 
 __all__ = [
+    "NEGATIVE",
+    "POSITIVE",
+    "UNDECIDED",
+    "Box",
     "CertificateError",
     "Contact",
     "ContactModel",
+    "Disc",
+    "Faces",
     "FrictionError",
     "Line",
     "MechmanipError",
@@ -59,9 +72,15 @@ __all__ = [
     "NormalError",
     "PlanarTwist",
     "PlanarWrench",
+    "PointSet",
+    "Polygon",
+    "RigidBody",
     "ShapeError",
     "SolverError",
     "SolverNotAvailableError",
+    "SolverStats",
+    "Sphere",
+    "Status",
     "Twist",
     "ValidationError",
     "Wrench",

@@ -319,7 +319,7 @@ class Polygon(ArrayValue):
         """Unit outward normal of each edge (the edge rotated by -90 degrees), shape (k, 2)."""
         e = self.edges
         n = np.stack([e[:, 1], -e[:, 0]], axis=1)
-        return np.asarray(n / np.linalg.norm(n, axis=1, keepdims=True))
+        return np.asarray(n / np.linalg.norm(n, axis=1, keepdims=True)) + 0.0
 
     @property
     def contact_points(self) -> FloatArray:
@@ -644,7 +644,7 @@ class Sphere(ArrayValue):
 
 @dataclass(frozen=True, slots=True, eq=False, init=False)
 class PointSet(ArrayValue):
-    """Contact points (planar or spatial) with an optional surface offset ``radius``.
+    """Contact points (planar or spatial), a surface offset ``radius`` and optional faces.
 
     A point set has no area or volume of its own: bodies made of one take
     their inertia explicitly (point masses, hand-built contact geometry).
@@ -657,13 +657,19 @@ class PointSet(ArrayValue):
 
     points: FloatArray
     radius: float
+    face_set: Faces
 
-    def __init__(self, points: ArrayLike, radius: float = 0.0) -> None:
+    def __init__(self, points: ArrayLike, radius: float = 0.0, faces: Faces | None = None) -> None:
         pts = as_finite_array(points, name="points", shape=(None, None))
         if pts.shape[0] == 0 or pts.shape[1] not in (2, 3):
             raise ShapeError(f"Expected points of shape (k, 2) or (k, 3), got {pts.shape}")
+        if faces is None:
+            faces = Faces.empty(pts.shape[1])
+        if not isinstance(faces, Faces) or faces.dim != pts.shape[1]:
+            raise ShapeError(f"Expected Faces of dimension {pts.shape[1]} for these points")
         object.__setattr__(self, "points", frozen_copy(pts))
         object.__setattr__(self, "radius", as_positive(radius, name="radius", allow_zero=True))
+        object.__setattr__(self, "face_set", faces)
 
     @property
     def dim(self) -> int:
@@ -686,8 +692,8 @@ class PointSet(ArrayValue):
         return self.points
 
     def faces(self) -> Faces:
-        """No faces."""
-        return Faces.empty(self.dim)
+        """The faces given (none by default)."""
+        return self.face_set
 
 
 #: The shapes of the model.

@@ -83,6 +83,15 @@ class ConicSolution:
     stats : SolverStats
         ``solver="clarabel"``, Clarabel's own status word, iterations, seconds,
         and ``inaccurate`` for the ``Almost*`` statuses.
+
+    Examples
+    --------
+    >>> import clarabel
+    >>> from scipy import sparse
+    >>> sol = solve_conic(sparse.csc_matrix((1, 1)), [1.0], sparse.csc_matrix([[1.0]]),
+    ...                   [-1.0], [clarabel.NonnegativeConeT(1)])
+    >>> sol.status, sol.stats.status
+    (<Status.FAILS: 'fails'>, 'PrimalInfeasible')
     """
 
     status: Status
@@ -108,6 +117,11 @@ class LPSolution:
     ineqlin, eqlin : numpy.ndarray or None
         Dual values (marginals) of the inequality and equality rows.
     stats : SolverStats
+
+    Examples
+    --------
+    >>> solve_lp([-1.0], bounds=[(0, None)]).status
+    <Status.UNBOUNDED: 'unbounded'>
     """
 
     status: Status

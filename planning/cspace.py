@@ -64,6 +64,7 @@ __all__ = [
     "cspace_slices",
     "ear_clipping",
     "free_components",
+    "obstacle_geometry",
     "occupancy_grid",
     "place_polygon",
     "polygon_area",
@@ -477,7 +478,7 @@ def cspace_obstacle_disk(
     """
     r = as_positive(radius, name="radius", allow_zero=True)
     segs = _as_cells(quad_segs)
-    geom = _geometries(obstacles)
+    geom = obstacle_geometry(obstacles)
     if r == 0.0:
         return geom
     return geom.buffer(r / math.cos(math.pi / (4 * segs)), quad_segs=segs)
@@ -789,7 +790,14 @@ def _polygon_list(obstacles: Any) -> list[Any]:
     return items
 
 
-def _geometries(obstacles: ArrayLike | Sequence[ArrayLike] | Geometry) -> Geometry:
+def obstacle_geometry(obstacles: ArrayLike | Sequence[ArrayLike] | Geometry) -> Geometry:
+    """The union of obstacle polygons as one shapely geometry (a geometry passes through).
+
+    Examples
+    --------
+    >>> obstacle_geometry([[[0, 0], [1, 0], [0, 1]]]).area
+    0.5
+    """
     if hasattr(obstacles, "geom_type"):
         return obstacles
     obstacles = _polygon_list(obstacles)
@@ -844,7 +852,7 @@ def polygon_grid(
            [0, 1, 0],
            [0, 0, 0]])
     """
-    geom = _geometries(obstacles)
+    geom = obstacle_geometry(obstacles)
     dims = (_as_cells(shape[0]), _as_cells(shape[1]))
     blank = OccupancyGrid(
         as_vector(lower, 2, name="lower"),
@@ -951,7 +959,7 @@ def two_link_cspace(
     >>> g.periodic, g.is_free(g.index([0.0, 0.0])), g.is_free(g.index([np.pi / 2, 0.0]))
     ((True, True), False, True)
     """
-    geom = _geometries(obstacles)
+    geom = obstacle_geometry(obstacles)
     dims = (_as_cells(shape[0]), _as_cells(shape[1]))
     pi = np.full(2, np.pi)
     blank = OccupancyGrid(-pi, pi, np.zeros(dims, bool), (True, True))

@@ -50,7 +50,7 @@ from mechmanip.contact import planar_cross
 from mechmanip.convex.pushing import StablePushingRegion, stable_pushing_region
 from mechmanip.errors import CertificateError, ShapeError, ValidationError
 from mechmanip.planar import OrientedPoint
-from mechmanip.planning.cspace import Geometry, _geometries, place_polygon
+from mechmanip.planning.cspace import Geometry, obstacle_geometry, place_polygon
 from mechmanip.planning.search import (
     Action,
     PlanStatus,
@@ -698,8 +698,8 @@ def _certify(
                 s, act.center.euclidean, atol=1e-9 * max(1.0, float(np.linalg.norm(s)))
             ):
                 raise CertificateError(f"Action {name!r} does not turn about its centre")
-    geom = _geometries(obstacles) if has_obstacles else None
-    room = _geometries(workspace) if workspace is not None else None
+    geom = obstacle_geometry(obstacles) if has_obstacles else None
+    room = obstacle_geometry(workspace) if workspace is not None else None
     clearance = math.inf
     scale = max(1.0, float(np.max(np.abs(path[:, :2]))))
     for k, name in enumerate(names):

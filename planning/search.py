@@ -40,7 +40,7 @@ from scipy import ndimage
 
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ShapeError, ValidationError
-from mechmanip.planning.cspace import Geometry, OccupancyGrid, _geometries, place_polygon
+from mechmanip.planning.cspace import Geometry, OccupancyGrid, obstacle_geometry, place_polygon
 from mechmanip.typing import ArrayLike, BoolArray, FloatArray, IntArray
 from mechmanip.validation import as_finite_array, as_positive, as_vector
 
@@ -794,11 +794,11 @@ def collision_checker(
         )
     margin = as_positive(clearance, name="clearance", allow_zero=True)
     has_obstacles = not (isinstance(obstacles, Sequence) and len(obstacles) == 0)
-    geom = _geometries(obstacles) if has_obstacles else shapely.GeometryCollection()
+    geom = obstacle_geometry(obstacles) if has_obstacles else shapely.GeometryCollection()
     shapely.prepare(geom)
     room = None
     if workspace is not None:
-        room = _geometries(workspace)
+        room = obstacle_geometry(workspace)
         shapely.prepare(room)
 
     def collides(q: FloatArray) -> bool:

@@ -30,7 +30,7 @@ import numpy as np
 import shapely
 
 from mechmanip._values import ArrayValue
-from mechmanip.planning.cspace import Geometry, _geometries, cspace_obstacle_union
+from mechmanip.planning.cspace import Geometry, cspace_obstacle_union, obstacle_geometry
 from mechmanip.planning.search import PlanStatus
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_vector
@@ -132,7 +132,7 @@ def _vertices(region: Geometry) -> FloatArray:
 def _region(obstacles: ArrayLike | Sequence[ArrayLike] | Geometry) -> Geometry:
     if isinstance(obstacles, Sequence) and len(obstacles) == 0:
         return shapely.GeometryCollection()
-    return _geometries(obstacles)
+    return obstacle_geometry(obstacles)
 
 
 def visibility_graph(
