@@ -33,7 +33,7 @@ True
 
 from __future__ import annotations
 
-from mechmanip import _deprecation
+from mechmanip._deprecation import install_moved_modules, module_getattr
 from mechmanip.convex.assembly import PegStatus, analyse_peg, peg_in_hole
 from mechmanip.convex.closure import force_closure, force_closure_batch, form_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
@@ -93,10 +93,10 @@ __all__ = [
 # The module ``mechmanip.convex.equilibrium`` is now ``static_equilibrium``, so
 # that the package attribute ``equilibrium`` is the function; the old module
 # path stays for one release as a deprecated alias.
-_deprecation.install_moved_modules("mechmanip.convex")
+install_moved_modules("mechmanip.convex")
 
 # Planning stable pushes moved to the planning layer (mechmanip.planning.push_planning).
-__getattr__ = _deprecation.module_getattr(
+__getattr__ = module_getattr(
     "mechmanip.convex",
     {
         "plan_stable_pushes": ("mechmanip.planning.push_planning", "plan_stable_pushes"),

@@ -48,13 +48,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.contact import Contact, _check_edges, _wrench_matrix, validate_contacts
+from mechmanip.contact import Contact, stacked_wrench_matrix, validate_contacts
 from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
 from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.screws import power_covector
 from mechmanip.tolerances import INTERIOR_POINT_ATOL, RANK_RTOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
-from mechmanip.validation import as_finite_array, as_positive, frozen_copy
+from mechmanip.validation import as_edge_count, as_finite_array, as_positive, frozen_copy
 
 __all__ = [
     "ClosureResult",
@@ -150,8 +150,8 @@ def _pyramid_closure(
     rtol: float,
     start: float,
 ) -> ClosureResult:
-    _check_edges(edges)
-    w, owner = _wrench_matrix(contacts, int(edges), bool(inscribed))
+    as_edge_count(edges)
+    w, owner = stacked_wrench_matrix(contacts, int(edges), bool(inscribed))
     if torque_scale != 1.0:
         w = _scaled(w, torque_scale)
     test = _full_space(w.T, atol=atol, rtol=rtol, start=start)
@@ -572,7 +572,7 @@ def force_closure_batch(
         return force_closure_planar_batch(points, normals, mu, atol=atol, unit_atol=unit_atol)
     p, nrm, m = _batch_inputs(points, normals, mu, 3, unit_atol)
     bsz = p.shape[0]
-    _check_edges(edges)
+    as_edge_count(edges)
     g_all = _spatial_generators(p, nrm, m, int(edges), inscribed)
     holds = np.empty(bsz, dtype=bool)
     escape = np.zeros((bsz, 6))

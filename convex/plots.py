@@ -29,6 +29,7 @@ from mechmanip.convex.limit_surface import (
 )
 from mechmanip.convex.pushing import PushTrajectory, StablePushingRegion, push_bounds
 from mechmanip.errors import ValidationError
+from mechmanip.plotting import axes_or_new
 
 if TYPE_CHECKING:
     from mechmanip.planning.push_planning import PushPlan
@@ -45,15 +46,6 @@ __all__ = [
 ]
 
 _LABELS = ("fx", "fy", "n")
-
-
-def _axes(ax: Any, projection: str | None = None) -> Any:
-    if ax is not None:
-        return ax
-    import matplotlib.pyplot as plt
-
-    fig = plt.figure()
-    return fig.add_subplot(111, projection=projection) if projection else fig.add_subplot(111)
 
 
 def plot_limit_surface_section(
@@ -82,7 +74,7 @@ def plot_limit_surface_section(
     """
     sec = limit_surface_section(support, axes, count=count)
     i, j = axes
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     closed = np.vstack([sec, sec[:1]])
     ax.plot(closed[:, i], closed[:, j], "-", color="C0", label="limit surface")
     if ellipsoid is not None:
@@ -116,7 +108,7 @@ def plot_limit_surface(
     """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    ax = _axes(ax, "3d")
+    ax = axes_or_new(ax, "3d")
     lat = np.linspace(-math.pi / 2, math.pi / 2, count)
     lon = np.linspace(0, 2 * math.pi, 2 * count)
     grid = np.zeros((count, 2 * count, 3))
@@ -169,7 +161,7 @@ def plot_ic_bounds(
     p = as_vector(contact_point, 2, name="contact point")
     c = as_vector(center, 2, name="center")
     strip = push_bounds(p, c, radius)
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     big = 4.0 * radius if extent is None else extent
     u = strip.axis / float(np.linalg.norm(strip.axis))
     w = np.array([-u[1], u[0]])
@@ -222,7 +214,7 @@ def plot_stable_pushing_region(
     """
     from matplotlib.patches import Polygon
 
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     size = float(window) if window is not None else region.extent / 5.0
     if size <= 0:
         raise ValidationError(f"Expected a positive window, got {window!r}")
@@ -298,7 +290,7 @@ def plot_push_trajectory(
     face = None if pusher is None else as_finite_array(pusher, name="pusher", shape=(2, 2))
     if every < 1:
         raise ValidationError(f"Expected every >= 1, got {every!r}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     poses = trajectory.slider_poses
     for k in range(0, poses.shape[0], every):
         x, y, th = poses[k]
@@ -349,7 +341,7 @@ def plot_push_plan(
 
     if not isinstance(per_step, int) or per_step < 1:
         raise ValidationError(f"Expected per_step >= 1, got {per_step!r}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     for k, ob in enumerate(obstacles):
         pts = as_finite_array(ob, name=f"obstacles[{k}]", shape=(None, 2))
         ax.add_patch(

@@ -38,6 +38,7 @@ from mechmanip.errors import NormalError, ValidationError
 from mechmanip.tolerances import UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import (
+    as_edge_count,
     as_friction,
     as_unit_vector,
     as_vector,
@@ -50,6 +51,7 @@ __all__ = [
     "ContactModel",
     "FrictionConeData",
     "planar_cross",
+    "stacked_wrench_matrix",
     "tangent_basis",
     "validate_contacts",
     "wrench_matrix",
@@ -333,7 +335,7 @@ class Contact(ArrayValue):
         >>> g.shape
         (4, 6)
         """
-        _check_edges(edges)
+        as_edge_count(edges)
         return self._cached_generators(int(edges), bool(inscribed)).copy()
 
     def _cached_generators(self, edges: int, inscribed: bool) -> FloatArray:
@@ -358,15 +360,6 @@ class Contact(ArrayValue):
             if self.model is ContactModel.SOFT_FINGER:
                 cols.append(self.torsion * self._torsion_wrench())
         return FrictionConeData(frozen_copy(np.column_stack(cols)))
-
-
-def _check_edges(edges: int) -> None:
-    try:
-        integral = not isinstance(edges, bool) and float(edges).is_integer()
-    except (TypeError, ValueError):
-        integral = False
-    if not integral or edges < 3:
-        raise ValidationError(f"Expected edges to be an integer >= 3, got {edges!r}")
 
 
 def _wrenches_of_forces(point: FloatArray, forces: FloatArray) -> FloatArray:
@@ -456,14 +449,24 @@ def wrench_matrix(
     ((3, 2), [0, 1])
     """
     items = validate_contacts(contacts)
-    _check_edges(edges)
-    return _wrench_matrix(items, int(edges), bool(inscribed))
+    as_edge_count(edges)
+    return stacked_wrench_matrix(items, int(edges), bool(inscribed))
 
 
-def _wrench_matrix(
+def stacked_wrench_matrix(
     items: list[Contact], edges: int, inscribed: bool
 ) -> tuple[FloatArray, IntArray]:
-    """:func:`wrench_matrix` for an already validated contact list (the hot path)."""
+    """:func:`wrench_matrix` for an already validated contact list (the hot path).
+
+    The caller guarantees a non-empty list of contacts of one dimension and an
+    integer ``edges >= 3`` (:func:`~mechmanip.validation.as_edge_count`).
+
+    Examples
+    --------
+    >>> w, owner = stacked_wrench_matrix([Contact([0, 0], [0, 1], mu=0.5)], 8, True)
+    >>> w.shape, owner
+    ((3, 2), array([0, 0]))
+    """
     key = (edges, inscribed) if items[0].point.shape[0] == 3 else (0, True)
     if any(key not in c._cache for c in items) and all(
         c.model is not ContactModel.SOFT_FINGER for c in items

@@ -39,6 +39,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
 __all__ = [
+    "axes_or_new",
     "plot_centrodes",
     "plot_cone_region",
     "plot_contacts",
@@ -55,13 +56,24 @@ PLUS = "+"
 MINUS = "\N{MINUS SIGN}"
 
 
-def _axes(ax: Axes | None) -> Axes:
+def axes_or_new(ax: Axes | None = None, projection: str | None = None) -> Axes:
+    """The given axes, or new axes on a new figure (``projection="3d"`` for 3-D plots).
+
+    Every plotting function of the package takes ``ax=None`` and draws through
+    this, so that users can compose plots.
+
+    Examples
+    --------
+    >>> ax = axes_or_new()
+    >>> axes_or_new(ax) is ax
+    True
+    """
     if ax is not None:
         return ax
     import matplotlib.pyplot as plt
 
     fig = plt.figure()
-    return fig.add_subplot()
+    return fig.add_subplot(projection=projection) if projection else fig.add_subplot()
 
 
 def plot_oriented_points(
@@ -127,7 +139,7 @@ def plot_oriented_points(
             raise ValidationError(
                 f"Expected points[{i}] to be an OrientedPoint, got {type(p).__name__}"
             )
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     finite = [p for p in pts if p.is_finite(atol=atol)]
     ideal = [p for p in pts if not p.is_finite(atol=atol)]
     xy: dict[int, list[FloatArray]] = {1: [], -1: []}
@@ -238,7 +250,7 @@ def plot_centrodes(
     i = n // 2 if index is None else int(index)
     if not -n <= i < n:
         raise ValidationError(f"Expected index in [-{n}, {n}), got {index!r}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     x, y, theta = result.poses[i]
     c, s = np.cos(theta), np.sin(theta)
     m = result.moving
@@ -336,7 +348,7 @@ def plot_four_bar(
         oa, ob, crank, coupler, rocker, [crank_angle], branch=branch, atol=atol
     )
     a, b = a_all[0], b_all[0]
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     kw: dict[str, Any] = {"linewidth": 2.5, **line_kw}
     ax.plot([oa[0], ob[0]], [oa[1], ob[1]], color="0.5", linestyle="--", label="ground")
     ax.plot([oa[0], a[0]], [oa[1], a[1]], color="C0", label="crank", **kw)
@@ -595,7 +607,7 @@ def plot_cone_region(
 
     if not isinstance(region, ConeRegion):
         raise ValidationError(f"Expected a ConeRegion, got {type(region).__name__}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     _draw_labeled_polygon(ax, region.positive, 1, positive_color, alpha, labels)
     _draw_labeled_polygon(ax, region.negative, -1, negative_color, alpha, labels)
     centre, r = _box_circle(region.box)
@@ -705,7 +717,7 @@ def plot_contacts(
     from matplotlib.patches import Polygon
 
     items = _contacts_list(contacts)
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     if outline is not None:
         from mechmanip.validation import as_finite_array
 
@@ -841,7 +853,7 @@ def plot_reuleaux(
 
     items = _contacts_list(contacts)
     region = reuleaux(items, box=box)
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     plot_contacts([type(c).frictionless(c.point, c.normal) for c in items], ax, outline=outline)
     for c in items:
         w = c.normal_wrench()
@@ -899,7 +911,7 @@ def plot_moment_labels(
     from mechmanip.graphical import moment_labeling
 
     region = moment_labeling(wrenches, box=box)
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     rows, anchors = _generator_rows(wrenches)
     size = max(region.box[1] - region.box[0], region.box[3] - region.box[2])
     if anchors is not None:
@@ -991,7 +1003,7 @@ def plot_force_dual(
     from mechmanip.graphical import force_dual_hull
 
     region = force_dual_hull(wrenches, box=box)
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     rows, anchors = _generator_rows(wrenches)
     _draw_origin(ax)
     if anchors is not None and show_contacts:
@@ -1062,7 +1074,7 @@ def plot_zigzag(
 
     if not isinstance(locus, ZigzagLocus):
         raise ValidationError(f"Expected a ZigzagLocus, got {type(locus).__name__}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     v = locus.vertices
     if box is None:
         half = 1.5 * float(np.max(np.abs(v))) + 1.0

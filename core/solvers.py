@@ -88,8 +88,9 @@ class ConicSolution:
     --------
     >>> import clarabel
     >>> from scipy import sparse
-    >>> sol = solve_conic(sparse.csc_matrix((1, 1)), [1.0], sparse.csc_matrix([[1.0]]),
-    ...                   [-1.0], [clarabel.NonnegativeConeT(1)])
+    >>> a = sparse.csc_matrix([[1.0], [-1.0]])  # x <= -1 and x >= 1
+    >>> sol = solve_conic(sparse.csc_matrix((1, 1)), [1.0], a, [-1.0, -1.0],
+    ...                   [clarabel.NonnegativeConeT(2)])
     >>> sol.status, sol.stats.status
     (<Status.FAILS: 'fails'>, 'PrimalInfeasible')
     """

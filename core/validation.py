@@ -39,6 +39,7 @@ from mechmanip.tolerances import UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 
 __all__ = [
+    "as_edge_count",
     "as_finite_array",
     "as_friction",
     "as_matrix",
@@ -339,3 +340,24 @@ def frozen_copy(array: FloatArray) -> FloatArray:
     out = np.array(array, dtype=np.float64, copy=True)
     out.setflags(write=False)
     return out
+
+
+def as_edge_count(edges: int, *, name: str = "edges") -> int:
+    """An integer number of friction-pyramid edges, at least 3.
+
+    Examples
+    --------
+    >>> as_edge_count(8)
+    8
+    >>> as_edge_count(2)
+    Traceback (most recent call last):
+    ...
+    mechmanip.errors.ValidationError: Expected edges to be an integer >= 3, got 2
+    """
+    try:
+        integral = not isinstance(edges, bool) and float(edges).is_integer()
+    except (TypeError, ValueError, OverflowError):
+        integral = False
+    if not integral or edges < 3:
+        raise ValidationError(f"Expected {name} to be an integer >= 3, got {edges!r}")
+    return int(edges)

@@ -23,7 +23,7 @@ array([2.])
 
 from __future__ import annotations
 
-from mechmanip import _deprecation
+from mechmanip._deprecation import install_moved_modules
 from mechmanip.lcp.complementarity import all_lcp_solutions, lemke, solve_lcp
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
 from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
@@ -76,4 +76,4 @@ __all__ = [
 # The module ``mechmanip.lcp.lemke`` is now ``complementarity``, so that the
 # package attribute ``lemke`` is the function; the old module path stays for
 # one release as a deprecated alias.
-_deprecation.install_moved_modules("mechmanip.lcp")
+install_moved_modules("mechmanip.lcp")

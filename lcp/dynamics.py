@@ -61,13 +61,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.contact import _check_edges
 from mechmanip.errors import SolverError, ValidationError
 from mechmanip.lcp.complementarity import LCPStatus, lemke
 from mechmanip.rotation import rotation_from_axis_angle
 from mechmanip.tolerances import SYMMETRY_RTOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import (
+    as_edge_count,
     as_finite_array,
     as_friction,
     as_positive,
@@ -464,7 +464,7 @@ class Simulator:
             raise ValidationError(
                 f"Expected method in {[m.value for m in Method]}, got {method!r}"
             ) from None
-        _check_edges(edges)
+        as_edge_count(edges)
         self.edges = int(edges)
         self.activation = as_positive(activation, name="activation", allow_zero=True)
         self.impact_speed = as_positive(impact_speed, name="impact_speed", allow_zero=True)

@@ -29,7 +29,7 @@ import numpy as np
 from mechmanip.errors import ValidationError
 from mechmanip.lcp.juggling import JuggleResult
 from mechmanip.lcp.routh import ImpactStatus, RouthImpact
-from mechmanip.plotting import _axes  # the package's "given axes or a new figure"
+from mechmanip.plotting import axes_or_new
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -99,7 +99,7 @@ def plot_impulse_space(
     """
     if not isinstance(result, RouthImpact):
         raise ValidationError(f"Expected a RouthImpact, got {type(result).__name__}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     K, c0, mu = result.matrix, result.initial_velocity, result.mu
     if box is None:
         pts = [np.zeros(2), result.impulse] + [s.end for s in result.stages]
@@ -214,7 +214,7 @@ def plot_juggle(
         raise ValidationError(f"Expected a JuggleResult, got {type(result).__name__}")
     if every < 1:
         raise ValidationError(f"Expected every >= 1, got {every}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     _, xy = result.trajectory(samples) if len(result.times) else (None, result.states[:1, :2])
     ax.plot(xy[:, 0], xy[:, 1], color="tab:blue", lw=1.0, label="puck centre")
     L = 1.3 * result.law.x_target if bar_length is None else float(bar_length)
@@ -257,7 +257,7 @@ def plot_juggle_convergence(result: JuggleResult, ax: Axes | None = None) -> Axe
     """
     if not isinstance(result, JuggleResult):
         raise ValidationError(f"Expected a JuggleResult, got {type(result).__name__}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     k = np.arange(len(result.states))
     ax.plot(k, result.apex_heights, "o-", ms=3, color="tab:blue", label="apex height")
     ax.axhline(result.law.energy / result.gravity, color="tab:blue", ls=":", lw=0.8)

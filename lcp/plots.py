@@ -34,7 +34,7 @@ from mechmanip.lcp.modes import (
     solve_mode,
 )
 from mechmanip.lcp.tray import STARTS, AllenWrench, TiltModeMap, TiltSimulation
-from mechmanip.plotting import _axes  # the package's "given axes or a new figure"
+from mechmanip.plotting import axes_or_new
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_positive, as_vector
 
@@ -103,7 +103,7 @@ def plot_mode_arrangement(
         if isinstance(arrangement, ContactModeArrangement)
         else contact_mode_arrangement(arrangement)
     )
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     pts = np.array([c.point for c in arr.contacts])
     mid = pts.mean(axis=0)
     spread = float(np.abs(pts - mid).max()) if len(pts) > 1 else 1.0
@@ -228,7 +228,7 @@ def plot_mode_wrench_cone(cone: ModeWrenchCone, ax: Axes | None = None) -> Axes:
     from matplotlib.patches import Polygon
     from scipy.spatial import ConvexHull
 
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     duals = cone.force_duals
     na = cone.dynamic.shape[0]
     # the book's names: a (acceleration centres), -c_i (negated forces of contact i)
@@ -301,7 +301,7 @@ def plot_sliding_rod_consistency(
     >>> ax.get_xlabel()
     'rod angle theta (deg)'
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     thetas = np.linspace(2.0, 88.0, n)
     phis = np.linspace(2.0, 88.0, n)
     bad: list[tuple[float, float]] = []
@@ -360,7 +360,7 @@ def plot_tilt_map(mode_map: TiltModeMap, ax: Axes | None = None) -> Axes:
     """
     from matplotlib.patches import Wedge
 
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     for k, (mode, start, width) in enumerate(mode_map.arcs):
         a0, a1 = math.degrees(start), math.degrees(start + width)
         ax.add_patch(Wedge((0.0, 0.0), 1.0, a0, a1, color=f"C{k % 10}", alpha=0.5))
@@ -412,7 +412,7 @@ def plot_allen_wrench(
 
     if start not in STARTS:
         raise ValidationError(f"Expected start in {STARTS}, got {start!r}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     dx = 0.0 if start == "corner" else offset
     ax.add_patch(Polygon(wrench.polygon + np.array([dx, 0.0]), closed=True, color="0.6"))
     size = wrench.long + dx
@@ -459,7 +459,7 @@ def plot_tilt_simulation(
     """
     from matplotlib.patches import Polygon
 
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     poses = run.trajectory.poses[:, 0, :]
     ax.plot(poses[:, 0], poses[:, 1], "C0-", lw=1)
     for k, i in enumerate(np.linspace(0, poses.shape[0] - 1, max(frames, 1)).astype(int)):

@@ -33,6 +33,7 @@ from mechmanip.planning.orienting import (
 )
 from mechmanip.planning.search import BFPResult, NHPResult
 from mechmanip.planning.visibility import VisibilityGraph
+from mechmanip.plotting import axes_or_new
 from mechmanip.typing import ArrayLike
 
 if TYPE_CHECKING:
@@ -54,15 +55,6 @@ __all__ = [
     "plot_squeeze_function",
     "plot_visibility_graph",
 ]
-
-
-def _axes(ax: Axes | None, projection: str | None = None) -> Axes:
-    if ax is not None:
-        return ax
-    import matplotlib.pyplot as plt
-
-    fig = plt.figure()
-    return fig.add_subplot(projection=projection)
 
 
 def _rings(polygons: Any) -> list[tuple[np.ndarray, list[np.ndarray]]]:
@@ -113,7 +105,7 @@ def plot_polygons(
     from matplotlib.patches import PathPatch
     from matplotlib.path import Path
 
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     first = True
     for exterior, holes in _rings(polygons):
         verts, codes = [], []
@@ -150,7 +142,7 @@ def plot_path(
     >>> len(ax.lines)
     1
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     p = np.asarray(path, dtype=float)
     if p.size:
         ax.plot(p[:, 0], p[:, 1], "-", color=color, lw=2, label=label)
@@ -178,7 +170,7 @@ def plot_visibility_graph(
     """
     from matplotlib.collections import LineCollection
 
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     if obstacles is not None:
         plot_polygons(obstacles, ax)
     segs = graph.nodes[graph.edges] if graph.edges.size else np.zeros((0, 2, 2))
@@ -224,7 +216,7 @@ def plot_occupancy_grid(
         from mechmanip.errors import ShapeError
 
         raise ShapeError(f"Expected a 2-D occupancy grid, got shape {grid.shape}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     scale = 180.0 / np.pi if degrees else 1.0
     extent = (
         grid.lower[0] * scale,
@@ -301,7 +293,7 @@ def plot_nhp(
     """
     from mechmanip.planning.cspace import place_polygon
 
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     if obstacles is not None:
         plot_polygons(obstacles, ax)
     g = result.generated
@@ -341,7 +333,7 @@ def plot_cspace_slices(
     >>> ax.name
     '3d'
     """
-    ax = _axes(ax, projection="3d")
+    ax = axes_or_new(ax, projection="3d")
     scale = 180.0 / np.pi if degrees else 1.0
     for theta, poly in zip(slices.thetas, slices.polygons, strict=True):
         ring = np.vstack([poly, poly[:1]])
@@ -355,7 +347,7 @@ def plot_cspace_slices(
 def _sinusoid_plot(
     f: PiecewiseSinusoid, ax: Axes | None, samples: int, show_vertices: bool, label: str
 ) -> Axes:
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     t = np.linspace(0.0, 2 * np.pi, samples)
     if show_vertices:
         # the individual sinusoids whose maximum is the function (figure 7.22)
@@ -454,7 +446,7 @@ def plot_diameter_function(
 
 
 def _steps(tf: TransferFunction, ax: Axes | None, plan: OrientingPlan | None, label: str) -> Axes:
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     two_pi = 2 * np.pi
     for s, e, d, ident in zip(tf.starts, tf.ends, tf.destinations, tf.identity, strict=True):
         for shift in (-two_pi, 0.0, two_pi):

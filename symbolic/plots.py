@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from mechmanip.errors import ValidationError
+from mechmanip.plotting import axes_or_new
 from mechmanip.symbolic.euler import TorqueFreeMotion
 from mechmanip.symbolic.impact import PlanarImpact, contact_impulse_matrix
 from mechmanip.symbolic.nonholonomic import BracketMotion
@@ -33,15 +34,6 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
 __all__ = ["plot_bracket_motion", "plot_impulse_space", "plot_polhodes"]
-
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is not None:
-        return ax
-    import matplotlib.pyplot as plt
-
-    fig = plt.figure()
-    return fig.add_subplot()
 
 
 def plot_bracket_motion(
@@ -88,7 +80,7 @@ def plot_bracket_motion(
     n = motion.path.shape[1]
     if not (0 <= i < n and 0 <= j < n) or (heading is not None and not 0 <= heading < n):
         raise ValidationError(f"Expected coordinate indices below {n}, got {coords}, {heading}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     p = motion.path
     ax.plot(p[:, i], p[:, j], color=color, lw=1.5, label="f, g, -f, -g")
     s, e = motion.start, motion.start + motion.predicted
@@ -214,7 +206,7 @@ def plot_impulse_space(
     """
     if not isinstance(impact, PlanarImpact):
         raise ValidationError(f"Expected a PlanarImpact, got {type(impact).__name__}")
-    ax = _axes(ax)
+    ax = axes_or_new(ax)
     K = np.array(contact_impulse_matrix(mass, rho, list(r)).evalf(), dtype=np.float64)
     c = np.asarray(c0, dtype=np.float64)
     top = 1.3 * max(float(impact.impulse[1]), 1e-9)
