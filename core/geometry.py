@@ -97,7 +97,10 @@ def polygon_area(vertices: ArrayLike) -> float:
     -0.5
     """
     v = as_finite_array(vertices, name="vertices", shape=(None, 2))
-    return 0.5 * float(np.sum(cross2(v, np.roll(v, -1, axis=0))))
+    if v.shape[0] == 0:
+        return 0.0
+    p = v - v[0]  # about the first vertex: no cancellation far from the origin
+    return 0.5 * float(np.sum(cross2(p, np.roll(p, -1, axis=0))))
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -205,12 +208,12 @@ class Polygon(ArrayValue):
         v = as_finite_array(vertices, name="vertices", shape=(None, 2))
         if v.shape[0] < 3:
             raise ShapeError(f"Expected a polygon of at least 3 vertices, got {v.shape[0]}")
-        scale = float(np.abs(v).max())
+        size = float(np.ptp(v, axis=0).max())  # the polygon's own scale, frame-free
         edges = np.roll(v, -1, axis=0) - v
-        if np.any(np.linalg.norm(edges, axis=1) <= GEOMETRY_ATOL * max(scale, 1.0)):
+        if size == 0.0 or np.any(np.linalg.norm(edges, axis=1) <= GEOMETRY_ATOL * size):
             raise ShapeError("Expected distinct consecutive polygon vertices")
         area = polygon_area(v)
-        if abs(area) <= GEOMETRY_ATOL * max(scale * scale, 1.0):
+        if abs(area) <= GEOMETRY_ATOL * size * size:
             raise ShapeError(f"Expected a polygon of non-zero area, got {area!r}")
         if area < 0.0:
             if not orient:
@@ -218,7 +221,7 @@ class Polygon(ArrayValue):
             v = v[::-1].copy()
         import shapely
 
-        if not shapely.Polygon(v).is_valid:
+        if not shapely.Polygon((v - v[0]) / size).is_valid:
             raise ShapeError("Expected a simple polygon (its edges cross)")
         object.__setattr__(self, "vertices", frozen_copy(v))
 
