@@ -76,8 +76,46 @@ PYRAMID_EDGES: int = 8
 # --- lcp engine ------------------------------------------------------------------
 
 # --- planning --------------------------------------------------------------------
+#: Angles (radians) of parts orienting: breakpoints closer than this merge, one-sided
+#: derivatives this small (times the part's size) vanish, periods match to this accuracy.
+ORIENTING_ANGLE_ATOL: float = 1e-9
+#: Slack (radians) by which each image of a Goldberg plan must be narrower than the next
+#: interval; the plan tolerates orientation errors of half of it.
+ORIENTING_PLAN_MARGIN: float = 1e-6
+#: Angles within this of the period wrap to 0 (radians).
+ORIENTING_WRAP_ATOL: float = 1e-12
+#: Active vectors of neighbouring radius-function pieces this close are one piece.
+ORIENTING_PIECE_ATOL: float = 1e-15
+#: Vertex match tolerance of a rotational symmetry, relative to the polygon's size.
+ORIENTING_SYMMETRY_ATOL: float = 1e-9
+#: Inset (radians) from piece ends at which a plan's re-check samples the transfer function.
+ORIENTING_CHECK_INSET: float = 1e-9
+#: Lever (relative to the part's size) below which the orienting simulator's contact
+#: normal passes through the centre of friction: the part does not turn.
+ORIENTING_OFFSET_ATOL: float = 1e-12
+#: Lever (relative to the part's size) at a contact switch below which the simulated
+#: part rests there (semi-stable equilibrium).
+ORIENTING_SWITCH_ATOL: float = 1e-9
+#: Angle (radians) past a rest angle at which the orienting simulator probes the contact.
+ORIENTING_PROBE_ANGLE: float = 1e-9
+#: Default bound on node expansions of every planner search (BFP, NHP): ``max_iterations``.
+PLANNING_MAX_ITERATIONS: int = 200_000
 
 # --- application (command line, scenes, tour) ------------------------------------
+#: Tour: quantities in closed form agree with the book to rounding.
+TOUR_EXACT_ATOL: float = 1e-12
+#: Tour: a quantity that must vanish exactly up to the last bits.
+TOUR_ZERO_ATOL: float = 1e-15
+#: Tour: results of geometric or iterative code agree with the book.
+TOUR_ATOL: float = 1e-9
+#: Tour: bisected (simulated) orientations agree with each other.
+TOUR_SPREAD_ATOL: float = 1e-8
+#: Tour: answers of an interior-point solver or a time-stepping simulation agree with the book.
+TOUR_SOLVER_ATOL: float = 1e-6
+#: Tour: the time step (s) of the bouncing-ball simulation (section 8.4).
+TOUR_TIME_STEP: float = 1e-4
+#: Tour: offset (radians) that moves sampled orientations off exact unstable ones.
+TOUR_ANGLE_OFFSET: float = 1e-4
 
 #: Every constant above (kept last, so that each section only adds its constants).
 __all__ = sorted(name for name in dict(globals()) if name.isupper())
