@@ -68,12 +68,47 @@ PLUCKER_RTOL: float = 1e-9
 PYRAMID_EDGES: int = 8
 
 # --- model (mechmanip) ---------------------------------------------------------
+#: Cone computations of the graphical methods (Reuleaux, moment labeling, force
+#: dual, oriented hulls), on unit homogeneous triples (mechmanip.graphical).
+CONE_ATOL: float = 1e-9
+#: Smallest ``|g_i x g_j|`` of two unit generators that defines a candidate facet.
+CONE_PAIR_ATOL: float = 1e-6
+#: Floor of the flatness ratio ``s_min / s_max`` below which a cone is computed in its plane.
+CONE_FLAT_RTOL: float = 1e-13
+#: Rounding noise zeroed in presented results (signed zeros, ``1e-17`` residues).
+ROUNDOFF_ATOL: float = 1e-15
+#: Polygon vertices of drawn regions closer than this to zero print as zero.
+PRINT_SNAP_ATOL: float = 1e-13
+#: How far ``R^T R`` may be from ``I`` (and ``det R`` from 1) for a rotation matrix.
+ROTATION_ATOL: float = 1e-8
+#: How far ``M + M^T`` may be from zero for a matrix accepted as skew-symmetric.
+SKEW_ATOL: float = 1e-9
+#: Distance tolerance of incidence tests: a point on a line, two lines that meet.
+INCIDENCE_ATOL: float = 1e-9
+#: Relative tolerance of reciprocal-product signs (reciprocal, repelling, contrary).
+RECIPROCAL_RTOL: float = 1e-9
+#: Presentation tolerance of the drawings (coincident points, empty arcs, clipped lines),
+#: relative to the drawing's extent.
+PLOT_RTOL: float = 1e-9
 
 # --- symbolic engine -------------------------------------------------------------
 
 # --- convex engine ---------------------------------------------------------------
 
 # --- lcp engine ------------------------------------------------------------------
+#: Contact modes (lcp.mode_*): relative tolerance of the mode decisions, i.e. the signs
+#: of contact speeds, accelerations and slacks, and of parallel planes of the arrangement.
+MODE_ATOL: float = 1e-9
+#: Juggler (lcp.juggling): absolute tolerance (seconds) of the root search for the
+#: time of the next impact (Brent's method).
+JUGGLE_IMPACT_TIME_ATOL: float = 1e-14
+#: Juggler: relative tolerance on the apex height of a converged juggle.
+JUGGLE_APEX_RTOL: float = 1e-2
+#: Juggler: absolute tolerance on the impact position of a converged juggle.
+JUGGLE_X_ATOL: float = 1e-2
+#: Tray tilting (lcp.tray): distance (m) and speed (m/s) within which a simulated
+#: wrench counts as at rest in the corner.
+TILT_CORNER_ATOL: float = 1e-3
 
 # --- planning --------------------------------------------------------------------
 #: Angles (radians) of parts orienting: breakpoints closer than this merge, one-sided
