@@ -61,7 +61,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mechmanip._values import ArrayValue
+from mechmanip.body import RigidBody
 from mechmanip.errors import SolverError, ValidationError
+from mechmanip.geometry import Faces, PointSet
 from mechmanip.lcp.complementarity import LCPStatus, lemke
 from mechmanip.rotation import rotation_from_axis_angle
 from mechmanip.tolerances import SYMMETRY_RTOL, UNIT_ATOL
@@ -403,13 +405,34 @@ def _tangents(n: FloatArray, edges: int) -> FloatArray:
     return np.cos(a)[:, None] * t1 + np.sin(a)[:, None] * t2
 
 
+def _as_rigid_body(body: object) -> RigidBody:
+    """The simulator's body type: a RigidBody (an old :class:`Body` is converted)."""
+    if isinstance(body, RigidBody):
+        return body
+    if isinstance(body, Body):
+        d = body.dim
+        rows = body.faces
+        faces = (
+            Faces(rows[:, :2], rows[:, 2], np.column_stack((-rows[:, 1], rows[:, 0])),
+                  rows[:, 3:4], rows[:, 4:5])
+            if d == 2
+            else Faces(rows[:, :3], rows[:, 3], rows[:, 4:7], rows[:, 7:11:2], rows[:, 8:11:2])
+        )  # fmt: skip
+        shape = PointSet(body.points, body.radius, faces=faces)
+        return RigidBody(body.mass, body.inertia, shape, com=np.zeros(d), mu=body.mu)
+    raise ValidationError(f"Expected a mechmanip.RigidBody, got {type(body).__name__}")
+
+
 class Simulator:
     """Steps bodies against fixed half-spaces and records what happens.
 
     Parameters
     ----------
-    bodies : sequence of Body
-        All planar or all spatial.
+    bodies : sequence of RigidBody
+        All planar or all spatial (:class:`mechmanip.RigidBody`: contact
+        points ``body.points`` and faces ``body.faces()`` relative to the
+        centre of mass, ``body.radius``, ``body.mass``, ``body.inertia``,
+        ``body.mu``).
     halfspaces : sequence of HalfSpace
     h : float
         Time step (s).
@@ -446,7 +469,7 @@ class Simulator:
         activation: float = 1e-3,
         impact_speed: float = 1e-3,
     ) -> None:
-        self.bodies = list(bodies)
+        self.bodies = [_as_rigid_body(b) for b in bodies]
         if not self.bodies:
             raise ValidationError("Expected at least one body")
         dims = {b.dim for b in self.bodies} | {p.normal.shape[0] for p in halfspaces}
@@ -472,6 +495,9 @@ class Simulator:
         pyramid = 2 if self.dim == 2 else self.edges
         self._bases = [_tangents(p.normal, 0) for p in self.halfspaces]
         self._inertia_inverse = [np.linalg.inv(b.inertia) for b in self.bodies]
+        # contact features relative to the centre of mass, read once
+        self._points = [np.asarray(b.points, dtype=np.float64) for b in self.bodies]
+        self._faces = [b.faces() for b in self.bodies]
         self._pyramids = [_tangents(p.normal, pyramid) for p in self.halfspaces]
         # per half-space: the normal, the tangent basis and the pyramid edges, stacked, so
         # one Jacobian evaluation gives all three row blocks of a contact
@@ -567,7 +593,7 @@ class Simulator:
             rot = np.array([[c, -s], [s, c]])
         else:
             rot = self.rotation[i]
-        return np.asarray(b.points @ rot.T, dtype=np.float64)  # offsets from the centre of mass
+        return np.asarray(self._points[i] @ rot.T, dtype=np.float64)  # offsets from the centre of mass
 
     def _mass_matrix(self, *, inverse: bool = False) -> FloatArray:
         """Block-diagonal generalised mass matrix (or its inverse, block by block)."""
@@ -609,12 +635,12 @@ class Simulator:
         >>> float(sim.gaps()[0, 0, 0])
         2.0
         """
-        k = max(b.points.shape[0] for b in self.bodies)
+        k = max(p.shape[0] for p in self._points)
         out = np.full((len(self.bodies), k, len(self.halfspaces)), np.inf)
         for i, b in enumerate(self.bodies):
             world = self._world_points(i) + self.position[i]
             for j, plane in enumerate(self.halfspaces):
-                out[i, : b.points.shape[0], j] = world @ plane.normal - plane.offset - b.radius
+                out[i, : self._points[i].shape[0], j] = world @ plane.normal - plane.offset - b.radius
         return out
 
     # -- one step ------------------------------------------------------------
@@ -644,7 +670,7 @@ class Simulator:
             reach *= 1.0 + float(np.max(np.linalg.norm(offsets, axis=1), initial=0.0))
             for j, plane in enumerate(self.halfspaces):
                 n = plane.normal
-                g = gaps[i, : body.points.shape[0], j]
+                g = gaps[i, : self._points[i].shape[0], j]
                 idx = np.nonzero(g <= self.activation + reach)[0]
                 if idx.size == 0:
                     continue
@@ -695,28 +721,28 @@ class Simulator:
         d = self.dim
         pyramid = 2 if d == 2 else self.edges
         for b, other in enumerate(self.bodies):
-            if other.faces.shape[0] == 0:
+            faces = self._faces[b]
+            if faces.count == 0:
                 continue
             if d == 2:
                 c_b, s_b = math.cos(self.angle[b]), math.sin(self.angle[b])
                 rot_b = np.array([[c_b, -s_b], [s_b, c_b]])
             else:
                 rot_b = self.rotation[b]
-            faces = other.faces
-            normals = faces[:, :d] @ rot_b.T  # world normals
+            normals = faces.normal @ rot_b.T  # world normals
+            offsets = faces.offset
             if d == 2:
                 axes = [np.column_stack((-normals[:, 1], normals[:, 0]))]
-                ranges = [faces[:, 3:5]]
             else:
-                t1 = faces[:, 4:7] @ rot_b.T
+                t1 = faces.tangent @ rot_b.T
                 axes = [t1, _cross(normals, t1)]
-                ranges = [faces[:, 7:9], faces[:, 9:11]]
+            ranges = [np.column_stack((faces.lower[:, k], faces.upper[:, k])) for k in range(d - 1)]
             for a, body in enumerate(self.bodies):
                 if a == b:
                     continue
                 p = self._world_points(a) + self.position[a]
                 rel = p - self.position[b]
-                gap = rel @ normals.T - faces[:, d] - body.radius  # (k, f)
+                gap = rel @ normals.T - offsets - body.radius  # (k, f)
                 inside = np.ones(gap.shape, dtype=bool)
                 for axis, limits in zip(axes, ranges, strict=True):
                     along = rel @ axis.T
