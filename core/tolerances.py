@@ -92,10 +92,102 @@ RECIPROCAL_RTOL: float = 1e-9
 PLOT_RTOL: float = 1e-9
 
 # --- symbolic engine -------------------------------------------------------------
+#: Relative tolerance of the symbolic engine's ODE integrations (scipy ``solve_ivp``,
+#: DOP853): torque-free motion and polhodes (symbolic.euler), bracket manoeuvres
+#: (symbolic.nonholonomic); conserved momentum and energy drift stay near it.
+ODE_RTOL: float = 1e-11
+#: Absolute tolerance of those integrations on unit-scale states (symbolic.euler).
+ODE_ATOL: float = 1e-12
+#: Absolute tolerance of the bracket-manoeuvre integration, whose net motion is
+#: ``eps^2 [f, g]`` and must be resolved for small ``eps`` (symbolic.nonholonomic).
+BRACKET_ODE_ATOL: float = 1e-13
+#: Relative tolerance for recognising a floating-point principal moment as a rational
+#: (``sympy.nsimplify``); the rational is kept only if it is an exact eigenvalue
+#: (symbolic.inertia.principal_axes).
+RATIONAL_RTOL: float = 1e-14
+#: Smallest drawn extent of a plotted path, so that a path that does not move still
+#: gets finite heading ticks (symbolic.plots).
+PLOT_EXTENT_FLOOR: float = 1e-9
 
 # --- convex engine ---------------------------------------------------------------
+#: Clarabel's feasibility and gap tolerances (``solver_rtol``) in the limit-surface gauge
+#: and the minimum-power SOCPs (sections 6.6 and 7.6).
+FRICTION_SOCP_RTOL: float = 1e-10
+#: Limit surface: two unit normal-cone rays closer than this are one (opposite: a half-plane).
+LIMIT_SURFACE_RAY_ATOL: float = 1e-9
+#: Limit surface: relative singular-value and sign tolerance of the normal cone's generators.
+LIMIT_SURFACE_CONE_RTOL: float = 1e-7
+#: Limit surface: coordinates of a plane section below this print as 0.
+LIMIT_SURFACE_SNAP_ATOL: float = 1e-9
+#: Limit surface: a support force within this fraction of ``mu N_i`` is saturated
+#: (``saturation_rtol`` of ``twist_from_load``).
+LIMIT_SURFACE_SATURATION_RTOL: float = 1e-5
+#: Limit surface: a support speed (of a unit twist) at which Gauss-Newton polishing stops.
+LIMIT_SURFACE_SPEED_ATOL: float = 1e-9
+#: Limit surface: relative load residual that ends Gauss-Newton polishing.
+LIMIT_SURFACE_POLISH_RTOL: float = 1e-15
+#: Pushing: relative slack of strip and region membership (IC bounds, stable pushing
+#: region, the no-roll witness).
+PUSH_BOUND_RTOL: float = 1e-9
+#: Pushing: relative change of the pusher's friction bounds that ends the minimum-power
+#: fixed point (``fixed_point_rtol``).
+PUSH_FIXED_POINT_RTOL: float = 1e-9
+#: Pushing: a secant step needs a residual change above this fraction of the force scale.
+PUSH_SECANT_RTOL: float = 1e-14
+#: Pushing: a pusher contact carrying less than this fraction of the friction scale is unloaded.
+PUSH_LOADED_RTOL: float = 1e-7
+#: Pushing: a contact sticks when its tangential force is below (1 - this) of the cone's edge.
+PUSH_STICK_RTOL: float = 1e-6
+#: Pushing: a slider twist below this fraction of the pusher speed is at rest (not polished).
+PUSH_REST_RTOL: float = 1e-6
+#: Pushing: residual norm at which Newton's polish of a motion has converged.
+PUSH_POLISH_ATOL: float = 1e-14
+#: Pushing re-check: supports slower than this fraction of ``|q|`` count as at rest (near a
+#: facet, interior-point twists are accurate to about the square root of ``solver_rtol``).
+PUSH_REST_SPEED_RTOL: float = 1e-4
+#: Push simulation: segment parameters within this of [0, 1] are on the segment.
+PUSH_SEGMENT_ATOL: float = 1e-9
+#: Pushing: unit directions within this of parallel are parallel (contact normals in the
+#: simulator, translations in the IC bounds).
+PUSH_PARALLEL_ATOL: float = 1e-6
+#: Push simulation: contact points closer than this are one.
+PUSH_SAME_POINT_ATOL: float = 1e-7
+#: Push simulation: gap below which a pusher contact is active (``contact_atol``).
+PUSH_CONTACT_ATOL: float = 1e-6
+#: Push simulation: a rotation (radians) per step below this integrates as a translation.
+PUSH_ANGLE_ATOL: float = 1e-14
+#: Statics (closure, equilibrium, cones, quality, synthesis): tolerance of the decisions
+#: and certificate checks, relative to the scale of the data (the largest generator norm).
+CERTIFICATE_ATOL: float = 1e-9
+#: Statics: primal and dual feasibility tolerance handed to HiGHS (its smallest accepted
+#: value; its default, 1e-7, is coarser than the certificate checks).
+HIGHS_FEASIBILITY_ATOL: float = 1e-10
+#: Cones: floor of the Gram-determinant fast path of the numerical rank, a bound on
+#: ``(s_min / s_max)^2`` below which the rank is decided by an SVD instead.
+GRAM_RANK_RTOL: float = 1e-12
+#: Statics: the smallest data scale used to normalise a tolerance (avoids dividing by 0).
+SCALE_FLOOR: float = 1e-300
+#: Statics, cvxpy backend: certificate tolerance, relative to the data scale (conic
+#: solvers behind cvxpy are accurate to about 1e-8).
+CVXPY_ATOL: float = 1e-7
+#: NNLS: relative tolerance of the KKT check of a non-negative least-squares solution.
+NNLS_KKT_RTOL: float = 1e-9
+#: NNLS: stopping tolerance of the bounded-variable least-squares fallback (BVLS).
+BVLS_ATOL: float = 1e-14
+#: Exact friction cones: Clarabel's feasibility and gap tolerances for the projection
+#: onto a sum of second-order cones.
+SOCP_ATOL: float = 1e-10
+#: Synthesis: the smallest fraction of an edge by which a finger is moved off a vertex
+#: before closure_exists_on_polygon gives up.
+SYNTHESIS_MIN_INSET: float = 1e-6
 
 # --- lcp engine ------------------------------------------------------------------
+#: Routh's method (lcp.impact_routh): relative accuracy of the certificate re-checks of
+#: an impulse path (friction cone, consistent sliding modes, end of compression,
+#: restitution, no energy gain under Poisson's law), scaled by the impulse and velocity.
+IMPACT_CHECK_RTOL: float = 1e-9
+#: Impulse-space diagrams (lcp.impact_plots): smallest normal-impulse extent drawn.
+IMPULSE_PLOT_FLOOR: float = 1e-3
 #: Contact modes (lcp.mode_*): relative tolerance of the mode decisions, i.e. the signs
 #: of contact speeds, accelerations and slacks, and of parallel planes of the arrangement.
 MODE_ATOL: float = 1e-9
@@ -111,6 +203,15 @@ JUGGLE_X_ATOL: float = 1e-2
 TILT_CORNER_ATOL: float = 1e-3
 
 # --- planning --------------------------------------------------------------------
+#: Push planning: inward offset of the chosen rotation centres, as a fraction of the
+#: contact length (``margin`` of ``stable_push_actions``).
+PUSH_ACTION_MARGIN: float = 1e-3
+#: Push planning: a rotation (radians) over a step below this moves as a translation.
+PUSH_PLAN_ANGLE_ATOL: float = 1e-15
+#: Push planning certificate: relative accuracy of re-integrated poses and action centres.
+PUSH_PLAN_CHECK_RTOL: float = 1e-9
+#: Push planning certificate: relative slack of the goal check (the search's test is exact).
+PUSH_PLAN_GOAL_RTOL: float = 1e-9
 #: Angles (radians) of parts orienting: breakpoints closer than this merge, one-sided
 #: derivatives this small (times the part's size) vanish, periods match to this accuracy.
 ORIENTING_ANGLE_ATOL: float = 1e-9
@@ -137,6 +238,16 @@ ORIENTING_PROBE_ANGLE: float = 1e-9
 PLANNING_MAX_ITERATIONS: int = 200_000
 
 # --- application (command line, scenes, tour) ------------------------------------
+#: Scene files: the shortest time step ``simulation.h`` accepted (s).
+SCENE_MIN_STEP: float = 1e-9
+#: Scene files: the shortest normal or direction accepted (it is normalised).
+SCENE_MIN_NORM: float = 1e-9
+#: Scene files: asymmetry of a given 3 x 3 inertia, relative to its largest entry.
+SCENE_SYMMETRY_RTOL: float = 1e-9
+#: Scene files: smallest eigenvalue of a given 3 x 3 inertia, relative to its largest entry.
+SCENE_DEFINITE_RTOL: float = 1e-12
+#: Scene simulator: deepest initial penetration into fixed geometry, relative to body size.
+SCENE_PENETRATION_RTOL: float = 1e-6
 #: Tour: quantities in closed form agree with the book to rounding.
 TOUR_EXACT_ATOL: float = 1e-12
 #: Tour: a quantity that must vanish exactly up to the last bits.
