@@ -129,6 +129,9 @@ LIMIT_SURFACE_POLISH_RTOL: float = 1e-15
 #: Pushing: relative slack of strip and region membership (IC bounds, stable pushing
 #: region, the no-roll witness).
 PUSH_BOUND_RTOL: float = 1e-9
+#: Pushing: slack (times an edge's length, at least 1) of a centre's membership in a piece
+#: of the stable pushing region (``atol`` of ``StablePushingRegion.contains``).
+PUSH_REGION_ATOL: float = 1e-9
 #: Pushing: relative change of the pusher's friction bounds that ends the minimum-power
 #: fixed point (``fixed_point_rtol``).
 PUSH_FIXED_POINT_RTOL: float = 1e-9
