@@ -185,6 +185,34 @@ SOCP_ATOL: float = 1e-10
 SYNTHESIS_MIN_INSET: float = 1e-6
 
 # --- lcp engine ------------------------------------------------------------------
+#: LCPs (lcp.complementarity): complementarity re-check of a solution, relative to
+#: ``max(1, |M|, |q|)`` and to ``max(1, |z|)``.
+LCP_ATOL: float = 1e-9
+#: Lemke's method: tableau entries at or below this are not pivots (absolute).
+LEMKE_PIVOT_ATOL: float = 1e-12
+#: Lemke's method: ratio-test values within this are ties, broken lexicographically.
+LEMKE_TIE_ATOL: float = 1e-12
+#: LCP as a QP (method="qp"): Clarabel's feasibility and gap tolerances.
+LCP_QP_SOLVER_ATOL: float = 1e-10
+#: LCP as a QP: the re-check accepts this many times ``atol`` (interior-point accuracy).
+LCP_QP_CHECK_FACTOR: float = 1e3
+#: LCP by CasADi/IPOPT (method="casadi-nlp"): IPOPT's convergence tolerance.
+LCP_NLP_SOLVER_ATOL: float = 1e-12
+#: LCP by CasADi (QP and NLP routes): the re-check accepts this many times ``atol``.
+LCP_NLP_CHECK_FACTOR: float = 1e4
+#: Time stepping (lcp.dynamics.Simulator): default activation distance (m); contacts with
+#: a smaller gap (plus the distance covered in the step) enter the step.
+STEP_ACTIVATION: float = 1e-3
+#: Time stepping: default approach speed (m/s) above which Newton restitution applies.
+STEP_IMPACT_SPEED: float = 1e-3
+#: Time stepping, contact modes of a step: a contact with a normal impulse at or below
+#: this (N s) and a separating normal speed is separating ("s").
+STEP_IMPULSE_ATOL: float = 1e-12
+#: Time stepping, contact modes: normal speed (m/s) above which a contact separates.
+STEP_SEPARATION_ATOL: float = 1e-9
+#: Time stepping, contact modes: tangential speed (m/s) at or below which a contact is
+#: fixed ("f"), above it sliding ("l"/"r").
+STEP_SLIP_ATOL: float = 1e-6
 #: Routh's method (lcp.impact_routh): relative accuracy of the certificate re-checks of
 #: an impulse path (friction cone, consistent sliding modes, end of compression,
 #: restitution, no energy gain under Poisson's law), scaled by the impulse and velocity.
