@@ -243,6 +243,9 @@ PUSH_PLAN_ANGLE_ATOL: float = 1e-15
 PUSH_PLAN_CHECK_RTOL: float = 1e-9
 #: Push planning certificate: relative slack of the goal check (the search's test is exact).
 PUSH_PLAN_GOAL_RTOL: float = 1e-9
+#: Push planning: default bound on NHP expansions (``max_iterations``; the plane is
+#: unbounded without a workspace, so the bound ends a hopeless search with LIMIT).
+PUSH_PLAN_MAX_ITERATIONS: int = 20_000
 #: Angles (radians) of parts orienting: breakpoints closer than this merge, one-sided
 #: derivatives this small (times the part's size) vanish, periods match to this accuracy.
 ORIENTING_ANGLE_ATOL: float = 1e-9
