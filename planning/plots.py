@@ -23,6 +23,7 @@ import numpy as np
 
 from mechmanip.planning.cspace import CSpaceSlices, Geometry, OccupancyGrid
 from mechmanip.planning.orienting import (
+    ANGLE_ATOL,
     OrientingPlan,
     PiecewiseSinusoid,
     TransferFunction,
@@ -461,7 +462,7 @@ def _steps(tf: TransferFunction, ax: Axes | None, plan: OrientingPlan | None, la
                 ax.plot([b], [d + shift], "o", mfc="white", color="C0", ms=4)  # open right
     if plan is not None:
         for i, (lo, hi) in enumerate(plan.intervals):
-            if hi - lo < plan.period - 1e-9:
+            if hi - lo < plan.period - ANGLE_ATOL:
                 lo_w = lo % two_pi
                 ax.axvspan(lo_w, lo_w + (hi - lo), alpha=0.15, color=f"C{2 + i % 6}")
     ax.set_xlim(0.0, two_pi)
@@ -615,7 +616,8 @@ def plot_peg_in_hole(
             first = False
     if forces is not None:
         fs = np.asarray(forces, dtype=float).reshape(2, 2)
-        scale = cone_length / max(float(np.max(np.linalg.norm(fs, axis=1))), 1e-300)
+        largest = float(np.max(np.linalg.norm(fs, axis=1)))
+        scale = cone_length / max(largest, float(np.finfo(float).tiny))
         for c, fc in zip(peg.contacts, fs, strict=True):
             ax.annotate(
                 "",

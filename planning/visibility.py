@@ -16,13 +16,14 @@ Examples
 --------
 >>> from mechmanip.planning.visibility import visibility_shortest_path
 >>> r = visibility_shortest_path([[[1, -1], [2, -1], [2, 1], [1, 1]]], [0, 0], [3, 0.5])
->>> r.status.name, r.path.tolist(), round(r.length, 6)
-('FOUND', [[0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.5]], 3.532248)
+>>> r.holds, r.path.tolist(), round(r.length, 6)
+(True, [[0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.5]], 3.532248)
 """
 
 from __future__ import annotations
 
 import heapq
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -30,8 +31,9 @@ import numpy as np
 import shapely
 
 from mechmanip._values import ArrayValue
-from mechmanip.planning.cspace import Geometry, cspace_obstacle_union, obstacle_geometry
-from mechmanip.planning.search import PlanStatus
+from mechmanip.planning.bfp import NOT_RUN, STATUS_WORDS
+from mechmanip.planning.cobstacles import Geometry, cspace_obstacle_union, obstacle_geometry
+from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_vector
 
@@ -75,45 +77,47 @@ class VisibilityGraph(ArrayValue):
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class VisibilityPath(ArrayValue):
-    """A shortest visibility-graph path, or why there is none.
+class VisibilityPath(Decision, ArrayValue):
+    """A shortest visibility-graph path, or why there is none (a result ``Decision``).
 
     Attributes
     ----------
-    status : PlanStatus
-        ``FOUND``, ``NO_PATH``, ``START_IN_COLLISION`` or ``GOAL_IN_COLLISION``.
+    status : Status
+        ``FOUND`` (``HOLDS``), ``NO_PATH`` (``FAILS``), ``START_IN_COLLISION``
+        or ``GOAL_IN_COLLISION``.
     path : numpy.ndarray, shape (k, 2)
-        From start to goal (empty unless FOUND; one row when start = goal).
+        The certificate: from start to goal (empty unless FOUND; one row when
+        start = goal).
     length : float
         Path length (``inf`` unless FOUND).
     graph : VisibilityGraph
         The graph searched (empty of edges when a query point collides).
+    stats : SolverStats
+        ``solver="dijkstra"``, its status word, iterations = graph nodes settled
+        (0 when no search ran) and seconds (the graph's construction included).
 
     Examples
     --------
     >>> r = visibility_shortest_path([[[1, -1], [2, -1], [2, 1], [1, 1]]], [1.5, 0], [3, 0])
-    >>> r.status.name, r.length
-    ('START_IN_COLLISION', inf)
+    >>> r.status is Status.START_IN_COLLISION, r.holds, r.length
+    (True, False, inf)
     """
 
-    status: PlanStatus
+    status: Status
     path: FloatArray
     length: float
     graph: VisibilityGraph
+    stats: SolverStats = NOT_RUN
 
     def __post_init__(self) -> None:
+        if not isinstance(self.status, Status):
+            raise TypeError(f"Expected status as a Status, got {self.status!r}")
         self._freeze_arrays()
 
     @property
     def found(self) -> bool:
-        """Whether a path was found.
-
-        Examples
-        --------
-        >>> visibility_shortest_path([], [0, 0], [1, 1]).found
-        True
-        """
-        return self.status is PlanStatus.FOUND
+        """Deprecated: use :attr:`holds` (whether a path was found)."""
+        return self._deprecated_holds("found")
 
 
 def _vertices(region: Geometry) -> FloatArray:
@@ -183,7 +187,8 @@ def visibility_graph(
     return VisibilityGraph(nodes, edges, lengths)
 
 
-def _dijkstra(graph: VisibilityGraph) -> tuple[list[int], float]:
+def _dijkstra(graph: VisibilityGraph) -> tuple[list[int], float, int]:
+    """Shortest path from node 0 to node 1: (chain, length, nodes settled)."""
     n = graph.nodes.shape[0]
     adj: list[list[tuple[int, float]]] = [[] for _ in range(n)]
     for (a, b), w in zip(graph.edges.tolist(), graph.lengths.tolist(), strict=True):
@@ -193,10 +198,12 @@ def _dijkstra(graph: VisibilityGraph) -> tuple[list[int], float]:
     prev = [-1] * n
     dist[0] = 0.0
     heap = [(0.0, 0)]
+    settled = 0
     while heap:
         d, u = heapq.heappop(heap)
         if d > dist[u]:
             continue
+        settled += 1
         if u == 1:
             break
         for v, w in adj[u]:
@@ -205,11 +212,11 @@ def _dijkstra(graph: VisibilityGraph) -> tuple[list[int], float]:
                 prev[v] = u
                 heapq.heappush(heap, (d + w, v))
     if not np.isfinite(dist[1]):
-        return [], float("inf")
+        return [], float("inf"), settled
     chain = [1]
     while chain[-1] != 0:
         chain.append(prev[chain[-1]])
-    return chain[::-1], float(dist[1])
+    return chain[::-1], float(dist[1]), settled
 
 
 def visibility_shortest_path(
@@ -240,23 +247,33 @@ def visibility_shortest_path(
     >>> ring = [[[0, 0], [4, 0], [4, 4], [0, 4]], [[1, 1], [1, 3], [3, 3], [3, 1]]]
     >>> import shapely
     >>> donut = shapely.Polygon(ring[0], [ring[1]])
-    >>> visibility_shortest_path(donut, [2, 2], [5, 5]).status.name
-    'NO_PATH'
+    >>> visibility_shortest_path(donut, [2, 2], [5, 5]).status is Status.NO_PATH
+    True
     """
+    started = time.perf_counter()
+
+    def stats(status: Status, iterations: int = 0) -> SolverStats:
+        return SolverStats(
+            "dijkstra", STATUS_WORDS[status], iterations, time.perf_counter() - started
+        )
+
     q0 = as_vector(start, 2, name="start")
     q1 = as_vector(goal, 2, name="goal")
     region = _region(obstacles)
-    for q, status in ((q0, PlanStatus.START_IN_COLLISION), (q1, PlanStatus.GOAL_IN_COLLISION)):
+    for q, status in ((q0, Status.START_IN_COLLISION), (q1, Status.GOAL_IN_COLLISION)):
         if not region.is_empty and region.contains(shapely.Point(q)):  # interior only
             empty = VisibilityGraph(np.vstack([q0, q1]), np.zeros((0, 2), np.int64), np.zeros(0))
-            return VisibilityPath(status, np.zeros((0, 2)), float("inf"), empty)
+            return VisibilityPath(status, np.zeros((0, 2)), float("inf"), empty, stats(status))
     graph = visibility_graph(region, q0, q1)
     if np.array_equal(q0, q1):
-        return VisibilityPath(PlanStatus.FOUND, q0[None, :].copy(), 0.0, graph)
-    chain, length = _dijkstra(graph)
+        found = stats(Status.FOUND)
+        return VisibilityPath(Status.FOUND, q0[None, :].copy(), 0.0, graph, found)
+    chain, length, settled = _dijkstra(graph)
     if not chain:
-        return VisibilityPath(PlanStatus.NO_PATH, np.zeros((0, 2)), float("inf"), graph)
-    return VisibilityPath(PlanStatus.FOUND, graph.nodes[chain].copy(), length, graph)
+        none = stats(Status.NO_PATH, settled)
+        return VisibilityPath(Status.NO_PATH, np.zeros((0, 2)), float("inf"), graph, none)
+    path = graph.nodes[chain].copy()
+    return VisibilityPath(Status.FOUND, path, length, graph, stats(Status.FOUND, settled))
 
 
 def translating_polygon_path(

@@ -97,7 +97,7 @@ def test_rectangle_push_function_and_two_push_plan() -> None:
     )
     assert p.order == 2
     plan = plan_pushes(RECT)
-    assert plan.complete and plan.symmetry_order == 2 and plan.part_symmetry == 2
+    assert plan.holds and plan.symmetry_order == 2 and plan.part_symmetry == 2
     assert len(plan.pusher_angles) == 2
     # the book: "a push, followed by a rotation of pi/4 and another push"
     turn = math.remainder(plan.pusher_angles[1] - plan.pusher_angles[0], 2 * math.pi)
@@ -130,7 +130,7 @@ def test_random_push_plans_agree_with_independent_simulation() -> None:
         w = rng.dirichlet(np.ones(len(poly)))
         centre = w @ poly
         plan = plan_pushes(poly, centre)
-        assert plan.complete
+        assert plan.holds
         assert plan.symmetry_order == 1 and plan.period == pytest.approx(2 * math.pi)
         sim = simulate_plan(poly, plan, PHIS, centre)
         assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
@@ -145,7 +145,7 @@ def test_random_plans_with_centres_outside_the_part() -> None:
         poly = _random_polygon(rng)
         centre = rng.uniform(-3, 3, 2)
         plan = plan_pushes(poly, centre)
-        assert plan.complete
+        assert plan.holds
         sim = simulate_plan(poly, plan, PHIS, centre)
         assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
 
@@ -155,7 +155,7 @@ def test_random_squeeze_plans_agree_with_simulation() -> None:
     for _ in range(8):
         poly = _random_polygon(rng)
         plan = plan_squeezes(poly)
-        assert plan.complete and plan.action is PlanAction.SQUEEZE
+        assert plan.holds and plan.action is PlanAction.SQUEEZE
         assert plan.period == pytest.approx(math.pi)  # the jaws are symmetric
         sim = simulate_plan(poly, plan, PHIS)
         assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
@@ -186,7 +186,7 @@ def test_squeeze_function_of_the_brost_triangle() -> None:
     theta = math.atan2(edge[1], edge[0])
     assert np.min(np.abs(np.remainder(s.stable - theta + 0.5, math.pi) - 0.5)) < 1e-12
     plan = plan_squeezes(BROST)
-    assert len(plan.pusher_angles) == 1 and plan.complete
+    assert len(plan.pusher_angles) == 1 and plan.holds
     sim = simulate_squeeze(BROST, PHIS)
     assert _spread(sim, math.pi, plan.final_orientation) < 1e-9
 
@@ -200,7 +200,7 @@ def test_brost_triangle_radius_function_has_a_semi_stable_orientation() -> None:
     assert float(f.derivative(-1e-12)) == pytest.approx(0.0, abs=1e-10)  # left derivative
     assert float(f.derivative(0.0)) > 1.0  # the other vertex rises on the right
     plan = plan_pushes(BROST)
-    assert plan.complete
+    assert plan.holds
     sim = simulate_plan(BROST, plan, PHIS)
     assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
 
@@ -219,7 +219,7 @@ def test_square_with_centre_at_a_vertex() -> None:
         simulate_push(square, -flat, 0.0, [0, 0]), np.mod(-flat, 2 * math.pi), atol=1e-12
     )
     plan = plan_pushes(square, [0, 0])
-    assert plan.complete
+    assert plan.holds
     sim = simulate_plan(square, plan, PHIS, [0, 0])
     assert _spread(sim, 2 * math.pi, plan.final_orientation) < 1e-8
 
@@ -232,7 +232,7 @@ def test_one_push_orients_a_part_with_a_single_stable_orientation() -> None:
     p = push_function(spiral)
     assert p.stable.size == 1 and p.unstable.size == 1
     plan = plan_pushes(spiral)
-    assert len(plan.pusher_angles) == 1 and plan.complete
+    assert len(plan.pusher_angles) == 1 and plan.holds
     assert _spread(simulate_push(spiral, PHIS), 2 * math.pi, plan.final_orientation) < 1e-9
 
 
@@ -392,7 +392,7 @@ def test_random_plans_agree_with_exact_event_simulation(kind: str, seed: int) ->
         else:
             centre = poly.mean(axis=0)
         plan = plan_squeezes(poly) if kind == "squeeze" else plan_pushes(poly, centre)
-        assert plan.complete
+        assert plan.holds
         assert plan.period == pytest.approx(math.pi if kind == "squeeze" else 2 * math.pi)
         sim = _exact_plan(poly, plan, centre, phis)
         assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
@@ -413,7 +413,7 @@ def test_book_parts_agree_with_exact_event_simulation() -> None:
     ]
     for poly, centre, squeeze, period in cases:
         plan = plan_squeezes(poly) if squeeze else plan_pushes(poly, centre)
-        assert plan.complete and plan.period == pytest.approx(period)
+        assert plan.holds and plan.period == pytest.approx(period)
         sim = _exact_plan(poly, plan, np.asarray(centre), phis)
         assert _spread(sim, plan.period, plan.final_orientation) < 1e-8
 
@@ -423,7 +423,7 @@ def test_plans_are_rechecked_and_a_tampered_plan_fails() -> None:
     import dataclasses
 
     from mechmanip.errors import CertificateError
-    from mechmanip.planning.orienting import _check_plan
+    from mechmanip.planning.orienting import check_orienting_plan
 
     rng = np.random.default_rng(31)
     poly = _random_polygon(rng)
@@ -431,13 +431,15 @@ def test_plans_are_rechecked_and_a_tampered_plan_fails() -> None:
     tf = push_function(poly, centre)
     plan = plan_orienting(tf)
     assert len(plan.pusher_angles) >= 2
-    _check_plan(tf, plan)
+    check_orienting_plan(tf, plan)
     turned = plan.pusher_angles.copy()
     turned[1:] += 1.0  # the second push in the wrong direction
     with pytest.raises(CertificateError, match="re-check"):
-        _check_plan(tf, dataclasses.replace(plan, pusher_angles=turned))
+        check_orienting_plan(tf, dataclasses.replace(plan, pusher_angles=turned))
     with pytest.raises(CertificateError):
-        _check_plan(tf, dataclasses.replace(plan, final_orientation=plan.final_orientation + 0.1))
+        check_orienting_plan(
+            tf, dataclasses.replace(plan, final_orientation=plan.final_orientation + 0.1)
+        )
 
 
 def test_diameter_function_does_not_determine_the_shape() -> None:
@@ -469,7 +471,7 @@ def test_centre_of_friction_at_a_vertex_of_random_triangles() -> None:
         poly = np.array([v0, v1, v2])
         centre = poly[k]
         plan = plan_pushes(poly, centre)
-        assert plan.complete
+        assert plan.holds
         assert (
             _spread(_exact_plan(poly, plan, centre, phis), plan.period, plan.final_orientation)
             < 1e-8
@@ -479,8 +481,19 @@ def test_centre_of_friction_at_a_vertex_of_random_triangles() -> None:
         poly = _random_polygon(rng)
         centre = poly[int(rng.integers(len(poly)))]
         plan = plan_pushes(poly, centre)
-        assert plan.complete
+        assert plan.holds
         assert (
             _spread(_exact_plan(poly, plan, centre, phis), plan.period, plan.final_orientation)
             < 1e-8
         )
+
+
+def test_orienting_plans_are_decisions_and_complete_is_deprecated() -> None:
+    from mechmanip.results import Status
+
+    plan = plan_pushes(RECT)
+    assert plan.status is Status.FOUND and plan.holds and plan.decided
+    assert plan.stats.solver == "goldberg" and plan.stats.iterations == len(plan.pusher_angles)
+    assert plan.stats.status == "complete" and plan.stats.seconds > 0
+    with pytest.warns(DeprecationWarning, match="complete"):
+        assert plan.complete

@@ -11,6 +11,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from mechmanip.errors import ShapeError, ValidationError
+from mechmanip.geometry import polygon_area
 from mechmanip.planning.cspace import (
     OccupancyGrid,
     convex_hull,
@@ -22,7 +23,6 @@ from mechmanip.planning.cspace import (
     free_components,
     occupancy_grid,
     place_polygon,
-    polygon_area,
     polygon_grid,
     rotate_polygon,
     two_link_cspace,
@@ -339,3 +339,13 @@ def test_hull_keeps_extreme_points_of_nearly_vertical_sets() -> None:
     assert len(co) == 3
     assert convex_hull([[0, 0], [1e-30, 1], [0, 2]]).shape == (2, 2)
     assert np.allclose(convex_hull([[0, 0], [1e-30, 1], [0, 2]]), [[0, 0], [0, 2]])
+
+
+def test_deprecated_polygon_area_is_the_geometry_one() -> None:
+    import mechmanip.geometry
+    import mechmanip.planning.cspace as cspace
+
+    with pytest.warns(DeprecationWarning, match="polygon_area"):
+        old = cspace.polygon_area
+    assert old is mechmanip.geometry.polygon_area
+    assert old([[0, 0], [0, 1], [2, 1], [2, 0]]) == -2.0  # signed: clockwise is negative

@@ -82,9 +82,9 @@ def test_nhp_and_slices() -> None:
         dt=0.35,
         resolution=[0.1, 0.1, 0.2],
         periods=[None, None, 2 * math.pi],
-        goal_tolerance=0.2,
+        goal_atol=0.2,
     )
-    assert r.found
+    assert r.holds
     ax = plot_nhp(r, obstacles=None, robot=body)
     assert len(ax.patches) == len(r.path)
     ax = plot_nhp(r, every=2)

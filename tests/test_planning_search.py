@@ -13,7 +13,6 @@ from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.planning.cspace import OccupancyGrid, place_polygon, polygon_grid, two_link_cspace
 from mechmanip.planning.search import (
     Action,
-    PlanStatus,
     best_first_planner,
     collision_checker,
     nonholonomic_planner,
@@ -23,6 +22,7 @@ from mechmanip.planning.search import (
     unicycle_actions,
     unicycle_constraint,
 )
+from mechmanip.results import Status
 
 TWO_PI = 2 * math.pi
 TRAP = [[3, 3], [7, 3], [7, 7], [6, 7], [6, 4], [4, 4], [4, 7], [3, 7]]  # a cup opening upward
@@ -47,7 +47,7 @@ def test_bfp_escapes_a_potential_well_collision_free() -> None:
     # figure 4.6: the goal lies below a cup; the straight descent gets trapped inside it
     grid = polygon_grid([TRAP], [0, 0], [10, 10], (50, 50))
     r = best_first_planner(grid, [5, 5], [5, 1])
-    assert r.status is PlanStatus.FOUND
+    assert r.status is Status.FOUND
     for a, b in zip(r.cells[:-1], r.cells[1:], strict=True):
         assert tuple(b) in set(grid.neighbors(tuple(a)))
         assert grid.is_free(tuple(b))
@@ -63,17 +63,17 @@ def test_bfp_infeasible_queries_are_results() -> None:
     occ = np.zeros((10, 10), bool)
     occ[5, :] = True
     grid = OccupancyGrid(np.zeros(2), np.full(2, 10.0), occ, (False, False))
-    assert best_first_planner(grid, [1, 1], [9, 9]).status is PlanStatus.NO_PATH
-    assert best_first_planner(grid, [5.5, 1], [9, 9]).status is PlanStatus.START_IN_COLLISION
-    assert best_first_planner(grid, [1, 1], [5.5, 9]).status is PlanStatus.GOAL_IN_COLLISION
-    limited = best_first_planner(grid, [1, 1], [1, 9], max_expansions=3)
-    assert limited.status is PlanStatus.LIMIT and limited.expanded == 3 and limited.path.size == 0
+    assert best_first_planner(grid, [1, 1], [9, 9]).status is Status.NO_PATH
+    assert best_first_planner(grid, [5.5, 1], [9, 9]).status is Status.START_IN_COLLISION
+    assert best_first_planner(grid, [1, 1], [5.5, 9]).status is Status.GOAL_IN_COLLISION
+    limited = best_first_planner(grid, [1, 1], [1, 9], max_iterations=3)
+    assert limited.status is Status.LIMIT and limited.expanded == 3 and limited.path.size == 0
     zero = best_first_planner(grid, [1.2, 1.2], [1.8, 1.7])
-    assert zero.found and zero.path.shape == (1, 2) and zero.length == 0.0
+    assert zero.holds and zero.path.shape == (1, 2) and zero.length == 0.0
     with pytest.raises(ValidationError, match="inside the grid"):
         best_first_planner(grid, [-1, 1], [1, 1])
     with pytest.raises(ValidationError):
-        best_first_planner(grid, [1, 1], [2, 2], max_expansions=0)
+        best_first_planner(grid, [1, 1], [2, 2], max_iterations=0)
     with pytest.raises(ShapeError):
         best_first_planner(grid, [1, 1, 1], [2, 2])
 
@@ -82,14 +82,14 @@ def test_bfp_on_the_two_link_torus() -> None:
     box = [[1.0, 1.0], [1.6, 1.0], [1.6, 1.6], [1.0, 1.6]]
     grid = two_link_cspace([1.0, 1.0], [box], (60, 60))
     r = best_first_planner(grid, [0.0, 0.3], [math.pi - 0.1, -0.3])
-    assert r.found
+    assert r.holds
     for a, b in zip(r.cells[:-1], r.cells[1:], strict=True):
         assert tuple(b) in set(grid.neighbors(tuple(a)))
         assert grid.is_free(tuple(b))
     # wrap-around: the torus path is never longer than the same grid cut open
     flat = OccupancyGrid(grid.lower, grid.upper, grid.occupied, (False, False))
     rf = best_first_planner(flat, [0.0, 0.3], [math.pi - 0.1, -0.3])
-    assert rf.found
+    assert rf.holds
     assert bfs_length(grid, [0.0, 0.3], [math.pi - 0.1, -0.3]) <= bfs_length(
         flat, [0.0, 0.3], [math.pi - 0.1, -0.3]
     )
@@ -126,8 +126,8 @@ def plan_unicycle(**kw):
         "resolution": [0.25, 0.25, math.pi / 8],
         "periods": [None, None, TWO_PI],
         "weights": [1, 1, 0.3],
-        "goal_tolerance": 0.3,
-        "max_expansions": 20_000,
+        "goal_atol": 0.3,
+        "max_iterations": 20_000,
     }
     opts.update(kw)
     return nonholonomic_planner([0, 0, 0], [7, 0, 0], unicycle_actions(), collides, **opts)
@@ -135,7 +135,7 @@ def plan_unicycle(**kw):
 
 def test_nhp_unicycle_never_moves_sideways() -> None:
     r = plan_unicycle()
-    assert r.status is PlanStatus.FOUND
+    assert r.status is Status.FOUND
     actions = {a.name: a for a in unicycle_actions()}
     assert set(r.actions) <= set(actions)
     for q0, q1, name in zip(r.path[:-1], r.path[1:], r.actions, strict=True):
@@ -161,7 +161,7 @@ def test_nhp_unicycle_never_moves_sideways() -> None:
 def test_nhp_switch_penalty_reduces_switches() -> None:
     cheap = plan_unicycle(switch_penalty=0.0)
     dear = plan_unicycle(switch_penalty=5.0)
-    assert cheap.found and dear.found
+    assert cheap.holds and dear.holds
     assert dear.switches <= cheap.switches
 
 
@@ -174,7 +174,7 @@ def test_nhp_priced_switches() -> None:
     def price(prev: Action, nxt: Action) -> float:
         return 10.0 if (prev.name, nxt.name) == ("E", "N") else 0.1
 
-    opts = {"dt": 1.0, "resolution": [1, 1], "goal_tolerance": 0.0}
+    opts = {"dt": 1.0, "resolution": [1, 1], "goal_atol": 0.0}
     r = nonholonomic_planner([0, 0], [3, 2], moves, lambda q: False, switch_penalty=price, **opts)
     assert r.actions == ("N", "N", "E", "E", "E")  # the cheap switch, once
     assert r.cost == pytest.approx(5.0 + 0.1)
@@ -193,7 +193,7 @@ def test_nhp_priced_switches() -> None:
         for a, b in zip(flipped.actions[:-1], flipped.actions[1:], strict=True)
         if a != b
     )
-    assert flipped.found and flipped.cost == pytest.approx(5.0 + paid)
+    assert flipped.holds and flipped.cost == pytest.approx(5.0 + paid)
     with pytest.raises(ValidationError, match="switch_penalty"):
         plan_unicycle(switch_penalty=lambda a, b: -1.0)
 
@@ -203,11 +203,11 @@ def test_nhp_infeasible_queries_are_results() -> None:
     opts = {"dt": 0.5, "resolution": [0.25, 0.25, 0.4], "periods": [None, None, TWO_PI]}
     acts = unicycle_actions()
     r = nonholonomic_planner([2.5, 0, 0], [7, 0, 0], acts, collides, **opts)
-    assert r.status is PlanStatus.START_IN_COLLISION and r.path.size == 0
+    assert r.status is Status.START_IN_COLLISION and r.path.size == 0
     r = nonholonomic_planner([0, 0, 0], [2.5, 0, 0], acts, collides, **opts)
-    assert r.status is PlanStatus.GOAL_IN_COLLISION
-    r = nonholonomic_planner([0, 0, 0], [7, 0, 0], acts, collides, max_expansions=10, **opts)
-    assert r.status is PlanStatus.LIMIT and r.expanded == 10
+    assert r.status is Status.GOAL_IN_COLLISION
+    r = nonholonomic_planner([0, 0, 0], [7, 0, 0], acts, collides, max_iterations=10, **opts)
+    assert r.status is Status.LIMIT and r.expanded == 10
     # a goal enclosed by walls inside a bounded room: the search exhausts, NO_PATH
     walls = [
         [[5, -1], [5.2, -1], [5.2, 1], [5, 1]],
@@ -218,9 +218,9 @@ def test_nhp_infeasible_queries_are_results() -> None:
     room = [[-1, -2], [10, -2], [10, 2], [-1, 2]]
     boxed = collision_checker([[0, 0]], walls, workspace=room, clearance=0.05)
     r = nonholonomic_planner([0, 0, 0], [7, 0, 0], acts, boxed, **opts)
-    assert r.status is PlanStatus.NO_PATH and r.generated.shape[1] == 3
+    assert r.status is Status.NO_PATH and r.generated.shape[1] == 3
     zero = nonholonomic_planner([0, 0, 0], [0, 0, 0], acts, collides, **opts)
-    assert zero.found and zero.path.shape == (1, 3) and zero.cost == 0.0
+    assert zero.holds and zero.path.shape == (1, 3) and zero.cost == 0.0
 
 
 def test_nhp_bad_input() -> None:
@@ -261,10 +261,10 @@ def test_nhp_accepts_any_action_set() -> None:
         lambda q: False,
         dt=1.0,
         resolution=[1, 1],
-        goal_tolerance=0.0,
+        goal_atol=0.0,
         switch_penalty=0.0,
     )
-    assert r.found and r.cost == pytest.approx(5.0) and len(r.actions) == 5
+    assert r.holds and r.cost == pytest.approx(5.0) and len(r.actions) == 5
 
 
 KITCHEN = [[0, 0], [6, 0], [6, 5], [0, 5]]
@@ -296,11 +296,11 @@ def test_refrigerator_walk_into_the_corner() -> None:
         resolution=[0.1, 0.1, math.radians(10)],
         periods=[None, None, TWO_PI],
         weights=[1, 1, 0.5],
-        goal_tolerance=0.15,
+        goal_atol=0.15,
         switch_penalty=0.05,
-        max_expansions=40_000,
+        max_iterations=40_000,
     )
-    assert r.status is PlanStatus.FOUND
+    assert r.status is Status.FOUND
     feet = refrigerator_feet(width, depth)
     room = shapely.Polygon(KITCHEN)
     names = [a.name for a in refrigerator_actions(width, depth)]
@@ -317,3 +317,68 @@ def test_refrigerator_walk_into_the_corner() -> None:
     assert np.linalg.norm((r.path[-1] - goal) * [1, 1, 0.5]) <= 0.15
     # walking needs more than one foot
     assert len({a[:5] for a in r.actions}) >= 2
+
+
+def test_deprecated_plan_status_is_the_one_status_vocabulary() -> None:
+    import mechmanip.planning.search as search
+
+    with pytest.warns(DeprecationWarning, match="PlanStatus"):
+        plan_status = search.PlanStatus
+    assert plan_status is Status
+    assert plan_status.FOUND is Status.HOLDS and plan_status.NO_PATH is Status.FAILS
+
+
+def test_deprecated_found_accessors_warn_and_agree_with_holds() -> None:
+    grid = OccupancyGrid([0], [3], np.zeros(3, bool), (False,))
+    bfp = best_first_planner(grid, [0.5], [2.5])
+    assert bfp.holds and bfp.stats.solver == "bfp" and bfp.stats.iterations == bfp.expanded
+    with pytest.warns(DeprecationWarning, match="found"):
+        assert bfp.found
+    nhp = nonholonomic_planner(
+        [0, 0, 0], [1, 0, 0], unicycle_actions(), lambda q: False, dt=0.5, resolution=[0.1] * 3
+    )
+    assert nhp.holds and nhp.stats.solver == "nhp" and nhp.stats.iterations == nhp.expanded
+    with pytest.warns(DeprecationWarning, match="found"):
+        assert nhp.found
+
+
+def test_deprecated_planner_keywords_warn_and_keep_their_meaning() -> None:
+    grid = OccupancyGrid([0], [9], np.zeros(9, bool), (False,))
+    with pytest.warns(DeprecationWarning, match="max_expansions"):
+        old = best_first_planner(grid, [0.5], [8.5], max_expansions=3)
+    assert old.status is Status.LIMIT and old.expanded == 3
+    with pytest.raises(ValidationError, match="max_iterations only"):
+        best_first_planner(grid, [0.5], [8.5], max_expansions=3, max_iterations=3)
+    acts = unicycle_actions()
+    opts = {"dt": 0.5, "resolution": [0.1, 0.1, 0.1]}
+    with pytest.warns(DeprecationWarning, match="goal_tolerance"):
+        near = nonholonomic_planner(
+            [0, 0, 0], [0.9, 0, 0], acts, lambda q: False, goal_tolerance=0.2, **opts
+        )
+    assert near.holds and len(near.actions) == 2
+    with pytest.warns(DeprecationWarning, match="max_expansions"):
+        capped = nonholonomic_planner(
+            [0, 0, 0], [5, 0, 0], acts, lambda q: False, max_expansions=2, **opts
+        )
+    assert capped.status is Status.LIMIT and capped.stats.status == "limit"
+
+
+def test_a_lying_action_fails_the_nhp_re_check() -> None:
+    from mechmanip.errors import CertificateError
+
+    calls = {"n": 0}
+
+    def drifting(q: np.ndarray, t: float) -> np.ndarray:
+        calls["n"] += 1  # not a function of (q, t): the replayed step differs
+        return np.asarray(q, dtype=float) + np.array([t, 0.0]) + 1e-3 * calls["n"]
+
+    with pytest.raises(CertificateError, match="re-check"):
+        nonholonomic_planner(
+            [0, 0],
+            [1, 0],
+            [Action("drift", drifting)],
+            lambda q: False,
+            dt=0.5,
+            resolution=[0.1, 0.1],
+            goal_atol=0.2,
+        )

@@ -12,12 +12,12 @@ from scipy.sparse.csgraph import dijkstra
 
 from mechmanip.errors import ShapeError
 from mechmanip.planning.cspace import convex_hull, place_polygon, polygon_grid
-from mechmanip.planning.search import PlanStatus
 from mechmanip.planning.visibility import (
     translating_polygon_path,
     visibility_graph,
     visibility_shortest_path,
 )
+from mechmanip.results import Status
 
 SHRINK = 1e-7  # independent collision test: a segment collides if it meets the eroded obstacles
 
@@ -104,7 +104,7 @@ def test_shortest_path_equals_independent_reference(seed: int) -> None:
     region = shapely.unary_union([shapely.Polygon(p) for p in polys])
     start, goal = free_point(rng, region, 0.1), free_point(rng, region, 0.1)
     r = visibility_shortest_path(polys, start, goal)
-    assert r.status is PlanStatus.FOUND
+    assert r.status is Status.FOUND
     assert np.allclose(r.path[0], start) and np.allclose(r.path[-1], goal)
     assert_collision_free(r.path, polys)
     assert r.length == pytest.approx(np.linalg.norm(np.diff(r.path, axis=0), axis=1).sum())
@@ -131,7 +131,7 @@ def test_book_figure_4_1_like_scene() -> None:
         [[3, 5], [5, 6], [4, 8], [2, 7]],
     ]
     r = visibility_shortest_path(polys, [0.5, 0.5], [9, 8])
-    assert r.found
+    assert r.holds
     assert_collision_free(r.path, polys)
     # every interior path vertex is an obstacle vertex (the path bends only at corners)
     verts = np.vstack([np.array(p, float) for p in polys])
@@ -142,16 +142,14 @@ def test_book_figure_4_1_like_scene() -> None:
 def test_edge_cases() -> None:
     box = [[1, 1], [2, 1], [2, 2], [1, 2]]
     free = visibility_shortest_path([], [0, 0], [3, 4])
-    assert free.found and free.length == pytest.approx(5.0) and len(free.path) == 2
+    assert free.holds and free.length == pytest.approx(5.0) and len(free.path) == 2
     same = visibility_shortest_path([box], [0, 0], [0, 0])
-    assert same.found and same.length == 0.0 and same.path.shape == (1, 2)
+    assert same.holds and same.length == 0.0 and same.path.shape == (1, 2)
     inside = visibility_shortest_path([box], [1.5, 1.5], [0, 0])
-    assert inside.status is PlanStatus.START_IN_COLLISION and not inside.found
-    assert (
-        visibility_shortest_path([box], [0, 0], [1.5, 1.5]).status is PlanStatus.GOAL_IN_COLLISION
-    )
+    assert inside.status is Status.START_IN_COLLISION and not inside.holds
+    assert visibility_shortest_path([box], [0, 0], [1.5, 1.5]).status is Status.GOAL_IN_COLLISION
     # a start on an obstacle's boundary is allowed (paths touch obstacles)
-    assert visibility_shortest_path([box], [1, 1.5], [0, 0]).found
+    assert visibility_shortest_path([box], [1, 1.5], [0, 0]).holds
     # enclosed goal: a ring of four overlapping bars
     bars = [
         [[0, 0], [5, 0], [5, 1], [0, 1]],
@@ -160,7 +158,7 @@ def test_edge_cases() -> None:
         [[0, 0], [1, 0], [1, 5], [0, 5]],
     ]
     boxed = visibility_shortest_path(bars, [2.5, 2.5], [7, 7])
-    assert boxed.status is PlanStatus.NO_PATH and boxed.length == math.inf
+    assert boxed.status is Status.NO_PATH and boxed.length == math.inf
     # overlapping obstacles are united: no node buried inside another obstacle
     g = visibility_graph([box, [[1.5, 1.5], [3, 1.5], [3, 3], [1.5, 3]]], [0, 0], [4, 4])
     assert not any(np.allclose(n, [2, 2]) for n in g.nodes)
@@ -177,7 +175,7 @@ def test_translating_polygon_is_collision_free_and_shortest() -> None:
         [[7, 1], [9, 3], [8, 4]],
     ]
     r = translating_polygon_path(square, walls, [1, 1], [9, 9])
-    assert r.found
+    assert r.holds
     bodies = shapely.unary_union([shapely.Polygon(w) for w in walls])
     for a, b in zip(r.path[:-1], r.path[1:], strict=True):
         for t in np.linspace(0, 1, 40):
@@ -187,3 +185,12 @@ def test_translating_polygon_is_collision_free_and_shortest() -> None:
     grown = [shapely.Polygon(w).buffer(0.4, join_style="mitre") for w in walls]
     point = visibility_shortest_path(shapely.unary_union(grown), [1, 1], [9, 9])
     assert r.length == pytest.approx(point.length, rel=1e-9)
+
+
+def test_visibility_path_is_a_decision_and_found_is_deprecated() -> None:
+    r = visibility_shortest_path([[[1, -1], [2, -1], [2, 1], [1, 1]]], [0, 0], [3, 0.5])
+    assert r.holds and r.decided and r.stats.solver == "dijkstra" and r.stats.iterations > 0
+    with pytest.warns(DeprecationWarning, match="found"):
+        assert r.found
+    inside = visibility_shortest_path([[[1, -1], [2, -1], [2, 1], [1, 1]]], [1.5, 0], [3, 0])
+    assert not inside.holds and inside.decided and inside.stats.iterations == 0
