@@ -27,9 +27,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mechmanip.errors import ValidationError
+from mechmanip.lcp.impact_results import RouthImpact
 from mechmanip.lcp.juggling import JuggleResult
-from mechmanip.lcp.routh import ImpactStatus, RouthImpact
 from mechmanip.plotting import axes_or_new
+from mechmanip.results import Status
+from mechmanip.tolerances import GEOMETRY_ATOL, IMPULSE_PLOT_FLOOR
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -50,12 +52,12 @@ def _line_in_box(
     if abs(b) > 0.0:
         for x in (x0, x1):
             y = -(a * x + c) / b
-            if y0 - 1e-12 <= y <= y1 + 1e-12:
+            if y0 - GEOMETRY_ATOL <= y <= y1 + GEOMETRY_ATOL:
                 pts.append((x, y))
     if abs(a) > 0.0:
         for y in (y0, y1):
             x = -(b * y + c) / a
-            if x0 - 1e-12 <= x <= x1 + 1e-12:
+            if x0 - GEOMETRY_ATOL <= x <= x1 + GEOMETRY_ATOL:
                 pts.append((x, y))
     if len(pts) < 2:
         return None
@@ -72,6 +74,9 @@ def plot_impulse_space(
     annotate: bool = True,
 ) -> Axes:
     """Routh's impulse-space diagram of one impact (Mason 2001, figures 9.3, 9.6, 9.8).
+
+    The one impulse-space plot of mechmanip (``mechmanip.symbolic.plots.plot_impulse_space``
+    is a deprecated alias of it): the result carries ``K``, ``c0`` and ``mu``.
 
     Parameters
     ----------
@@ -103,10 +108,11 @@ def plot_impulse_space(
     K, c0, mu = result.matrix, result.initial_velocity, result.mu
     if box is None:
         pts = [np.zeros(2), result.impulse] + [s.end for s in result.stages]
-        In_top = max(float(np.max([p[1] for p in pts])), 1e-3)
-        if result.status is not ImpactStatus.IMPACT:
+        In_top = max(float(np.max([p[1] for p in pts])), IMPULSE_PLOT_FLOOR)
+        if result.status is not Status.IMPACT:
             # no path: show where the lines cross the first quadrant
-            In_top = max(abs(float(c0[1])) / K[1, 1], abs(float(c0[0])) / K[0, 0], 1e-3) * 2.0
+            lines_cross = (abs(float(c0[1])) / K[1, 1], abs(float(c0[0])) / K[0, 0])
+            In_top = max(*lines_cross, IMPULSE_PLOT_FLOOR) * 2.0
         span_t = max(float(np.max(np.abs([p[0] for p in pts]))), 0.4 * In_top)
         box = (-1.3 * span_t, 1.3 * span_t, -0.1 * In_top, 1.25 * In_top)
     x0, x1, y0, y1 = box
@@ -129,7 +135,7 @@ def plot_impulse_space(
                 at = (0.12 * seg[0][0] + 0.88 * seg[0][1], 0.12 * seg[1][0] + 0.88 * seg[1][1])
                 ax.annotate(name, at, xytext=(3, 3), textcoords="offset points", color=color,
                             fontsize=9)  # fmt: skip
-    if result.status is ImpactStatus.IMPACT:
+    if result.status is Status.IMPACT:
         Inc = result.compression_impulse
         ax.axhline(Inc, color="0.4", ls=":", lw=0.8)
         if annotate:

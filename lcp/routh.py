@@ -1,14 +1,18 @@
-"""Routh's method: frictional impact of a planar rigid body on a half-plane, numerically.
+"""Routh's method: the one numeric tracer of a frictional impact in impulse space.
 
 Mason 2001, chapter 9. Contact coordinates are ``(t, n)``: ``n`` the unit
 normal of the half-plane pointing into the body, ``t`` the tangent with
 ``t x n = +z`` (for the floor ``n = (0, 1)``, ``t = (1, 0)``). The contact-point
 velocity ``c = (ct, cn)`` is approaching when ``cn < 0``; "left sliding" is
 ``ct < 0``. An impulse ``P = (It, In)`` changes it by ``K P`` with the
-symmetric positive definite contact matrix (eq. 9.36)
-
-.. math:: K = \\frac{1}{m\\rho^2}
-    \\begin{pmatrix} \\rho^2 + r_n^2 & -r_t r_n \\\\ -r_t r_n & \\rho^2 + r_t^2 \\end{pmatrix} .
+symmetric positive definite contact impulse matrix ``K`` (eq. 9.36), which
+the symbolic engine derives exactly
+(:func:`mechmanip.symbolic.impact.impulse_matrix_expr`); this module evaluates
+that derivation, compiled once with :func:`mechmanip.symbolic.compile.to_numpy`
+on first use, and its sticking line ``ct = c0t + K_tt It + K_tn In = 0`` and
+compression line ``cn = c0n + K_nt It + K_nn In = 0``
+(:func:`~mechmanip.symbolic.impact.sticking_line_expr`,
+:func:`~mechmanip.symbolic.impact.compression_line_expr`; eq. 9.37-9.38).
 
 Routh's construction (section 9.2) parameterises the impact by the normal
 impulse ``In``, which only grows. The impulse moves along an edge of the
@@ -25,10 +29,16 @@ whose direction is a sticking or a reversed-sliding one always separates
 reversal), so there is exactly one end of compression; the impulse stays in the
 friction cone; and under Poisson's law the kinetic energy never increases.
 Newton's law can increase it (see :func:`routh_impact` with ``law="newton"``).
+A failed re-check raises :class:`~mechmanip.errors.CertificateError`.
 
-The particle models of section 9.1 are :func:`particle_impact` (Routh's staged
-model, ``K = I/m``) and :func:`particle_impact_naive_coulomb` (``It = mu In``
-for the whole impact, which can gain energy).
+:func:`body_impact` resolves the impact of a body given by its velocities
+(eq. 9.30-9.31). The particle models of section 9.1 are
+:func:`particle_impact` (Routh's staged model, ``K = I/m``) and
+:func:`particle_impact_naive_coulomb` (``It = mu In`` for the whole impact,
+which can gain energy). The results (:class:`RouthImpact`,
+:class:`BodyImpact`, :class:`ImpactStage`) live in
+:mod:`mechmanip.lcp.impact_results`; ``ImpactStatus`` is a deprecated alias of
+:class:`mechmanip.results.Status`.
 
 Examples
 --------
@@ -42,23 +52,25 @@ Examples
 
 from __future__ import annotations
 
-import enum
+import functools
 import math
-from dataclasses import dataclass
+import time
+from collections.abc import Callable
 from typing import Literal
 
 import numpy as np
 
-from mechmanip._values import ArrayValue
+from mechmanip._deprecation import module_getattr
 from mechmanip.errors import CertificateError, SolverError, ValidationError
-from mechmanip.tolerances import GEOMETRY_ATOL, UNIT_ATOL
+from mechmanip.lcp.impact_results import BodyImpact, ImpactStage, RouthImpact
+from mechmanip.results import SolverStats, Status
+from mechmanip.tolerances import GEOMETRY_ATOL, IMPACT_CHECK_RTOL, SYMMETRY_RTOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_friction, as_matrix, as_positive, as_unit_vector, as_vector
 
 __all__ = [
     "BodyImpact",
     "ImpactStage",
-    "ImpactStatus",
     "RouthImpact",
     "body_impact",
     "contact_impulse_matrix",
@@ -68,171 +80,28 @@ __all__ = [
     "routh_impact",
 ]
 
+__getattr__ = module_getattr(__name__, {"ImpactStatus": ("mechmanip.results", "Status")})
+
 Law = Literal["poisson", "newton"]
 
-#: Relative accuracy of the certificate re-checks (cone, modes, restitution, energy).
-_CHECK_RTOL = 1e-9
+_Stage = tuple[str, str, float, float, float, float]
 
 
-class ImpactStatus(enum.Enum):
-    """What happened at the contact.
+@functools.cache
+def _compiled_matrix() -> Callable[[float, float, float, float], tuple[float, ...]]:
+    """``(m, rho, rt, rn) -> (K_tt, K_tn, K_nt, K_nn)``, the symbolic derivation compiled once."""
+    import sympy as sp
 
-    ``IMPACT``: an impulse was applied. ``GRAZING``: the normal velocity is zero
-    and the contact would separate under any admissible impulse (no impact).
-    ``SEPARATING``: the normal velocity is positive (no impact).
-    """
+    from mechmanip.symbolic.compile import to_numpy
+    from mechmanip.symbolic.impact import impulse_matrix_expr
 
-    IMPACT = "impact"
-    GRAZING = "grazing"
-    SEPARATING = "separating"
-
-
-@dataclass(frozen=True, slots=True, eq=False)
-class ImpactStage(ArrayValue):
-    """One straight stage of Routh's impulse path.
-
-    Attributes
-    ----------
-    mode : str
-        ``"l"`` left sliding (``ct < 0``), ``"r"`` right sliding or ``"f"`` fixed
-        (sticking, along the sticking line).
-    phase : str
-        ``"compression"`` or ``"restitution"``.
-    start, end : numpy.ndarray, shape (2,)
-        Impulse ``(It, In)`` at the ends of the stage.
-
-    Examples
-    --------
-    >>> s = routh_impact(1, 1, (1, -2), (-1, -1), 0.5, 0.5).stages[1]
-    >>> s.label, (s.end.round(4) + 0.0).tolist()
-    ('f/compression', [0.0, 0.5])
-    """
-
-    mode: str
-    phase: str
-    start: FloatArray
-    end: FloatArray
-
-    def __post_init__(self) -> None:
-        self.start.setflags(write=False)
-        self.end.setflags(write=False)
-
-    @property
-    def label(self) -> str:
-        """``"mode/phase"``, e.g. ``"l/compression"``."""
-        return f"{self.mode}/{self.phase}"
+    m, rho, rt, rn = sp.symbols("m rho r_t r_n")
+    return to_numpy(impulse_matrix_expr(m, rho, (rt, rn)), [m, rho, rt, rn], backend="math")
 
 
-@dataclass(frozen=True, slots=True, eq=False)
-class RouthImpact(ArrayValue):
-    """Result of Routh's impulse-space analysis of one impact.
-
-    Attributes
-    ----------
-    status : ImpactStatus
-        Whether there was an impact.
-    law : str
-        ``"poisson"``, ``"newton"`` or ``"naive-coulomb"`` (the bad model of 9.1).
-    impulse : numpy.ndarray, shape (2,)
-        Total impulse ``(It, In)``.
-    velocity : numpy.ndarray, shape (2,)
-        Contact-point velocity ``(ct, cn)`` after impact.
-    compression_impulse : float
-        ``Inc``, the normal impulse at the end of compression (0 without impact).
-    stages : tuple of ImpactStage
-        The piecewise-linear impulse path, in order.
-    energy_change : float
-        Kinetic energy after minus before (``P . (c0 + K P / 2)``).
-    matrix : numpy.ndarray, shape (2, 2)
-        The contact matrix ``K``.
-    initial_velocity : numpy.ndarray, shape (2,)
-        ``c0``.
-    e, mu : float
-        Restitution and friction coefficients.
-
-    Examples
-    --------
-    >>> r = routh_impact(1, 1, (1, -2), (-1, -1), 0.5, 0.3)
-    >>> r.status.name, r.energy_change < 0, r.sticking_slope
-    ('IMPACT', True, -0.4)
-    """
-
-    status: ImpactStatus
-    law: str
-    impulse: FloatArray
-    velocity: FloatArray
-    compression_impulse: float
-    stages: tuple[ImpactStage, ...]
-    energy_change: float
-    matrix: FloatArray
-    initial_velocity: FloatArray
-    e: float
-    mu: float
-
-    def __post_init__(self) -> None:
-        for a in (self.impulse, self.velocity, self.matrix, self.initial_velocity):
-            a.setflags(write=False)
-
-    @property
-    def sticking_slope(self) -> float:
-        """``dIt/dIn`` along the sticking line, ``-K_tn / K_tt``."""
-        return float(-self.matrix[0, 1] / self.matrix[0, 0])
-
-    @property
-    def modes(self) -> str:
-        """The contact modes of the stages with repeats merged, e.g. ``"lr"``."""
-        out = ""
-        for s in self.stages:
-            if not out or out[-1] != s.mode:
-                out += s.mode
-        return out
-
-    @property
-    def reverses(self) -> bool:
-        """True when the sliding direction reverses during the impact."""
-        return "lr" in self.modes or "rl" in self.modes
-
-    @property
-    def sticks(self) -> bool:
-        """True when some stage follows the sticking line."""
-        return "f" in self.modes
-
-
-@dataclass(frozen=True, slots=True, eq=False)
-class BodyImpact(ArrayValue):
-    """A planar rigid body's velocities after an impact on a half-plane.
-
-    Attributes
-    ----------
-    contact : RouthImpact
-        The impulse-space analysis in contact coordinates.
-    velocity : numpy.ndarray, shape (2,)
-        Centre-of-mass velocity after impact (world frame).
-    omega : float
-        Angular velocity after impact.
-    impulse : numpy.ndarray, shape (2,)
-        The impulse in the world frame, ``It t + In n``.
-    energy_before, energy_after : float
-        Kinetic energies, measured in the frame of the surface (equal to the
-        world frame when the surface is at rest).
-
-    Examples
-    --------
-    >>> b = body_impact(1, 1, (1, -2), (-1, -1), 0, 0.5, 0.3)
-    >>> b.velocity.round(4).tolist(), round(b.omega, 4), b.energy_after < b.energy_before
-    ([-1.0398, -0.2959], 0.6245, True)
-    """
-
-    contact: RouthImpact
-    velocity: FloatArray
-    omega: float
-    impulse: FloatArray
-    energy_before: float
-    energy_after: float
-
-    def __post_init__(self) -> None:
-        self.velocity.setflags(write=False)
-        self.impulse.setflags(write=False)
+def _matrix_entries(m: float, rho: float, rt: float, rn: float) -> tuple[float, float, float]:
+    k00, k01, _, k11 = _compiled_matrix()(m, rho, rt, rn)
+    return k00, k01, k11
 
 
 def _restitution(e: float) -> float:
@@ -268,7 +137,9 @@ def contact_impulse_matrix(mass: float, rho: float, r: ArrayLike) -> FloatArray:
     Returns
     -------
     numpy.ndarray, shape (2, 2)
-        ``(1/(m rho^2)) [[rho^2 + rn^2, -rt rn], [-rt rn, rho^2 + rt^2]]``.
+        ``(1/(m rho^2)) [[rho^2 + rn^2, -rt rn], [-rt rn, rho^2 + rt^2]]``,
+        evaluated from the exact derivation
+        :func:`mechmanip.symbolic.impact.impulse_matrix_expr`.
 
     Examples
     --------
@@ -278,8 +149,8 @@ def contact_impulse_matrix(mass: float, rho: float, r: ArrayLike) -> FloatArray:
     m = as_positive(mass, name="mass")
     k = as_positive(rho, name="rho")
     rt, rn = as_vector(r, 2, name="r")
-    s = 1.0 / (m * k * k)
-    return np.array([[(k * k + rn * rn) * s, -rt * rn * s], [-rt * rn * s, (k * k + rt * rt) * s]])
+    k00, k01, k11 = _matrix_entries(m, k, float(rt), float(rn))
+    return np.array([[k00, k01], [k01, k11]])
 
 
 def _trace(
@@ -292,15 +163,15 @@ def _trace(
     mu: float,
     law: Law,
     atol: float,
-) -> tuple[ImpactStatus, list[tuple[str, str, float, float, float, float]], float]:
+) -> tuple[Status, list[_Stage], float]:
     """Routh's path in floats: (status, [(mode, phase, It0, In0, It1, In1)], Inc)."""
     vscale = max(1.0, abs(ct0), abs(cn0))
     vtol = atol * vscale
     if cn0 > vtol:
-        return ImpactStatus.SEPARATING, [], 0.0
+        return Status.SEPARATING, [], 0.0
     slope_stick = -k01 / k00
     It = In = 0.0
-    stages: list[tuple[str, str, float, float, float, float]] = []
+    stages: list[_Stage] = []
     compression = True
     Inc = 0.0
     end_In = math.inf
@@ -327,7 +198,7 @@ def _trace(
         h_stick = -ct / rate_t if mode != "f" and moving_to_zero else math.inf
         if compression:
             if not stages and cn >= -vtol and rate_n >= 0.0:
-                return ImpactStatus.GRAZING, [], 0.0
+                return Status.GRAZING, [], 0.0
             h_event = -cn / rate_n if rate_n > 0.0 else math.inf
             if h_event < 0.0:
                 h_event = 0.0
@@ -347,17 +218,17 @@ def _trace(
         It, In = It + h * dt, In + h
         if h_event - h <= atol * max(1.0, h):
             if not compression:
-                return ImpactStatus.IMPACT, stages, Inc
+                return Status.IMPACT, stages, Inc
             compression = False
             Inc = In
             if law == "poisson":
                 end_In = (1.0 + e) * Inc
                 if e == 0.0:
-                    return ImpactStatus.IMPACT, stages, Inc
+                    return Status.IMPACT, stages, Inc
             else:
                 target_cn = -e * cn0
                 if e == 0.0 or target_cn <= 0.0:
-                    return ImpactStatus.IMPACT, stages, Inc
+                    return Status.IMPACT, stages, Inc
     raise SolverError("Routh's construction did not end within its stage budget")
 
 
@@ -370,13 +241,13 @@ def _certify(
     mu: float,
     e: float,
     law: Law,
-    stages: list[tuple[str, str, float, float, float, float]],
+    stages: list[_Stage],
     Inc: float,
 ) -> None:
     """Re-check the path: cone, consistent modes, phase switch, restitution, energy."""
     It, In = stages[-1][4], stages[-1][5]
-    tol = _CHECK_RTOL * max(1.0, abs(It), In)
-    vtol = _CHECK_RTOL * max(1.0, abs(ct0), abs(cn0), max(k00, k11) * max(1.0, In))
+    tol = IMPACT_CHECK_RTOL * max(1.0, abs(It), In)
+    vtol = IMPACT_CHECK_RTOL * max(1.0, abs(ct0), abs(cn0), max(k00, k11) * max(1.0, In))
     if abs(It) > mu * In + tol:
         raise CertificateError(f"Impulse ({It}, {In}) leaves the friction cone mu = {mu}")
     for mode, phase, a_t, a_n, b_t, b_n in stages:
@@ -416,12 +287,14 @@ def _solve(
     law: Law,
     atol: float,
     check: bool,
+    started: float,
 ) -> RouthImpact:
     status, raw, Inc = _trace(k00, k01, k11, ct0, cn0, e, mu, law, atol)
     K = np.array([[k00, k01], [k01, k11]])
     c = np.array([ct0, cn0])
-    if status is not ImpactStatus.IMPACT:
-        return RouthImpact(status, law, np.zeros(2), c.copy(), 0.0, (), 0.0, K, c, e, mu)
+    if status is not Status.IMPACT:
+        stats = SolverStats("routh", status.value, 0, time.perf_counter() - started)
+        return RouthImpact(status, law, np.zeros(2), c.copy(), 0.0, (), 0.0, K, c, e, mu, stats)
     if check:
         _certify(k00, k01, k11, ct0, cn0, mu, e, law, raw, Inc)
     It, In = raw[-1][4], raw[-1][5]
@@ -430,17 +303,19 @@ def _solve(
     stages = tuple(
         ImpactStage(m, ph, np.array([a, b]), np.array([d, f])) for m, ph, a, b, d, f in raw
     )
-    return RouthImpact(status, law, np.array([It, In]), c1, Inc, stages, dT, K, c, e, mu)
+    stats = SolverStats("routh", status.value, len(stages), time.perf_counter() - started)
+    P = np.array([It, In])
+    return RouthImpact(status, law, P, c1, Inc, stages, dT, K, c, e, mu, stats)
 
 
 def _pair(v: ArrayLike, name: str) -> tuple[float, float]:
     # fast path for plain pairs of finite numbers; anything else is validated below
-    if (
-        isinstance(v, tuple | list)
-        and len(v) == 2
-        and all(isinstance(t, int | float) and math.isfinite(t) for t in v)
-    ):
-        return float(v[0]), float(v[1])
+    if isinstance(v, tuple | list) and len(v) == 2:
+        a, b = v
+        if isinstance(a, int | float) and isinstance(b, int | float):
+            fa, fb = float(a), float(b)
+            if math.isfinite(fa) and math.isfinite(fb):
+                return fa, fb
     x = as_vector(v, 2, name=name)
     return float(x[0]), float(x[1])
 
@@ -472,7 +347,8 @@ def impulse_space_impact(
         ``cn = -e c0n`` (which for a tangential impact, ``c0n = 0``, makes elastic
         and plastic impacts identical, as the book remarks).
     atol : float
-        Relative velocity tolerance for "zero" tangential or normal velocity.
+        Tolerance for "zero" tangential or normal velocity, in units of
+        ``max(1, |c0t|, |c0n|)`` (default :data:`mechmanip.tolerances.GEOMETRY_ATOL`).
     check : bool
         Re-check the certificate (cone, modes, restitution, energy under
         Poisson); a failed check raises :class:`~mechmanip.errors.CertificateError`.
@@ -480,7 +356,7 @@ def impulse_space_impact(
     Returns
     -------
     RouthImpact
-        Status ``SEPARATING`` when ``c0n > 0``, ``GRAZING`` when ``c0n = 0`` and
+        Status ``Status.SEPARATING`` when ``c0n > 0``, ``GRAZING`` when ``c0n = 0`` and
         the contact separates, otherwise ``IMPACT`` with the stages.
 
     Raises
@@ -494,8 +370,9 @@ def impulse_space_impact(
     >>> r.modes, r.velocity.round(12).tolist()
     ('lf', [0.0, 0.0])
     """
+    started = time.perf_counter()
     K = as_matrix(matrix, 2, 2, name="matrix")
-    if abs(K[0, 1] - K[1, 0]) > 1e-12 * max(1.0, float(np.abs(K).max())):
+    if abs(K[0, 1] - K[1, 0]) > SYMMETRY_RTOL * max(1.0, float(np.abs(K).max())):
         raise ValidationError(f"Expected a symmetric contact matrix, got {K.tolist()}")
     if K[0, 0] <= 0.0 or K[0, 0] * K[1, 1] - K[0, 1] ** 2 <= 0.0:
         raise ValidationError(f"Expected a positive definite contact matrix, got {K.tolist()}")
@@ -504,7 +381,7 @@ def impulse_space_impact(
     muv = as_friction(mu)
     lw = _law(law)
     k00, k01, k11 = float(K[0, 0]), float(K[0, 1]), float(K[1, 1])
-    return _solve(k00, k01, k11, float(c[0]), float(c[1]), ev, muv, lw, atol, check)
+    return _solve(k00, k01, k11, float(c[0]), float(c[1]), ev, muv, lw, atol, check, started)
 
 
 def routh_impact(
@@ -521,8 +398,12 @@ def routh_impact(
 ) -> RouthImpact:
     """Routh's method for a planar rigid body striking a half-plane (Mason 2001, section 9.2).
 
-    The numeric counterpart of :func:`mechmanip.symbolic.impact.routh_impact`
-    (same arguments, same stages), a few tens of microseconds per impact.
+    The one implementation of Routh's method (the old
+    ``mechmanip.symbolic.impact.routh_impact`` is a deprecated alias of it):
+    ``K`` from the exact derivation
+    :func:`mechmanip.symbolic.impact.impulse_matrix_expr`, compiled once, then
+    the staged path in floats and its re-checked certificate, a few tens of
+    microseconds per impact.
 
     Parameters
     ----------
@@ -537,7 +418,8 @@ def routh_impact(
     law : {"poisson", "newton"}
         Restitution hypothesis (see :func:`impulse_space_impact`).
     atol : float
-        Relative tolerance for zero velocities.
+        Tolerance for zero velocities, in units of ``max(1, |c0t|, |c0n|)``
+        (default :data:`mechmanip.tolerances.GEOMETRY_ATOL`).
     check : bool
         Re-check the certificate.
 
@@ -561,13 +443,14 @@ def routh_impact(
     >>> [s.label for s in r.stages]
     ['l/compression', 'f/compression', 'f/restitution']
     """
+    started = time.perf_counter()
     m = as_positive(mass, name="mass")
     k = as_positive(rho, name="rho")
     rt, rn = _pair(r, "r")
     ct0, cn0 = _pair(c0, "c0")
-    s = 1.0 / (m * k * k)
-    k00, k01, k11 = (k * k + rn * rn) * s, -rt * rn * s, (k * k + rt * rt) * s
-    return _solve(k00, k01, k11, ct0, cn0, _restitution(e), as_friction(mu), _law(law), atol, check)
+    k00, k01, k11 = _matrix_entries(m, k, rt, rn)
+    ev, muv, lw = _restitution(e), as_friction(mu), _law(law)
+    return _solve(k00, k01, k11, ct0, cn0, ev, muv, lw, atol, check, started)
 
 
 def body_impact(
@@ -612,7 +495,7 @@ def body_impact(
     law : {"poisson", "newton"}
         Restitution hypothesis.
     atol : float
-        Relative tolerance for zero velocities.
+        Tolerance for zero velocities (see :func:`routh_impact`).
 
     Returns
     -------
@@ -624,7 +507,7 @@ def body_impact(
     gives the contact velocity ``(1, 0)``, a tangential contact that separates
     unless ``mu > 1``.
 
-    >>> body_impact(1, 1, (1, -2), (-1, -1), 1.0, 0.5, 0.3).contact.status.name
+    >>> body_impact(1, 1, (1, -2), (-1, -1), 1.0, 0.5, 0.3).status.name
     'GRAZING'
     """
     m = as_positive(mass, name="mass")
@@ -651,7 +534,8 @@ def body_impact(
     w1 = w + (rx * py - ry * px) / inertia_v
     before = 0.5 * m * ((vx - sx) ** 2 + (vy - sy) ** 2) + 0.5 * inertia_v * w * w
     after = 0.5 * m * ((v1x - sx) ** 2 + (v1y - sy) ** 2) + 0.5 * inertia_v * w1 * w1
-    return BodyImpact(res, np.array([v1x, v1y]), w1, np.array([px, py]), before, after)
+    v1, P = np.array([v1x, v1y]), np.array([px, py])
+    return BodyImpact(res, v1, w1, P, before, after, res.status, res.stats)
 
 
 def particle_impact(
@@ -710,16 +594,19 @@ def particle_impact_naive_coulomb(mass: float, v0: ArrayLike, e: float, mu: floa
     >>> r.velocity.round(3).tolist(), r.energy_change > 0
     ([2.999, 0.0], True)
     """
+    started = time.perf_counter()
     m = as_positive(mass, name="mass")
     v = as_vector(v0, 2, name="v0")
     ev = _restitution(e)
     muv = as_friction(mu)
     K = np.eye(2) / m
     if v[1] >= 0.0:
-        status = ImpactStatus.SEPARATING if v[1] > 0.0 else ImpactStatus.GRAZING
+        status = Status.SEPARATING if v[1] > 0.0 else Status.GRAZING
+        stats = SolverStats("closed-form", status.value, 0, time.perf_counter() - started)
         return RouthImpact(
-            status, "naive-coulomb", np.zeros(2), v.copy(), 0.0, (), 0.0, K, v.copy(), ev, muv
-        )
+            status, "naive-coulomb", np.zeros(2), v.copy(), 0.0, (), 0.0, K, v.copy(), ev, muv,
+            stats,
+        )  # fmt: skip
     s = 1.0 if v[0] < 0 else -1.0 if v[0] > 0 else 0.0
     Inc = -m * float(v[1])
     In = (1.0 + ev) * Inc
@@ -728,6 +615,7 @@ def particle_impact_naive_coulomb(mass: float, v0: ArrayLike, e: float, mu: floa
     dT = float(P @ (v + 0.5 * P / m))
     mode = "l" if s > 0 else "r" if s < 0 else "f"
     stage = ImpactStage(mode, "compression", np.zeros(2), P.copy())
+    stats = SolverStats("closed-form", Status.IMPACT.value, 1, time.perf_counter() - started)
     return RouthImpact(
-        ImpactStatus.IMPACT, "naive-coulomb", P, v1, Inc, (stage,), dT, K, v.copy(), ev, muv
+        Status.IMPACT, "naive-coulomb", P, v1, Inc, (stage,), dT, K, v.copy(), ev, muv, stats
     )

@@ -39,8 +39,10 @@ import sympy as sp
 
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ShapeError, SolverError, ValidationError
+from mechmanip.symbolic._checks import column_vector
 from mechmanip.symbolic.compile import to_numpy
-from mechmanip.symbolic.inertia import _vec3, check_inertia
+from mechmanip.symbolic.inertia import check_inertia
+from mechmanip.tolerances import ODE_ATOL, ODE_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_vector
 
@@ -82,7 +84,7 @@ def euler_torque(inertia: Any, omega: Any, omega_dot: Any) -> sp.ImmutableMatrix
     Matrix([[w2*w3, -2*w1*w3, w1*w2]])
     """
     Im = check_inertia(inertia)
-    w, wd = _vec3(omega, "omega"), _vec3(omega_dot, "omega_dot")
+    w, wd = column_vector(omega, 3, "omega"), column_vector(omega_dot, 3, "omega_dot")
     return sp.ImmutableMatrix((Im * wd + w.cross(Im * w)).applyfunc(sp.expand))
 
 
@@ -117,7 +119,7 @@ def angular_acceleration(inertia: Any, omega: Any, torque: Any = (0, 0, 0)) -> s
     Im = check_inertia(inertia)
     if Im.det() == 0:
         raise ValidationError("Expected a non-singular inertia matrix (det I = 0)")
-    w, n = _vec3(omega, "omega"), _vec3(torque, "torque")
+    w, n = column_vector(omega, 3, "omega"), column_vector(torque, 3, "torque")
     rhs = n - w.cross(Im * w)
     diagonal = Im.is_diagonal()
     out = sp.Matrix([rhs[i] / Im[i, i] for i in range(3)]) if diagonal else Im.LUsolve(rhs)
@@ -191,7 +193,7 @@ def newton_euler(
     m = sp.sympify(mass)
     if m.is_number and not m.is_positive:
         raise ValidationError(f"Expected a positive mass, got {m}")
-    F = _vec3(force, "force")
+    F = column_vector(force, 3, "force")
     return sp.ImmutableMatrix(F / m), angular_acceleration(inertia, omega, torque)
 
 
@@ -266,8 +268,8 @@ def torque_free_motion(
     duration: float,
     *,
     samples: int = 400,
-    rtol: float = 1e-11,
-    atol: float = 1e-12,
+    rtol: float = ODE_RTOL,
+    atol: float = ODE_ATOL,
 ) -> TorqueFreeMotion:
     """Integrate torque-free rotation (eq. 8.98-8.104) with SciPy, tracking orientation.
 
@@ -346,8 +348,8 @@ def polhode(
     *,
     max_duration: float = 1e3,
     samples: int = 400,
-    rtol: float = 1e-11,
-    atol: float = 1e-12,
+    rtol: float = ODE_RTOL,
+    atol: float = ODE_ATOL,
 ) -> FloatArray:
     """One closed polhode: the body angular velocity over one period (Mason 2001, 8.7).
 

@@ -10,9 +10,15 @@ the parallel axis theorem moves it from the centre of mass to a point ``p``
 about a direction ``n`` is ``n^T I n = M k_n^2`` with ``k_n`` the radius of
 gyration (eq. 8.74-8.75); the inertia ellipsoid is ``r^T I r = a`` (eq. 8.76).
 
-Bodies are :class:`MassProperties` values holding SymPy expressions (mass,
+Results are :class:`MassProperties` values holding SymPy expressions (mass,
 centre of mass, inertia about the centre of mass, in one frame), so symbolic
-dimensions stay symbolic.
+dimensions stay symbolic. :class:`MassProperties` is the exact counterpart of
+the mass, centre of mass and inertia of the one body type,
+:class:`mechmanip.RigidBody`, not a second body type: it has no contacts or
+friction, and :meth:`MassProperties.to_body` gives the numeric body. The
+model's shapes (:class:`mechmanip.geometry.Polygon`, ``Disc``, ``Box``,
+``Sphere``) are integrated exactly by
+:func:`mechmanip.symbolic.shape_inertia.shape_mass_properties`.
 
 Examples
 --------
@@ -27,7 +33,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
@@ -35,7 +41,12 @@ import sympy as sp
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.symbolic._checks import column_vector
 from mechmanip.symbolic.compile import as_symbols
-from mechmanip.tolerances import GEOMETRY_ATOL
+from mechmanip.tolerances import GEOMETRY_ATOL, RATIONAL_RTOL
+
+if TYPE_CHECKING:
+    from mechmanip.body import RigidBody
+    from mechmanip.contact import Contact
+    from mechmanip.geometry import Shape
 
 __all__ = [
     "MassProperties",
@@ -143,7 +154,11 @@ def check_inertia(inertia: Any, *, atol: float = GEOMETRY_ATOL) -> sp.ImmutableM
 
 @dataclass(frozen=True, slots=True)
 class MassProperties:
-    """Mass, centre of mass and angular inertia about the centre of mass of a rigid body.
+    """The exact result of a mass-property derivation: mass, centre of mass, inertia.
+
+    The exact counterpart of the ``mass``, ``com`` and ``inertia`` of the one
+    body type, :class:`mechmanip.RigidBody` (not a second body type: no
+    contacts, friction or faces); :meth:`to_body` gives the numeric body.
 
     Attributes
     ----------
@@ -153,6 +168,11 @@ class MassProperties:
         Centre of mass in the body's reference frame.
     inertia : sympy.ImmutableMatrix, shape (3, 3)
         Angular inertia about the centre of mass, in the same frame's axes.
+    shape : mechmanip.geometry shape or None
+        The model shape the properties were integrated over
+        (:func:`mechmanip.symbolic.shape_inertia.shape_mass_properties`), or
+        None for other regions. A planar shape (Polygon, Disc) is a lamina in
+        the plane ``z = 0``: its planar moment is ``inertia[2, 2]``.
 
     Examples
     --------
@@ -164,6 +184,7 @@ class MassProperties:
     mass: sp.Expr
     center: sp.ImmutableMatrix
     inertia: sp.ImmutableMatrix
+    shape: Shape | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mass", sp.sympify(self.mass))
@@ -182,6 +203,44 @@ class MassProperties:
         """
         p = _vec3(point, "point") - self.center
         return parallel_axis(self.inertia, self.mass, p)
+
+    def to_body(
+        self, *, mu: float = 0.0, contacts: Sequence[Contact] = (), name: str = ""
+    ) -> RigidBody:
+        """The numeric :class:`mechmanip.RigidBody` with these (evaluated) mass properties.
+
+        A planar shape gives a planar body (moment ``inertia[2, 2]``, centre of
+        mass ``center[:2]``); otherwise a spatial body with the 3 x 3 inertia.
+
+        Raises
+        ------
+        ValidationError
+            If an entry still has free symbols.
+
+        Examples
+        --------
+        >>> from mechmanip.geometry import Disc
+        >>> from mechmanip.symbolic.shape_inertia import shape_mass_properties
+        >>> body = shape_mass_properties(Disc(1.0), density=2).to_body()
+        >>> body.dim, round(body.mass, 12), round(body.moment, 12)
+        (2, 6.28318530718, 3.14159265359)
+        >>> box(1, 2, 3).to_body().inertia.diagonal().tolist()
+        [6.5, 5.0, 2.5]
+        """
+        from mechmanip.body import RigidBody
+
+        symbols = self.mass.free_symbols | self.center.free_symbols | self.inertia.free_symbols
+        if symbols:
+            names = sorted(str(x) for x in symbols)
+            raise ValidationError(f"Expected numeric mass properties, got symbols {names}")
+        mass = float(self.mass)
+        center = np.array(self.center.evalf(), dtype=np.float64).ravel()
+        inertia = np.array(self.inertia.evalf(), dtype=np.float64)
+        if self.shape is not None and self.shape.dim == 2:
+            return RigidBody(
+                mass, inertia[2, 2], self.shape, com=center[:2], mu=mu, contacts=contacts, name=name
+            )
+        return RigidBody(mass, inertia, self.shape, com=center, mu=mu, contacts=contacts, name=name)
 
     def transformed(self, rotation: Any, translation: Any = (0, 0, 0)) -> MassProperties:
         """The same body moved by ``x -> R x + t``: centre ``R c + t``, inertia ``R I R^T`` (8.72).
@@ -548,7 +607,7 @@ def principal_axes(inertia: Any) -> PrincipalAxes:
     w, V = np.linalg.eigh(a)
     if np.linalg.det(V) < 0:
         V[:, 2] = -V[:, 2]
-    exact = [sp.nsimplify(float(x), rational=True, tolerance=1e-14) for x in w]
+    exact = [sp.nsimplify(float(x), rational=True, tolerance=RATIONAL_RTOL) for x in w]
     if all((m - e * sp.eye(3)).det() == 0 for e in exact):
         moments = tuple(exact)
     else:

@@ -41,7 +41,7 @@ import sympy as sp
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ShapeError, SolverError, ValidationError
 from mechmanip.symbolic.compile import as_symbols, to_numpy
-from mechmanip.tolerances import RANK_RTOL
+from mechmanip.tolerances import BRACKET_ODE_ATOL, ODE_RTOL, RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_positive, as_vector
 
@@ -668,8 +668,8 @@ def bracket_motion(
     eps: float,
     *,
     steps: int = 25,
-    rtol: float = 1e-11,
-    atol: float = 1e-13,
+    rtol: float = ODE_RTOL,
+    atol: float = BRACKET_ODE_ATOL,
 ) -> BracketMotion:
     """Integrate the manoeuvre: follow f, g, -f, -g for time eps each (Mason 2001, section 2.5).
 

@@ -1,8 +1,11 @@
-"""Matplotlib drawings of the symbolic engine's results: bracket motions, polhodes, impulse space.
+"""Matplotlib drawings of the symbolic engine's results: bracket motions and polhodes.
 
 Every function takes ``ax=None`` (a new figure is created when it is None),
 draws on the axes and returns them; none calls ``plt.show``. Matplotlib is
-imported when a function is called.
+imported when a function is called. Routh's impulse-space diagram is
+:func:`mechmanip.lcp.impact_plots.plot_impulse_space` (the name
+``plot_impulse_space`` here is a deprecated alias of it for one release; it
+takes the impact result only).
 
 Examples
 --------
@@ -24,16 +27,21 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from mechmanip._deprecation import module_getattr
 from mechmanip.errors import ValidationError
 from mechmanip.plotting import axes_or_new
 from mechmanip.symbolic.euler import TorqueFreeMotion
-from mechmanip.symbolic.impact import PlanarImpact, contact_impulse_matrix
 from mechmanip.symbolic.nonholonomic import BracketMotion
+from mechmanip.tolerances import PLOT_EXTENT_FLOOR
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["plot_bracket_motion", "plot_impulse_space", "plot_polhodes"]
+__all__ = ["plot_bracket_motion", "plot_polhodes"]
+
+__getattr__ = module_getattr(
+    __name__, {"plot_impulse_space": ("mechmanip.lcp.impact_plots", "plot_impulse_space")}
+)
 
 
 def plot_bracket_motion(
@@ -87,7 +95,7 @@ def plot_bracket_motion(
     ax.plot([s[i], e[i]], [s[j], e[j]], "k--", lw=1, label="eps^2 [f, g]")
     if heading is not None:
         legs = (len(p) - 1) // 4
-        scale = 0.15 * max(float(np.ptp(p[:, i])), float(np.ptp(p[:, j])), 1e-9)
+        scale = 0.15 * max(float(np.ptp(p[:, i])), float(np.ptp(p[:, j])), PLOT_EXTENT_FLOOR)
         for k in range(0, len(p), max(legs, 1)):
             th = p[k, heading]
             ax.arrow(
@@ -167,65 +175,4 @@ def plot_polhodes(
     ax.set_xlabel("w1")
     ax.set_ylabel("w2")
     ax.set_zlabel("w3")
-    return ax
-
-
-def plot_impulse_space(
-    impact: PlanarImpact,
-    mass: float,
-    rho: float,
-    r: Sequence[float],
-    c0: Sequence[float],
-    mu: float,
-    ax: Axes | None = None,
-) -> Axes:
-    """Routh's impulse-space diagram: friction cone, sticking and compression lines, path (9.2).
-
-    Parameters
-    ----------
-    impact : PlanarImpact
-        From :func:`mechmanip.symbolic.impact.routh_impact` with the same data.
-    mass, rho, r, c0, mu
-        The impact's parameters.
-    ax : matplotlib Axes, optional
-        Where to draw.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-
-    Examples
-    --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
-    >>> from mechmanip.symbolic.impact import routh_impact
-    >>> res = routh_impact(1, 1, (1, -2), (-1, -1), 0.5, 0.3)
-    >>> ax = plot_impulse_space(res, 1, 1, (1, -2), (-1, -1), 0.3)
-    >>> ax.get_xlabel()
-    'I_t'
-    """
-    if not isinstance(impact, PlanarImpact):
-        raise ValidationError(f"Expected a PlanarImpact, got {type(impact).__name__}")
-    ax = axes_or_new(ax)
-    K = np.array(contact_impulse_matrix(mass, rho, list(r)).evalf(), dtype=np.float64)
-    c = np.asarray(c0, dtype=np.float64)
-    top = 1.3 * max(float(impact.impulse[1]), 1e-9)
-    ax.plot([0, mu * top], [0, top], color="0.6", lw=1)
-    ax.plot([0, -mu * top], [0, top], color="0.6", lw=1, label="friction cone")
-    In = np.linspace(0, top, 2)
-    # sticking line: c_t + K00 It + K01 In = 0; compression: c_n + K10 It + K11 In = 0
-    ax.plot(-(c[0] + K[0, 1] * In) / K[0, 0], In, "C2--", label="sticking line")
-    if abs(K[1, 0]) > 0:
-        ax.plot(-(c[1] + K[1, 1] * In) / K[1, 0], In, "C1--", label="compression line")
-    else:
-        ax.axhline(-c[1] / K[1, 1], color="C1", ls="--", label="compression line")
-    ax.axhline(float(impact.impulse[1]), color="k", lw=0.8, ls=":", label="end of impact")
-    for s in impact.stages:
-        ax.plot([s.start[0], s.end[0]], [s.start[1], s.end[1]], color="C0", lw=2)
-    ax.plot(*impact.impulse, "o", color="C0", label="total impulse")
-    ax.set_xlim(-1.2 * mu * top - 0.05, 1.2 * mu * top + 0.05)
-    ax.set_ylim(0, top)
-    ax.set_xlabel("I_t")
-    ax.set_ylabel("I_n")
-    ax.legend(loc="best", fontsize="small")
     return ax
