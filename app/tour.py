@@ -36,6 +36,7 @@ from mechmanip.screws import (
     screw_axis,
     screw_pitch,
 )
+from mechmanip.tolerances import TOUR_ATOL, TOUR_EXACT_ATOL
 
 __all__ = ["EXAMPLES", "TOUR_MODULES", "TourResult", "collect_examples", "run_tour"]
 
@@ -70,7 +71,7 @@ TOUR_MODULES: tuple[str, ...] = (
 )
 
 
-def _close(a: float, b: float, tol: float = 1e-9) -> bool:
+def _close(a: float, b: float, tol: float = TOUR_ATOL) -> bool:
     return math.isclose(a, b, rel_tol=tol, abs_tol=tol)
 
 
@@ -105,7 +106,7 @@ def six_fingers_on_cube() -> TourResult:
         axis = screw_axis(t)
         h = screw_pitch(t)
         expected = np.array([1, 1, -1, -1, 1, 0], dtype=float)
-        ok = bool(np.allclose(t, expected, atol=1e-9)) and abs(h) < 1e-9
+        ok = bool(np.allclose(t, expected, atol=TOUR_ATOL)) and abs(h) < TOUR_ATOL
         ok = ok and axis.contains(a) and axis.contains(b)
         shown = np.round(t, 9) + 0.0
         detail = (
@@ -125,7 +126,7 @@ def planar_restriction() -> TourResult:
     """Figure 3.12: three vertical bilateral constraints leave the planar twists (eq. 3.168)."""
     basis = reciprocal_twists([[0, 0, 1, 0, 0, 0], [0, 0, 1, 0, -1, 0], [0, 0, 1, 1, 0, 0]])
     zero_parts = float(np.abs(basis[:, [0, 1, 5]]).max()) if basis.size else math.inf
-    ok = basis.shape[0] == 3 and zero_parts < 1e-12
+    ok = basis.shape[0] == 3 and zero_parts < TOUR_EXACT_ATOL
     t = np.array([0.0, 0.0, 2.0, 1.0, 4.0, 0.0])
     centre = screw_axis(t).point_nearest_origin()
     ok = ok and bool(np.allclose(centre, [-4.0 / 2.0, 1.0 / 2.0, 0.0]))
@@ -250,7 +251,7 @@ def reuleaux_triangle() -> TourResult:
     corners_xy = [h[:2] / h[2] for h in corners]
     ok = r.negative.shape[0] == 0 and r.positive.shape[0] == 3 and r.ideal.shape[0] == 0
     ok = ok and all(
-        min(float(np.linalg.norm(v - c)) for c in corners_xy) < 1e-9 for v in r.positive
+        min(float(np.linalg.norm(v - c)) for c in corners_xy) < TOUR_ATOL for v in r.positive
     )
     d = force_dual_hull(fingers)
     ok = ok and not d.covers_plane and d.generators.shape[0] == 3
@@ -318,7 +319,7 @@ def wedged_and_jammed_peg() -> TourResult:
     wedged = [force_dual_hull(_peg(h)).covers_plane for h in depths]
     jam = moment_labeling(_peg(3.0), box=(-6, 4, -6, 4))
     p = np.array([-3.0, -1.0])  # Simunovic's point: the upper friction-cone edges meet there
-    has_p = min(float(np.linalg.norm(v - p)) for v in jam.negative) < 1e-9
+    has_p = min(float(np.linalg.norm(v - p)) for v in jam.negative) < TOUR_ATOL
     lines = [-4.0, -3.0, -2.0, 0.0]
     jams = [jam.contains_wrench(np.array([0.0, 1.0, x0])) for x0 in lines]
     ok = wedged == [True, True, False, False] and has_p and jams == [True, True, False, False]

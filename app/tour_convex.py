@@ -25,6 +25,7 @@ from mechmanip.convex.examples import (
     triangle_grasp,
 )
 from mechmanip.convex.static_equilibrium import equilibrium
+from mechmanip.tolerances import TOUR_ATOL, TOUR_EXACT_ATOL, TOUR_SOLVER_ATOL
 
 __all__ = [
     "EXAMPLES",
@@ -162,7 +163,7 @@ def pipe_clamp_distance() -> TourResult:
         "section 6.2, figure 6.5 (diameter 2, length 2, mu = 0.25)",
         f"equilibrium (jamming) from distance {hi:.6f}",
         "4 from the pipe centre",
-        abs(hi - 4.0) < 1e-6,
+        abs(hi - 4.0) < TOUR_SOLVER_ATOL,
     )
 
 
@@ -185,7 +186,7 @@ def block_on_the_incline() -> TourResult:
         "section 6.1, eq. 6.9",
         f"mu = 0.5 stays up to alpha = {math.degrees(lo):.6f} deg",
         f"atan(0.5) = {math.degrees(math.atan(mu)):.6f} deg",
-        abs(lo - math.atan(mu)) < 1e-6,
+        abs(lo - math.atan(mu)) < TOUR_SOLVER_ATOL,
     )
 
 
@@ -209,7 +210,7 @@ def square_grasp_quality() -> TourResult:
         "section 7.1 (Ferrari-Canny epsilon, L1), figure 5.8",
         f"epsilon = {eps:.9f}",
         f"1/sqrt(5) = {1 / math.sqrt(5):.9f} (by hand: the tetrahedron's nearest facet)",
-        abs(eps - 1 / math.sqrt(5)) < 1e-9,
+        abs(eps - 1 / math.sqrt(5)) < TOUR_ATOL,
     )
 
 
@@ -304,7 +305,9 @@ def dinner_plate_section() -> TourResult:
     n = frictional_load(plate, [0.0, 0.0, 1.0]).load[2]
     ratios = np.linspace(-4.0, 4.0, 33)
     section = np.array([frictional_load(plate, [r, 0.0, 1.0]).load for r in ratios])
-    inside = bool(np.all(np.maximum(np.abs(section[:, 0]), np.abs(section[:, 2])) <= 0.25 + 1e-12))
+    inside = bool(
+        np.all(np.maximum(np.abs(section[:, 0]), np.abs(section[:, 2])) <= 0.25 + TOUR_EXACT_ATOL)
+    )
     bulge = float(np.min(np.hypot(section[:, 0], section[:, 2])))
     return TourResult(
         "dinner plate: ring of support at radius 1, weight 1",
@@ -312,7 +315,10 @@ def dinner_plate_section() -> TourResult:
         f"max fx = {fx:.6f} w, max n = {n:.6f} w; the fx-n section (vy = 0) lies in the "
         f"square of side 0.5, nearest the origin at {bulge:.4f} w",
         "max fx = mu w = 0.25 w (translation), max n = mu w r = 0.25 w (rotation about the centre)",
-        abs(fx - 0.25) < 1e-9 and abs(n - 0.25) < 1e-9 and inside and bulge > 0.25 / math.sqrt(2),
+        abs(fx - 0.25) < TOUR_ATOL
+        and abs(n - 0.25) < TOUR_ATOL
+        and inside
+        and bulge > 0.25 / math.sqrt(2),
     )
 
 
@@ -463,7 +469,7 @@ def mobile_robot_stable_pushing_plan() -> TourResult:
         dt=1.5,
         resolution=[0.75, 0.75, math.pi / 12],
     )
-    if not plan.found:
+    if not plan.holds:
         return TourResult(
             "mobile robot pushing plan",
             "section 7.3, figure 7.20",
@@ -493,7 +499,12 @@ def mobile_robot_stable_pushing_plan() -> TourResult:
         f"segments, clearance {plan.clearance:.3f}, ends {miss:.3f} from the goal; simulated "
         f"modes {sorted(set(traj.modes))}, deviation from the plan {dev:.1e}",
         "a collision-free path of stable pushes to the goal: the box stays fixed on the pusher",
-        bool(set(traj.modes) == {"ff"} and dev < 1e-6 and plan.clearance > 0 and len(used) >= 2),
+        bool(
+            set(traj.modes) == {"ff"}
+            and dev < TOUR_SOLVER_ATOL
+            and plan.clearance > 0
+            and len(used) >= 2
+        ),
     )
 
 

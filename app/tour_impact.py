@@ -23,6 +23,7 @@ from mechmanip.lcp.routh import (
     particle_impact_naive_coulomb,
     routh_impact,
 )
+from mechmanip.tolerances import TOUR_EXACT_ATOL
 
 __all__ = [
     "EXAMPLES",
@@ -74,7 +75,7 @@ def particle_bad_and_staged_models() -> TourResult:
         np.allclose(bad.velocity, [3.0 - 1e-3, 0.0])
         and bad.energy_change > 0
         and good.modes == "lf"
-        and np.allclose(good.velocity, 0.0, atol=1e-12)
+        and np.allclose(good.velocity, 0.0, atol=TOUR_EXACT_ATOL)
         and good.energy_change < 0
     )
     return TourResult(
@@ -102,7 +103,7 @@ def routh_example_1() -> TourResult:
     ok = (
         K.tolist() == [[5.0, 2.0], [2.0, 2.0]]
         and [s.label for s in r.stages] == ["l/compression", "r/compression", "r/restitution"]
-        and math.isclose(ratio, 1.5, rel_tol=1e-12)
+        and math.isclose(ratio, 1.5, rel_tol=TOUR_EXACT_ATOL)
     )
     return TourResult(
         "rigid rectangle, m = 1, rho = 1, r = (1, -2), c0 = (-1, -1), e = 1/2 (numeric Routh)",
@@ -135,7 +136,11 @@ def exercise_9_3_least_sticking_friction() -> TourResult:
             hi = mid
     slope = routh_impact(*_EX1, 0.5, 0.3).sticking_slope
     stuck = routh_impact(*_EX1, 0.5, 0.4)
-    ok = math.isclose(hi, 0.4, abs_tol=1e-12) and math.isclose(slope, -0.4) and stuck.modes == "lf"
+    ok = (
+        math.isclose(hi, 0.4, abs_tol=TOUR_EXACT_ATOL)
+        and math.isclose(slope, -0.4)
+        and stuck.modes == "lf"
+    )
     return TourResult(
         "least friction that sticks example 1 (bisection on Routh's modes)",
         "exercise 9.3; section 9.2 (sticking line slope)",
@@ -235,7 +240,7 @@ def routh_example_2() -> TourResult:
     ok = (
         K.tolist() == [[17.0, -4.0], [-4.0, 2.0]]
         and labels == ["l/compression", "f/compression", "f/restitution"]
-        and abs(r.velocity[0]) < 1e-12
+        and abs(r.velocity[0]) < TOUR_EXACT_ATOL
         and r.velocity[1] > 0
     )
     return TourResult(

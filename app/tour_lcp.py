@@ -25,6 +25,7 @@ from mechmanip.lcp.modes import (
     mode_wrench_cone,
 )
 from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tilt_plan
+from mechmanip.tolerances import TOUR_ATOL, TOUR_SOLVER_ATOL, TOUR_TIME_STEP
 
 __all__ = [
     "EXAMPLES",
@@ -87,7 +88,7 @@ def sliding_block_on_incline() -> TourResult:
         "section 6.1; alpha = 0.5 rad, mu = 0.3",
         f"acceleration {accel:.6f} m/s^2",
         f"g (sin a - mu cos a) = {exact:.6f} m/s^2",
-        abs(accel - exact) < 1e-6 * exact,
+        abs(accel - exact) < TOUR_SOLVER_ATOL * exact,
     )
 
 
@@ -125,7 +126,9 @@ def ball_bounce_height() -> TourResult:
     """
     e, h0 = 0.7, 1.0
     ball = Body.disc(0.1, mass=1.0)
-    sim = Simulator([ball], [HalfSpace([0.0, 1.0], 0.0, restitution=e)], h=1e-4, gravity=[0, -G])
+    sim = Simulator(
+        [ball], [HalfSpace([0.0, 1.0], 0.0, restitution=e)], h=TOUR_TIME_STEP, gravity=[0, -G]
+    )
     sim.place(0, [0.0, h0 + 0.1, 0.0])
     run = sim.run(1.2)
     after = run.poses[run.times > math.sqrt(2 * h0 / G) + 0.01, 0, 1] - 0.1
@@ -176,7 +179,7 @@ def standing_rod_indeterminacy() -> TourResult:
     fn = G * 16.0 * math.sin(t) * math.cos(t) / (1.0 + 16.0)  # g m^2 l^2 sin cos / (I + m l^2)
     fixed = [s for s in r.solutions if s.mode == "f"]
     ok = r.status is DynamicsStatus.INDETERMINATE and r.modes == ("f", "l") and bool(fixed)
-    ok = ok and abs(float(fixed[0].forces[0, 1]) - fn) < 1e-9 * fn
+    ok = ok and abs(float(fixed[0].forces[0, 1]) - fn) < TOUR_ATOL * fn
     return TourResult(
         "standing rod: frictional indeterminacy",
         "section 8.8, figure 8.7, eq. 8.128-8.134 (same rod, gravity along -x)",

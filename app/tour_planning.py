@@ -15,12 +15,12 @@ import numpy as np
 import shapely
 
 from mechmanip.app.tour import TourExample, TourResult
+from mechmanip.geometry import polygon_area
 from mechmanip.planning.assembly import and_or_graph, egg_separable
 from mechmanip.planning.cspace import (
     cspace_obstacle,
     free_components,
     place_polygon,
-    polygon_area,
     two_link_cspace,
 )
 from mechmanip.planning.mobility import (
@@ -39,7 +39,6 @@ from mechmanip.planning.orienting import (
     squeeze_function,
 )
 from mechmanip.planning.search import (
-    PlanStatus,
     collision_checker,
     nonholonomic_planner,
     refrigerator_actions,
@@ -48,6 +47,15 @@ from mechmanip.planning.search import (
     unicycle_constraint,
 )
 from mechmanip.planning.visibility import translating_polygon_path
+from mechmanip.results import Status
+from mechmanip.tolerances import (
+    TOUR_ANGLE_OFFSET,
+    TOUR_ATOL,
+    TOUR_EXACT_ATOL,
+    TOUR_SOLVER_ATOL,
+    TOUR_SPREAD_ATOL,
+    TOUR_ZERO_ATOL,
+)
 
 __all__ = [
     "EXAMPLES",
@@ -83,7 +91,7 @@ def square_and_triangle() -> TourResult:
         "section 4.1, eq. 4.4; exercise 4.1",
         f"{len(co)} vertices, area {area:.6f}",
         f"hexagon (3 + 4 edges, two parallel merge), area 2 + 3 sqrt(3)/4 = {expected:.6f}",
-        len(co) == 6 and math.isclose(area, expected, rel_tol=1e-12),
+        len(co) == 6 and math.isclose(area, expected, rel_tol=TOUR_EXACT_ATOL),
     )
 
 
@@ -103,7 +111,7 @@ def translating_square_path() -> TourResult:
         shapely.Polygon(place_polygon(square, (1 - t) * a + t * b))
         .intersection(shapely.Polygon(wall))
         .area
-        < 1e-12
+        < TOUR_EXACT_ATOL
         for a, b in zip(r.path[:-1], r.path[1:], strict=True)
         for t in np.linspace(0, 1, 11)
     )
@@ -112,7 +120,7 @@ def translating_square_path() -> TourResult:
         "section 4.1, figures 4.1 and 4.3",
         f"length {r.length:.6f} through {len(r.path) - 2} C-obstacle vertices",
         f"length 1.5 sqrt(2) + 2 + sqrt(3.25) = {expected:.6f}, never overlapping the wall",
-        r.found and math.isclose(r.length, expected, rel_tol=1e-12) and clear,
+        r.holds and math.isclose(r.length, expected, rel_tol=TOUR_EXACT_ATOL) and clear,
     )
 
 
@@ -159,8 +167,8 @@ def unicycle_never_slides() -> TourResult:
         resolution=[0.25, 0.25, math.pi / 8],
         periods=[None, None, 2 * math.pi],
         weights=[1, 1, 0.3],
-        goal_tolerance=0.3,
-        max_expansions=20_000,
+        goal_atol=0.3,
+        max_iterations=20_000,
     )
     worst = max(
         (abs(unicycle_constraint(a, b - a)) for a, b in zip(r.path[:-1], r.path[1:], strict=True)),
@@ -169,10 +177,10 @@ def unicycle_never_slides() -> TourResult:
     return TourResult(
         "unicycle around a wall with NHP",
         "section 4.2 (NHP), section 2.5 eq. 2.9",
-        f"{r.status.name}: {len(r.actions)} actions, {r.switches} switches, "
+        f"{r.stats.status}: {len(r.actions)} actions, {r.switches} switches, "
         f"max |xdot sin - ydot cos| = {worst:.1e}",
         "a path of forward/reverse rolls and turns in place; sideways velocity 0",
-        r.status is PlanStatus.FOUND and worst < 1e-12,
+        r.status is Status.FOUND and worst < TOUR_EXACT_ATOL,
     )
 
 
@@ -196,9 +204,9 @@ def refrigerator_walk() -> TourResult:
         resolution=[0.1, 0.1, math.radians(10)],
         periods=[None, None, 2 * math.pi],
         weights=[1, 1, 0.5],
-        goal_tolerance=0.15,
+        goal_atol=0.15,
         switch_penalty=0.05,
-        max_expansions=40_000,
+        max_iterations=40_000,
     )
     feet = refrigerator_feet(1.0, 0.8)
     pivots = all(
@@ -209,10 +217,10 @@ def refrigerator_walk() -> TourResult:
     return TourResult(
         "walking a refrigerator into the corner with NHP",
         "exercise 2.4; exercises 4.8-4.9",
-        f"{r.status.name}: {len(r.actions)} pivots of 20 deg on {', '.join(used)}, "
+        f"{r.stats.status}: {len(r.actions)} pivots of 20 deg on {', '.join(used)}, "
         f"{r.switches} switches",
         "a sequence of rotations about single feet, inside the walls",
-        r.status is PlanStatus.FOUND and pivots and len(used) >= 2,
+        r.status is Status.FOUND and pivots and len(used) >= 2,
     )
 
 
@@ -244,7 +252,7 @@ def _spread(phi: np.ndarray, period: float, target: float) -> float:
 
 
 #: Initial orientations for the plan checks, offset from exact unstable equilibria.
-_PHIS = np.linspace(0.0, 2 * math.pi, 1440, endpoint=False) + 1e-4 * math.sqrt(2)
+_PHIS = np.linspace(0.0, 2 * math.pi, 1440, endpoint=False) + TOUR_ANGLE_OFFSET * math.sqrt(2)
 
 
 def rectangle_two_push_plan() -> TourResult:
@@ -265,10 +273,10 @@ def rectangle_two_push_plan() -> TourResult:
     alpha = math.atan(0.5)
     ok = (
         len(plan.pusher_angles) == 2
-        and math.isclose(turn, math.pi / 4, abs_tol=1e-12)
-        and math.isclose(widest, math.pi - 2 * alpha, abs_tol=1e-12)
+        and math.isclose(turn, math.pi / 4, abs_tol=TOUR_EXACT_ATOL)
+        and math.isclose(widest, math.pi - 2 * alpha, abs_tol=TOUR_EXACT_ATOL)
         and plan.period == math.pi
-        and spread < 1e-8
+        and spread < TOUR_SPREAD_ATOL
     )
     return TourResult(
         "rectangle 4 x 2: push function and Goldberg plan",
@@ -302,11 +310,11 @@ def brost_triangle_squeeze() -> TourResult:
     spread = _spread(simulate_plan(tri, plan, _PHIS), math.pi, plan.final_orientation)
     lo, hi = float(values.min()), float(values.max())
     ok = (
-        math.isclose(lo, 3 * math.sqrt(2), abs_tol=1e-8)
-        and math.isclose(hi, 12 * math.sqrt(2), abs_tol=1e-6)
+        math.isclose(lo, 3 * math.sqrt(2), abs_tol=TOUR_SPREAD_ATOL)
+        and math.isclose(hi, 12 * math.sqrt(2), abs_tol=TOUR_SOLVER_ATOL)
         and sq.stable.size == 2
         and len(plan.pusher_angles) == 1
-        and spread < 1e-8
+        and spread < TOUR_SPREAD_ATOL
     )
     return TourResult(
         "Brost triangle: diameter and squeeze functions",
@@ -334,14 +342,18 @@ def square_pushed_about_a_vertex() -> TourResult:
     """
     square = [[0, 0], [1, 0], [1, 1], [0, 1]]
     f = radius_function(square, [0, 0])
-    flat = np.linspace(1.5 * math.pi + 1e-9, 2 * math.pi - 1e-9, 101)
+    flat = np.linspace(1.5 * math.pi + TOUR_ATOL, 2 * math.pi - TOUR_ATOL, 101)
     p = push_function(square, [0, 0])
     plan = plan_pushes(square, [0, 0])
     spread = _spread(
         simulate_plan(square, plan, _PHIS, [0, 0]), 2 * math.pi, plan.final_orientation
     )
-    ok = bool(np.all(np.abs(f(flat)) <= 1e-15)) and int(p.identity.sum()) == 1 and plan.complete
-    ok = ok and spread < 1e-8
+    ok = (
+        bool(np.all(np.abs(f(flat)) <= TOUR_ZERO_ATOL))
+        and int(p.identity.sum()) == 1
+        and plan.holds
+    )
+    ok = ok and spread < TOUR_SPREAD_ATOL
     return TourResult(
         "square pushed with its centre of friction at a vertex",
         "exercise 7.15",
