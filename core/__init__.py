@@ -37,8 +37,9 @@ from mechmanip.errors import (
     ValidationError,
 )
 from mechmanip.geometry import Box, Disc, Faces, PointSet, Polygon, Sphere
+from mechmanip.planar_twists import PlanarTwist, PlanarWrench
 from mechmanip.results import NEGATIVE, POSITIVE, UNDECIDED, SolverStats, Status
-from mechmanip.screws import Line, PlanarTwist, PlanarWrench, Twist, Wrench
+from mechmanip.screws import Line, Twist, Wrench
 
 __version__ = "0.1.0"
 

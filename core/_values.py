@@ -19,7 +19,7 @@ from typing import Any, cast
 
 import numpy as np
 
-__all__ = ["ArrayValue"]
+__all__ = ["ArrayValue", "array_protocol"]
 
 
 class ArrayValue:
@@ -65,3 +65,20 @@ class ArrayValue:
             for v in self._fields()
         )
         return hash((type(self).__name__, parts))
+
+
+def array_protocol(vector: np.ndarray, dtype: Any = None, copy: bool | None = None) -> np.ndarray:
+    """The body of ``__array__`` for values that are one vector: ``np.asarray(value)``.
+
+    Returns ``vector`` itself (read-only values need no copy) unless a copy or
+    another dtype is asked for.
+
+    Examples
+    --------
+    >>> v = np.array([1.0, 2.0])
+    >>> array_protocol(v) is v, array_protocol(v, copy=True) is v, array_protocol(v, int).dtype
+    (True, False, dtype('int64'))
+    """
+    if dtype is None or np.dtype(dtype) == vector.dtype:
+        return vector.copy() if copy else vector
+    return vector.astype(dtype)

@@ -4,6 +4,8 @@ This module gathers :mod:`mechmanip.rotation` (Mason 2001, section 3.1-3.2:
 rotation matrices, quaternions, ZYZ Euler angles, homogeneous transforms) and
 :mod:`mechmanip.screws` (section 3.2-3.3: Plücker lines, screws, twists,
 wrenches, Chasles and Poinsot, contact screws and first-order constraint).
+Planar twists and wrenches are in :mod:`mechmanip.planar`
+(``mechmanip.spatial.PlanarTwist`` and ``PlanarWrench`` are deprecated aliases).
 
 Examples
 --------
@@ -16,6 +18,7 @@ array([0., 0., 0., 1.])
 
 from __future__ import annotations
 
+from mechmanip._deprecation import module_getattr
 from mechmanip.rotation import (
     axis_angle_from_rotation,
     compose_transforms,
@@ -44,8 +47,6 @@ from mechmanip.rotation import (
 )
 from mechmanip.screws import (
     Line,
-    PlanarTwist,
-    PlanarWrench,
     PoinsotReduction,
     Reciprocity,
     ScrewMotion,
@@ -70,8 +71,6 @@ from mechmanip.screws import (
 
 __all__ = [
     "Line",
-    "PlanarTwist",
-    "PlanarWrench",
     "PoinsotReduction",
     "Reciprocity",
     "ScrewMotion",
@@ -117,3 +116,12 @@ __all__ = [
     "twist_is_feasible",
     "uncross_matrix",
 ]
+
+#: Planar twists and wrenches moved to mechmanip.planar (deprecated aliases, one release).
+__getattr__ = module_getattr(
+    "mechmanip.spatial",
+    {
+        "PlanarTwist": ("mechmanip.planar_twists", "PlanarTwist"),
+        "PlanarWrench": ("mechmanip.planar_twists", "PlanarWrench"),
+    },
+)

@@ -30,14 +30,12 @@ from mechmanip.graphical import (
     force_dual_hull,
     friction_cone_segment,
     line_of_action,
-    line_through,
     moment_label,
     moment_labeling,
     oriented_hull,
+    oriented_line_through,
     reuleaux,
     supplementary_region,
-    twist_of_center,
-    wrench_of_dual,
     zigzag_locus,
 )
 from mechmanip.planar import (
@@ -46,6 +44,8 @@ from mechmanip.planar import (
     instantaneous_center,
     same_point,
     twist_from_center,
+    twists_from_centers,
+    wrenches_from_duals,
 )
 
 SQUARE = [[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]]
@@ -380,12 +380,12 @@ def test_coordinate_maps_invert_the_planar_ones() -> None:
     rng = np.random.default_rng(23)
     for v in rng.normal(size=(20, 3)):
         h = instantaneous_center(v).homogeneous
-        t = twist_of_center(h)
+        t = twists_from_centers(h)
         assert np.allclose(t / np.linalg.norm(t), v / np.linalg.norm(v))
         d = force_dual(v).homogeneous
-        w = wrench_of_dual(d)
+        w = wrenches_from_duals(d)
         assert np.allclose(w / np.linalg.norm(w), v / np.linalg.norm(v))
-    assert twist_of_center(np.eye(3)).shape == (3, 3)
+    assert twists_from_centers(np.eye(3)).shape == (3, 3)
 
 
 # ---------------------------------------------------------------------------
@@ -475,16 +475,16 @@ def test_ideal_arcs_are_the_ideal_points_of_the_cone() -> None:
 
 def test_line_through_and_duality() -> None:
     a, b = OrientedPoint.finite(0, 0), OrientedPoint.finite(1, 1)
-    line = line_through(a, b)
+    line = oriented_line_through(a, b)
     assert line.side(a) == 0 and line.side(b) == 0 and line.side([0, 1, 1]) == 1
     # the line through two + points is the line of action of a force from a towards b
     w = np.array([1.0, 1.0, 0.0])
     assert np.allclose(line.covector, line_of_action(w).covector)
-    assert line_through([1, 0, 0], [0, 1, 0]).at_infinity
+    assert oriented_line_through([1, 0, 0], [0, 1, 0]).at_infinity
     with pytest.raises(ValidationError):
-        line_through([1, 2, 1], [-1, -2, -1])  # antipodes
+        oriented_line_through([1, 2, 1], [-1, -2, -1])  # antipodes
     with pytest.raises(ValidationError):
-        line_through([1, 2, 1], [2, 4, 2])
+        oriented_line_through([1, 2, 1], [2, 4, 2])
 
 
 def test_dual_of_a_line_is_at_inverse_distance_exercise_5_6() -> None:
@@ -502,7 +502,7 @@ def test_dual_of_a_line_is_at_inverse_distance_exercise_5_6() -> None:
         assert same_point(p, force_dual(w))
         # P** = P, and the lines through a point have duals on its dual line
         assert same_point(dual_point(dual_line(p)), p)
-        through = line_through(
+        through = oriented_line_through(
             OrientedPoint.finite(*foot), OrientedPoint.finite(*rng.normal(size=2))
         )
         assert abs(dual_line(OrientedPoint.finite(*foot)).side(dual_point(through))) == 0
@@ -594,7 +594,7 @@ def test_two_antiparallel_contacts_figures_2_19a_5_13_5_17() -> None:
         far = 1e6 * np.array([math.cos(a), math.sin(a)])
         v = np.array([far[1], -far[0]]) / 1e6  # omega k x (0 - c), omega = 1, scaled
         assert np.allclose(v, [vx, 0.0], atol=1e-9)
-        assert np.allclose(twist_of_center([math.cos(a), math.sin(a), 0.0]), [vx, 0.0, 0.0])
+        assert np.allclose(twists_from_centers([math.cos(a), math.sin(a), 0.0]), [vx, 0.0, 0.0])
     d = force_dual_hull(ANTIPARALLEL, box=(-3, 3, -3, 3))
     assert np.allclose(d.negative, [[-2, 0], [2, 0]]) and d.positive.shape == (0, 2)
     # figure 5.14a: upward forces to the left of the strip, downward to the right
@@ -746,3 +746,31 @@ def test_reuleaux_labels_from_contact_velocities_on_a_grid() -> None:
             assert region.label(c) == expected, (contacts, c)
             checked += 1
     assert checked == 1200 and boundary > 50
+
+
+@pytest.mark.parametrize(
+    ("old", "new_module", "new"),
+    [
+        ("line_through", "mechmanip.graphical", "oriented_line_through"),
+        ("twist_of_center", "mechmanip.planar", "twists_from_centers"),
+        ("wrench_of_dual", "mechmanip.planar", "wrenches_from_duals"),
+    ],
+)
+def test_renamed_graphical_names_warn(old: str, new_module: str, new: str) -> None:
+    import importlib
+
+    import mechmanip.graphical as graphical
+
+    with pytest.warns(DeprecationWarning, match=f"graphical.{old} is deprecated"):
+        value = getattr(graphical, old)
+    assert value is getattr(importlib.import_module(new_module), new)
+
+
+def test_oriented_and_spatial_line_through_are_different_names() -> None:
+    """Issue 15: one meaning per name (two oriented points vs a point and a direction)."""
+    import mechmanip.graphical as graphical
+    from mechmanip import spatial
+
+    assert "line_through" not in graphical.__all__ and "line_through" in spatial.__all__
+    assert oriented_line_through([0, 0, 1], [1, 0, 1]).direction.tolist() == [1.0, 0.0]
+    assert spatial.line_through([0, 0, 0], [1, 0, 0]).moment.tolist() == [0.0, 0.0, 0.0]

@@ -14,6 +14,8 @@ from mechmanip.errors import MechmanipError, NonFiniteError, ShapeError, Validat
 from mechmanip.planar import (
     Centrodes,
     OrientedPoint,
+    PlanarTwist,
+    PlanarWrench,
     centrodes,
     centrodes_from_derivatives,
     displacement_from_points,
@@ -235,13 +237,12 @@ def test_ic_accepts_array_protocol_objects() -> None:
 
 
 def test_ic_and_force_dual_accept_screw_value_types() -> None:
-    screws = pytest.importorskip("mechmanip.screws")
-    twist = screws.PlanarTwist.rotation_about([1.0, 2.0], -0.5)
+    twist = PlanarTwist.rotation_about([1.0, 2.0], -0.5)
     c = instantaneous_center(twist)
     assert c.sign == -1
     np.testing.assert_allclose(c.euclidean, [1.0, 2.0], atol=ATOL)
     np.testing.assert_allclose(twist.velocity_at(c.euclidean), [0.0, 0.0], atol=ATOL)
-    wrench = screws.PlanarWrench.from_force_at([0.0, 1.0], [-1.0, -1.0])  # figure 5.8
+    wrench = PlanarWrench.from_force_at([0.0, 1.0], [-1.0, -1.0])  # figure 5.8
     d = force_dual(wrench)
     assert d.sign == -1
     np.testing.assert_allclose(d.euclidean, [1.0, 0.0], atol=ATOL)
@@ -746,17 +747,15 @@ def test_grubler_bad_inputs() -> None:
     assert grubler(4, np.array([1, 1, 1, 1])) == 1  # numpy integers are fine
 
 
-def test_graphical_methods_are_reachable_from_planar_lazily() -> None:
-    """Issue 4 asks for the graphical methods in ``mechmanip.planar``: loaded on first use."""
+def test_planar_does_not_import_the_graphical_methods() -> None:
+    """Issue 15: no planar <-> graphical cycle; planar alone loads no graphical module."""
     import subprocess
     import sys
 
     code = (
         "import sys, mechmanip.planar as p\n"
         "assert 'mechmanip.graphical' not in sys.modules\n"
-        "import mechmanip.graphical as g\n"
-        "assert all(getattr(p, n) is getattr(g, n) for n in g.__all__)\n"
-        "assert set(g.__all__) <= set(p.__all__) and 'reuleaux' in dir(p)\n"
+        "assert 'mechmanip.cone_regions' not in sys.modules\n"
         "assert not any(m in sys.modules for m in ('mechmanip.convex', 'cvxpy', 'sympy'))\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
@@ -764,3 +763,37 @@ def test_graphical_methods_are_reachable_from_planar_lazily() -> None:
 
     with pytest.raises(AttributeError, match="no attribute 'not_a_name'"):
         _ = planar.not_a_name  # type: ignore[attr-defined]
+
+
+def test_graphical_names_in_planar_are_deprecated_aliases() -> None:
+    """The 22 graphical names once re-exported by planar still resolve, with a warning."""
+    import mechmanip.graphical as graphical
+    import mechmanip.planar as planar
+
+    renamed = {
+        "line_through": graphical.oriented_line_through,
+        "twist_of_center": planar.twists_from_centers,
+        "wrench_of_dual": planar.wrenches_from_duals,
+    }
+    old_names = sorted({*graphical.__all__} - {"oriented_line_through"} | set(renamed))
+    assert len(old_names) == 22
+    for name in old_names:
+        with pytest.warns(DeprecationWarning, match=f"mechmanip.planar.{name} is deprecated"):
+            value = getattr(planar, name)
+        assert value is (renamed[name] if name in renamed else getattr(graphical, name)), name
+        assert name not in planar.__all__
+
+
+def test_planar_twists_live_in_planar_and_old_homes_warn() -> None:
+    """Issue 15: PlanarTwist and PlanarWrench live where planar things live."""
+    import mechmanip
+    import mechmanip.planar as planar
+    from mechmanip import screws, spatial
+
+    assert mechmanip.PlanarTwist is planar.PlanarTwist
+    assert mechmanip.PlanarWrench is planar.PlanarWrench
+    for module in (screws, spatial):
+        for name in ("PlanarTwist", "PlanarWrench"):
+            with pytest.warns(DeprecationWarning, match=f"{module.__name__}.{name} is deprecated"):
+                assert getattr(module, name) is getattr(planar, name)
+            assert name not in module.__all__

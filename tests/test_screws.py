@@ -12,6 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from mechmanip.errors import NonFiniteError, ShapeError, ValidationError
+from mechmanip.planar import PlanarTwist, PlanarWrench
 from mechmanip.rotation import (
     random_rotations,
     rotation_from_axis_angle,
@@ -20,8 +21,6 @@ from mechmanip.rotation import (
 )
 from mechmanip.screws import (
     Line,
-    PlanarTwist,
-    PlanarWrench,
     PoinsotReduction,
     Reciprocity,
     ScrewMotion,
