@@ -172,8 +172,7 @@ def grubler_mobility() -> TourResult:
 
 def planar_instantaneous_center() -> TourResult:
     """Section 5.6: the instantaneous centre (-vy/w, vx/w) has zero velocity."""
-    from mechmanip.planar import instantaneous_center
-    from mechmanip.screws import PlanarTwist
+    from mechmanip.planar import PlanarTwist, instantaneous_center
 
     twist = PlanarTwist(1.0, 4.0, 2.0)
     ic = instantaneous_center(twist)
