@@ -435,6 +435,11 @@ class Polygon(ArrayValue):
             if piece.geom_type != "Polygon":
                 piece = max(piece.geoms, key=lambda g: g.area)
             pts = np.asarray(piece.exterior.coords)[:-1]
+        if pts.shape[0] >= 2:
+            # a cut through a vertex yields that vertex twice: keep one copy
+            step = np.linalg.norm(pts - np.roll(pts, 1, axis=0), axis=1)
+            size = max(float(np.abs(pts).max()), 1.0)
+            pts = pts[step > GEOMETRY_ATOL * size]
         try:
             return Polygon(pts) if pts.shape[0] >= 3 else None
         except ShapeError:
