@@ -35,7 +35,8 @@ import numpy as np
 
 from mechmanip._values import ArrayValue
 from mechmanip.errors import NormalError, ValidationError
-from mechmanip.tolerances import UNIT_ATOL
+from mechmanip.geometry import cross2, perp
+from mechmanip.tolerances import PYRAMID_EDGES, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import (
     as_edge_count,
@@ -67,16 +68,17 @@ class ContactModel(enum.Enum):
 
 
 def planar_cross(a: ArrayLike, b: ArrayLike) -> float:
-    """The scalar planar cross product ``ax by - ay bx``.
+    """The scalar planar cross product ``ax by - ay bx`` of two 2-vectors.
+
+    :func:`mechmanip.geometry.cross2` for exactly one pair of 2-vectors,
+    checked and returned as a float.
 
     Examples
     --------
     >>> planar_cross([1, 0], [0, 1])
     1.0
     """
-    u = as_vector(a, 2, name="a")
-    v = as_vector(b, 2, name="b")
-    return float(u[0] * v[1] - u[1] * v[0])
+    return float(cross2(as_vector(a, 2, name="a"), as_vector(b, 2, name="b")))
 
 
 def tangent_basis(normal: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
@@ -97,7 +99,7 @@ def tangent_basis(normal: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
     n = as_vector_of_size(normal, (2, 3), name="normal")
     if n.shape == (2,):
         u = as_unit_vector(n, 2, name="normal", atol=atol)
-        return np.array([[-u[1], u[0]]])
+        return perp(u)[None, :]
     u = as_unit_vector(n, 3, name="normal", atol=atol)
     axis = np.zeros(3)
     axis[int(np.argmin(np.abs(u)))] = 1.0
@@ -295,7 +297,7 @@ class Contact(ArrayValue):
         f = as_vector(force, self.dim, name="force")
         p = self.point
         if self.is_planar:
-            return np.array([f[0], f[1], p[0] * f[1] - p[1] * f[0]])
+            return np.array([f[0], f[1], float(cross2(p, f))])
         return np.concatenate((f, np.cross(p, f)))
 
     def normal_wrench(self) -> FloatArray:
@@ -305,7 +307,9 @@ class Contact(ArrayValue):
     def _torsion_wrench(self) -> FloatArray:
         return np.concatenate((np.zeros(3), self.normal))
 
-    def wrench_generators(self, *, edges: int = 4, inscribed: bool = True) -> FloatArray:
+    def wrench_generators(
+        self, *, edges: int = PYRAMID_EDGES, inscribed: bool = True
+    ) -> FloatArray:
         """Generators of the cone of wrenches the contact can apply, one per row.
 
         * frictionless (or ``mu = 0``): the normal wrench;
@@ -321,7 +325,9 @@ class Contact(ArrayValue):
         Parameters
         ----------
         edges : int
-            Number of pyramid edges for spatial friction cones (``>= 3``).
+            Number of pyramid edges for spatial friction cones (``>= 3``);
+            default :data:`~mechmanip.tolerances.PYRAMID_EDGES` (8), the one
+            default of the model, the statics and the simulator.
         inscribed : bool
             Inscribe (conservative, default) or circumscribe the exact cone.
 
@@ -365,7 +371,7 @@ class Contact(ArrayValue):
 def _wrenches_of_forces(point: FloatArray, forces: FloatArray) -> FloatArray:
     """Rows ``(f, p x f)`` (spatial) or ``(fx, fy, px fy - py fx)`` (planar) for rows of forces."""
     if point.shape[0] == 2:
-        moments = point[0] * forces[:, 1] - point[1] * forces[:, 0]
+        moments = cross2(point, forces)
         return np.column_stack((forces, moments))
     return np.hstack((forces, np.cross(point, forces)))
 
@@ -376,7 +382,7 @@ def _generators(contact: Contact, edges: int, inscribed: bool) -> FloatArray:
     if contact.model is ContactModel.FRICTIONLESS or (contact.mu == 0.0 and contact.torsion == 0.0):
         return _wrenches_of_forces(contact.point, n[None, :])
     if contact.is_planar:
-        t = np.array([-n[1], n[0]])
+        t = perp(n)
         return _wrenches_of_forces(
             contact.point, np.vstack((n - contact.mu * t, n + contact.mu * t))
         )
@@ -424,7 +430,7 @@ def validate_contacts(contacts: Sequence[Contact]) -> list[Contact]:
 
 
 def wrench_matrix(
-    contacts: Sequence[Contact], *, edges: int = 4, inscribed: bool = True
+    contacts: Sequence[Contact], *, edges: int = PYRAMID_EDGES, inscribed: bool = True
 ) -> tuple[FloatArray, IntArray]:
     """Stack the wrench generators of several contacts as the columns of ``W``.
 
@@ -491,11 +497,11 @@ def _stacked_generators(
     frictional = mu > 0.0
     index = np.arange(n_c)
     if p.shape[1] == 2:
-        t = np.column_stack((-n[:, 1], n[:, 0]))
+        t = perp(n)
         f = np.concatenate((n - mu[:, None] * t, (n + mu[:, None] * t)[frictional]))
         owner = np.concatenate((index, index[frictional]))
         pts = p[owner]
-        w = np.vstack((f.T, pts[:, 0] * f[:, 1] - pts[:, 1] * f[:, 0]))
+        w = np.vstack((f.T, cross2(pts, f)))
     else:
         scale = 1.0 if inscribed else 1.0 / math.cos(math.pi / edges)
         axis = np.zeros((n_c, 3))
