@@ -26,89 +26,160 @@ Examples
 >>> from mechmanip.lcp.complementarity import lemke
 >>> r = lemke(np.array([[2.0, 1.0], [1.0, 2.0]]), np.array([-5.0, -6.0]))
 >>> r.status, r.z.round(12) + 0.0
-(<LCPStatus.SOLVED: 'solved'>, array([1.33333333, 2.33333333]))
+(<Status.HOLDS: 'holds'>, array([1.33333333, 2.33333333]))
+>>> r.holds, r.stats.solver, r.stats.iterations
+(True, 'lemke/numba', 3)
+
+Results follow the package's protocol (:mod:`mechmanip.results`): ``status``
+is a :class:`~mechmanip.results.Status` (``SOLVED``, ``RAY_TERMINATION``,
+``ITERATION_LIMIT``, ``INFEASIBLE``: aliases of ``HOLDS``, ``RAY_TERMINATION``,
+``LIMIT``, ``FAILS``), the decision is ``.holds``, the certificate is ``z`` and
+``stats`` says what ran. The old names (``LCPStatus``, ``.solved``,
+``.iterations``, ``.method``, ``.seconds``; the keywords ``max_iter``,
+``pivot_tol``, ``tie_tol``) warn and go in the next release.
 """
 
 from __future__ import annotations
 
-import enum
 import itertools
 import math
 import time
+import warnings
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from mechmanip._deprecation import module_getattr
 from mechmanip._values import ArrayValue
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.lcp._lemke_kernel import (
     CODE_ITERATION_LIMIT,
     CODE_RAY,
+    CODE_SOLVED,
     HAVE_NUMBA,
     lemke_kernel,
 )
-from mechmanip.tolerances import RANK_RTOL, SYMMETRY_RTOL
+from mechmanip.results import Decision, SolverStats, Status
+from mechmanip.solvers import solve_conic
+from mechmanip.tolerances import (
+    LCP_ATOL,
+    LCP_NLP_CHECK_FACTOR,
+    LCP_NLP_SOLVER_ATOL,
+    LCP_QP_CHECK_FACTOR,
+    LCP_QP_SOLVER_ATOL,
+    LEMKE_PIVOT_ATOL,
+    LEMKE_TIE_ATOL,
+    RANK_RTOL,
+    SYMMETRY_RTOL,
+)
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, frozen_copy
 
 __all__ = [
     "LCP_ATOL",
     "LCPResult",
-    "LCPStatus",
     "all_lcp_solutions",
     "lcp_residual",
     "lemke",
     "solve_lcp",
 ]
 
-#: Default tolerance of the complementarity check, relative to ``max(1, |M|, |q|)``.
-LCP_ATOL: float = 1e-9
+#: Deprecated names of this module (removed in the next release).
+__getattr__ = module_getattr(
+    "mechmanip.lcp.complementarity", {"LCPStatus": ("mechmanip.results", "Status")}
+)
+
+#: Renamed keywords of :func:`lemke`: old spelling -> the tolerance table's spelling.
+_LEMKE_RENAMED = {"max_iter": "max_iterations", "pivot_tol": "pivot_atol", "tie_tol": "tie_atol"}
 
 
-class LCPStatus(enum.Enum):
-    """How an LCP solve ended."""
+def _renamed_keywords(
+    function: str, given: dict[str, Any], renamed: dict[str, str]
+) -> dict[str, Any]:
+    """Map old keyword spellings to new ones, warning once per old keyword used."""
+    out: dict[str, Any] = {}
+    for old, value in given.items():
+        if old not in renamed:
+            raise TypeError(f"{function}() got an unexpected keyword argument {old!r}")
+        warnings.warn(
+            f"{function}(..., {old}=) is deprecated; use {renamed[old]}= "
+            "(the old keyword goes in the next release)",
+            DeprecationWarning,
+            stacklevel=3,
+        )
+        out[renamed[old]] = value
+    return out
 
-    SOLVED = "solved"
-    RAY_TERMINATION = "ray_termination"
-    ITERATION_LIMIT = "iteration_limit"
-    INFEASIBLE = "infeasible"
+
+def _warn_moved(old: str, new: str) -> None:
+    warnings.warn(
+        f"LCPResult.{old} is deprecated; use LCPResult.{new} "
+        "(the old name goes in the next release)",
+        DeprecationWarning,
+        stacklevel=3,
+    )
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class LCPResult(ArrayValue):
+class LCPResult(Decision, ArrayValue):
     """The outcome of an LCP solve.
 
     Attributes
     ----------
-    status : LCPStatus
+    status : Status
+        ``SOLVED`` (alias of ``HOLDS``: ``z`` passed its re-check),
+        ``RAY_TERMINATION`` (Lemke ended on a secondary ray: for copositive-plus
+        ``M`` there is no solution), ``ITERATION_LIMIT`` (alias of ``LIMIT``) or
+        ``INFEASIBLE`` (alias of ``FAILS``: the QP route found the LCP unsolvable,
+        or the CasADi route failed).
     z, w : numpy.ndarray
-        The solution and ``w = M z + q`` (for a ray or a limit: the last basic point).
+        The certificate ``z`` and ``w = M z + q`` (for a ray or a limit: the
+        last basic point).
     residual : float
         ``max(|min(z, 0)|, |min(w, 0)|, |z . w|)``, re-checked in NumPy.
-    iterations : int
-        Pivots (Lemke) or solver iterations.
-    method : str
-    seconds : float
+    stats : SolverStats
+        ``solver``: ``"lemke/numba"``, ``"lemke/python"``, ``"clarabel-qp"``,
+        ``"casadi-qp"`` or ``"casadi-nlp"``; the solver's own status word;
+        pivots or solver iterations; seconds; ``inaccurate`` when Clarabel
+        flagged its answer.
 
     Examples
     --------
     >>> import numpy as np
-    >>> lemke(np.eye(2), np.array([1.0, 2.0])).z
-    array([0., 0.])
+    >>> r = lemke(np.eye(2), np.array([1.0, 2.0]))
+    >>> r.z, r.holds, r.stats.status
+    (array([0., 0.]), True, 'solved (q >= 0)')
     """
 
-    status: LCPStatus
+    status: Status
     z: FloatArray
     w: FloatArray
     residual: float
-    iterations: int
-    method: str
-    seconds: float
+    stats: SolverStats
 
     @property
     def solved(self) -> bool:
-        """Whether a solution was found."""
-        return self.status is LCPStatus.SOLVED
+        """Deprecated: :attr:`holds`."""
+        return self._deprecated_holds("solved")
+
+    @property
+    def iterations(self) -> int:
+        """Deprecated: ``stats.iterations``."""
+        _warn_moved("iterations", "stats.iterations")
+        return self.stats.iterations
+
+    @property
+    def method(self) -> str:
+        """Deprecated: ``stats.solver``."""
+        _warn_moved("method", "stats.solver")
+        return self.stats.solver
+
+    @property
+    def seconds(self) -> float:
+        """Deprecated: ``stats.seconds``."""
+        _warn_moved("seconds", "stats.seconds")
+        return self.stats.seconds
 
 
 def _validate(m: ArrayLike, q: ArrayLike) -> tuple[FloatArray, FloatArray]:
@@ -141,9 +212,8 @@ def _finish(
     m: FloatArray,
     q: FloatArray,
     z: FloatArray,
-    status: LCPStatus,
-    iterations: int,
-    method: str,
+    status: Status,
+    stats: SolverStats,
     start: float,
     atol: float,
 ) -> LCPResult:
@@ -153,14 +223,24 @@ def _finish(
         float(max(0.0, -float(z.min()))), float(max(0.0, -float(w.min()))), abs(float(z @ w))
     )
     scale = max(1.0, float(np.abs(m).max()), float(np.abs(q).max()))
-    if status is LCPStatus.SOLVED and residual > atol * scale * max(1.0, float(np.abs(z).max())):
+    if status is Status.SOLVED and residual > atol * scale * max(1.0, float(np.abs(z).max())):
         raise CertificateError(
-            f"{method}: the solution fails its complementarity check (residual {residual:.3g})"
+            f"{stats.solver}: the solution fails its complementarity check "
+            f"(residual {residual:.3g})"
         )
-    return LCPResult(
-        status, frozen_copy(z), frozen_copy(w), residual, iterations, method,
-        time.perf_counter() - start,
+    stats = SolverStats(
+        stats.solver, stats.status, stats.iterations, time.perf_counter() - start,
+        stats.attempts, stats.inaccurate,
     )  # fmt: skip
+    return LCPResult(status, frozen_copy(z), frozen_copy(w), residual, stats)
+
+
+#: Lemke kernel's termination code -> (status, the kernel's word for it).
+_KERNEL_STATUS: dict[int, tuple[Status, str]] = {
+    CODE_SOLVED: (Status.SOLVED, "solved"),
+    CODE_RAY: (Status.RAY_TERMINATION, "ray termination"),
+    CODE_ITERATION_LIMIT: (Status.ITERATION_LIMIT, "iteration limit"),
+}
 
 
 def lemke(
@@ -168,11 +248,12 @@ def lemke(
     q: ArrayLike,
     *,
     covering: ArrayLike | None = None,
-    max_iter: int | None = None,
-    pivot_tol: float = 1e-12,
-    tie_tol: float = 1e-12,
+    max_iterations: int | None = None,
+    pivot_atol: float = LEMKE_PIVOT_ATOL,
+    tie_atol: float = LEMKE_TIE_ATOL,
     atol: float = LCP_ATOL,
     compiled: bool = True,
+    **deprecated: Any,
 ) -> LCPResult:
     """Solve the LCP ``(M, q)`` by Lemke's complementary pivoting.
 
@@ -182,14 +263,19 @@ def lemke(
     q : array_like, shape (n,)
     covering : array_like, shape (n,), optional
         Covering vector ``d > 0`` (default all ones).
-    max_iter : int, optional
-        Pivot bound (default ``50 n + 100``).
-    pivot_tol : float
-        Entries at or below this are not pivots (``1e-12``).
-    tie_tol : float
-        Ratios within this are ties, broken lexicographically (``1e-12``).
+    max_iterations : int, optional
+        Pivot bound (default ``50 n + 100``). Old spelling ``max_iter`` (deprecated).
+    pivot_atol : float
+        Tableau entries at or below this are not pivots
+        (:data:`~mechmanip.tolerances.LEMKE_PIVOT_ATOL`, ``1e-12``; an absolute
+        threshold: see issue 16 for scaling). Old spelling ``pivot_tol`` (deprecated).
+    tie_atol : float
+        Ratios within this are ties, broken lexicographically
+        (:data:`~mechmanip.tolerances.LEMKE_TIE_ATOL`, ``1e-12``). Old spelling
+        ``tie_tol`` (deprecated).
     atol : float
-        Tolerance of the complementarity re-check, relative to the data.
+        Tolerance of the complementarity re-check, relative to the data
+        (:data:`~mechmanip.tolerances.LCP_ATOL`).
     compiled : bool
         Use the numba-compiled kernel when numba is installed (default).
 
@@ -197,7 +283,8 @@ def lemke(
     -------
     LCPResult
         ``SOLVED``, ``RAY_TERMINATION`` (no solution found: for copositive-plus
-        ``M`` there is none) or ``ITERATION_LIMIT``.
+        ``M`` there is none) or ``ITERATION_LIMIT``; ``stats.iterations`` is
+        the pivot count.
 
     Raises
     ------
@@ -218,32 +305,36 @@ def lemke(
     With ``M = -I`` and ``q = (1, -1)`` no solution exists; Lemke ends on a ray:
 
     >>> lemke([[-1.0, 0.0], [0.0, -1.0]], [1.0, -1.0]).status
-    <LCPStatus.RAY_TERMINATION: 'ray_termination'>
+    <Status.RAY_TERMINATION: 'ray_termination'>
     """
     start = time.perf_counter()
+    if deprecated:
+        renamed = _renamed_keywords("lemke", deprecated, _LEMKE_RENAMED)
+        max_iterations = renamed.get("max_iterations", max_iterations)
+        pivot_atol = renamed.get("pivot_atol", pivot_atol)
+        tie_atol = renamed.get("tie_atol", tie_atol)
     mm, qq = _validate(m, q)
     n = qq.shape[0]
     d = np.ones(n) if covering is None else as_finite_array(covering, name="covering", shape=(n,))
     if np.any(d <= 0.0):
         raise ValidationError("Expected a covering vector with every entry > 0")
-    limit = 50 * n + 100 if max_iter is None else int(max_iter)
+    limit = 50 * n + 100 if max_iterations is None else int(max_iterations)
     if limit < 1:
-        raise ValidationError(f"Expected max_iter >= 1, got {max_iter!r}")
+        raise ValidationError(f"Expected max_iterations >= 1, got {max_iterations!r}")
     method = "lemke" + ("/numba" if compiled and HAVE_NUMBA else "/python")
     if float(qq.min()) >= 0.0:
-        return _finish(mm, qq, np.zeros(n), LCPStatus.SOLVED, 0, method, start, atol)
-    basis, rhs, pivots, code = lemke_kernel(mm, qq, d, limit, pivot_tol, tie_tol, compiled=compiled)
+        stats = SolverStats(method, "solved (q >= 0)", 0)
+        return _finish(mm, qq, np.zeros(n), Status.SOLVED, stats, start, atol)
+    basis, rhs, pivots, code = lemke_kernel(
+        mm, qq, d, limit, pivot_atol, tie_atol, compiled=compiled
+    )
     z = np.zeros(n)
     for row, var in enumerate(basis):
         if n <= var < 2 * n:
             z[var - n] = rhs[row]
-    if code == CODE_RAY:
-        status = LCPStatus.RAY_TERMINATION
-    elif code == CODE_ITERATION_LIMIT:
-        status = LCPStatus.ITERATION_LIMIT
-    else:
-        status = LCPStatus.SOLVED
-    return _finish(mm, qq, np.maximum(z, 0.0), status, pivots, method, start, atol)
+    status, word = _KERNEL_STATUS[code]
+    stats = SolverStats(method, word, pivots)
+    return _finish(mm, qq, np.maximum(z, 0.0), status, stats, start, atol)
 
 
 def _solve_qp_clarabel(m: FloatArray, q: FloatArray, atol: float, start: float) -> LCPResult:
@@ -256,24 +347,21 @@ def _solve_qp_clarabel(m: FloatArray, q: FloatArray, atol: float, start: float) 
         raise ValidationError("Expected a symmetric M for method='qp' (use 'lemke' otherwise)")
     if float(np.linalg.eigvalsh(sym).min()) < -RANK_RTOL * max(1.0, float(np.abs(m).max())):
         raise ValidationError("Expected a positive-semidefinite M for method='qp'")
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_feas = 1e-10
-    settings.tol_gap_abs = 1e-10
-    settings.tol_gap_rel = 1e-10
-    solver = clarabel.DefaultSolver(
+    sol = solve_conic(
         sparse.triu(sparse.csc_matrix(sym)).tocsc(), q, -sparse.identity(n, format="csc"),
-        np.zeros(n), [clarabel.NonnegativeConeT(n)], settings,
+        np.zeros(n), [clarabel.NonnegativeConeT(n)],
+        settings={"tol_feas": LCP_QP_SOLVER_ATOL, "tol_gap_abs": LCP_QP_SOLVER_ATOL,
+                  "tol_gap_rel": LCP_QP_SOLVER_ATOL},
     )  # fmt: skip
-    sol = solver.solve()
-    status = str(sol.status)
-    if status in ("DualInfeasible", "AlmostDualInfeasible"):  # unbounded QP: no LCP solution
-        return _finish(m, q, np.zeros(n), LCPStatus.INFEASIBLE, int(sol.iterations), "clarabel-qp",
-                       start, atol)  # fmt: skip
-    if status not in ("Solved", "AlmostSolved"):
-        raise SolverError(f"Clarabel failed on the LCP's QP: status {status}")
-    z = np.maximum(np.asarray(sol.x, dtype=np.float64), 0.0)
-    return _finish(m, q, z, LCPStatus.SOLVED, int(sol.iterations), "clarabel-qp", start, 1e3 * atol)
+    stats = SolverStats(
+        "clarabel-qp", sol.stats.status, sol.stats.iterations, inaccurate=sol.stats.inaccurate
+    )
+    if sol.status is Status.UNBOUNDED:  # an unbounded QP: the LCP has no solution
+        return _finish(m, q, np.zeros(n), Status.INFEASIBLE, stats, start, atol)
+    if sol.status is not Status.OPTIMAL:
+        raise SolverError(f"Clarabel failed on the LCP's QP: status {sol.stats.status}")
+    z = np.maximum(sol.x, 0.0)
+    return _finish(m, q, z, Status.SOLVED, stats, start, LCP_QP_CHECK_FACTOR * atol)
 
 
 def _solve_casadi(
@@ -296,17 +384,18 @@ def _solve_casadi(
         z = ca.SX.sym("z", n)
         mz = ca.DM(m) @ z + ca.DM(q)
         nlp = {"x": z, "f": ca.dot(z, mz), "g": mz}
-        opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.tol": 1e-12,
+        opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.tol": LCP_NLP_SOLVER_ATOL,
                 "error_on_fail": False}  # fmt: skip
         solver = ca.nlpsol("lcp", "ipopt", nlp, opts)
         sol = solver(lbx=0, lbg=0, x0=np.ones(n))
         stats = solver.stats()
     zz = np.maximum(np.asarray(sol["x"], dtype=np.float64).reshape(n), 0.0)
-    if not stats.get("success", False):
-        return _finish(m, q, zz, LCPStatus.INFEASIBLE, int(stats.get("iter_count", 0)), method,
-                       start, atol)  # fmt: skip
-    return _finish(m, q, zz, LCPStatus.SOLVED, int(stats.get("iter_count", 0)), method, start,
-                   1e4 * atol)  # fmt: skip
+    success = bool(stats.get("success", False))
+    word = str(stats.get("return_status", "success" if success else "failed"))
+    info = SolverStats(method, word, int(stats.get("iter_count", 0)))
+    if not success:
+        return _finish(m, q, zz, Status.INFEASIBLE, info, start, atol)
+    return _finish(m, q, zz, Status.SOLVED, info, start, LCP_NLP_CHECK_FACTOR * atol)
 
 
 def solve_lcp(
@@ -321,7 +410,9 @@ def solve_lcp(
         (IPOPT on ``min z.(Mz+q), z >= 0, Mz+q >= 0``) is a local method.
     atol : float
         Complementarity tolerance of the re-check (interior-point and NLP
-        routes are checked at ``1e3`` and ``1e4`` times it).
+        routes are checked at :data:`~mechmanip.tolerances.LCP_QP_CHECK_FACTOR`
+        (``1e3``) and :data:`~mechmanip.tolerances.LCP_NLP_CHECK_FACTOR`
+        (``1e4``) times it).
 
     Examples
     --------

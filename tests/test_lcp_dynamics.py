@@ -7,14 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from mechmanip import ValidationError
+from mechmanip import RigidBody, Status, ValidationError
+from mechmanip.geometry import Faces, PointSet
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
 
 G = 9.81
 
 
 def _incline(alpha: float, mu: float, method: str, h: float = 0.005) -> Simulator:
-    block = Body.planar_box(0.2, 0.1, mass=2.0)
+    block = RigidBody.planar_box(0.2, 0.1, mass=2.0)
     slope = HalfSpace([-math.sin(alpha), math.cos(alpha)], 0.0, mu=mu)
     sim = Simulator([block], [slope], h=h, gravity=[0.0, -G], method=method)
     sim.place(0, [0.0, 0.05 / math.cos(alpha), alpha])
@@ -50,7 +51,7 @@ def test_block_on_incline(method: str, alpha: float, mu: float) -> None:
 
 def test_sliding_box_stops_after_v2_over_2_mu_g() -> None:
     mu, v0 = 0.4, 2.0
-    box = Body.planar_box(0.2, 0.1, mass=1.0)
+    box = RigidBody.planar_box(0.2, 0.1, mass=1.0)
     sim = Simulator([box], [HalfSpace([0.0, 1.0], 0.0, mu=mu)], h=0.001, gravity=[0.0, -G])
     sim.place(0, [0.0, 0.05, 0.0], [v0, 0.0, 0.0])
     run = sim.run(0.8)
@@ -63,7 +64,7 @@ def test_sliding_box_stops_after_v2_over_2_mu_g() -> None:
 
 def test_spatial_box_slides_along_a_pyramid_edge_and_stops() -> None:
     mu, v0 = 0.5, 1.5
-    box = Body.box([0.2, 0.2, 0.1], mass=1.0)
+    box = RigidBody.box([0.2, 0.2, 0.1], mass=1.0)
     sim = Simulator(
         [box], [HalfSpace([0.0, 0.0, 1.0], 0.0, mu=mu)], h=0.002, gravity=[0, 0, -G], edges=4
     )
@@ -75,7 +76,7 @@ def test_spatial_box_slides_along_a_pyramid_edge_and_stops() -> None:
 
 def test_ball_bounces_to_e_squared_of_its_height() -> None:
     e, h0 = 0.7, 1.0
-    ball = Body.disc(0.1, mass=1.0)
+    ball = RigidBody.disc(0.1, mass=1.0)
     floor = HalfSpace([0.0, 1.0], 0.0, restitution=e)
     sim = Simulator([ball], [floor], h=1e-4, gravity=[0.0, -G])
     sim.place(0, [0.0, h0 + 0.1, 0.0])
@@ -86,7 +87,7 @@ def test_ball_bounces_to_e_squared_of_its_height() -> None:
 
 
 def test_resting_spatial_box_and_energy_accounting() -> None:
-    box = Body.box([1.0, 0.5, 0.25], mass=3.0)
+    box = RigidBody.box([1.0, 0.5, 0.25], mass=3.0)
     sim = Simulator([box], [HalfSpace([0, 0, 1.0], 0.0, mu=0.5)], h=0.01, gravity=[0, 0, -G])
     sim.place(0, [0.0, 0.0, 0.125, 0.0, 0.0, 0.0])
     run = sim.run(0.5, record_steps=True)
@@ -103,22 +104,24 @@ def test_simulator_rejects_bad_input() -> None:
     with pytest.raises(ValidationError, match="at least one body"):
         Simulator([], [])
     with pytest.raises(ValidationError, match="planar or all spatial"):
-        Simulator([Body.disc(1.0)], [HalfSpace([0, 0, 1.0])])
+        Simulator([RigidBody.disc(1.0)], [HalfSpace([0, 0, 1.0])])
     with pytest.raises(ValidationError, match="method"):
-        Simulator([Body.disc(1.0)], [], method="euler")
+        Simulator([RigidBody.disc(1.0)], [], method="euler")
     with pytest.raises(ValidationError, match="restitution"):
         HalfSpace([0.0, 1.0], restitution=1.5)
     with pytest.raises(ValidationError, match="unit vector"):
         HalfSpace([0.0, 2.0])
     with pytest.raises(ValidationError, match="positive-definite"):
-        Body(1.0, np.zeros((1, 1)), np.zeros((1, 2)))
+        RigidBody(1.0, np.zeros((1, 1)), PointSet(np.zeros((1, 2))))
+    with pytest.raises(ValidationError, match="RigidBody"):
+        Simulator([object()], [])  # type: ignore[list-item]
 
 
 @pytest.mark.parametrize("method", ["stewart-trinkle", "anitescu-qp", "anitescu-socp"])
 def test_a_stack_of_boxes_rests(method: str) -> None:
     """Two boxes stacked on a floor stay put; the impulses carry the weights."""
-    lower = Body.planar_box(1.0, 0.5, mass=2.0, mu=0.5)
-    upper = Body.planar_box(0.6, 0.4, mass=1.0, mu=0.5)
+    lower = RigidBody.planar_box(1.0, 0.5, mass=2.0, mu=0.5)
+    upper = RigidBody.planar_box(0.6, 0.4, mass=1.0, mu=0.5)
     floor = HalfSpace([0.0, 1.0], 0.0, mu=0.5)
     h = 0.01
     sim = Simulator([lower, upper], [floor], h=h, gravity=[0.0, -G], method=method)
@@ -136,8 +139,8 @@ def test_a_stack_of_boxes_rests(method: str) -> None:
 
 
 def test_a_box_sliding_on_a_box_is_slowed_by_their_friction() -> None:
-    lower = Body.planar_box(4.0, 0.5, mass=100.0, mu=0.4)
-    upper = Body.planar_box(0.4, 0.2, mass=1.0, mu=0.4)
+    lower = RigidBody.planar_box(4.0, 0.5, mass=100.0, mu=0.4)
+    upper = RigidBody.planar_box(0.4, 0.2, mass=1.0, mu=0.4)
     sim = Simulator([lower, upper], [HalfSpace([0.0, 1.0], 0.0, mu=1.0)], h=0.001, gravity=[0, -G])
     sim.place(0, [0.0, 0.25, 0.0])
     sim.place(1, [-1.0, 0.6, 0.0], [1.0, 0.0, 0.0])
@@ -149,8 +152,8 @@ def test_a_box_sliding_on_a_box_is_slowed_by_their_friction() -> None:
 @pytest.mark.parametrize("method", ["stewart-trinkle", "anitescu-qp", "anitescu-socp"])
 def test_fixed_polygon_geometry(method: str) -> None:
     """A disc dropped on a fixed box comes to rest on its top face; the box never moves."""
-    table = Body.planar_box(2.0, 0.5, mass=1.0, mu=0.5)
-    disc = Body.disc(0.1, mass=1.0)
+    table = RigidBody.planar_box(2.0, 0.5, mass=1.0, mu=0.5)
+    disc = RigidBody.disc(0.1, mass=1.0)
     sim = Simulator([table, disc], [], h=0.002, gravity=[0.0, -G], method=method)
     sim.place(0, [0.0, 0.25, 0.0])
     sim.fix(0)
@@ -170,7 +173,7 @@ def test_relaxations_on_a_sliding_box_and_applied_forces() -> None:
     mu, v0 = 0.4, 2.0
     stops, lifts = {}, {}
     for method in ("stewart-trinkle", "anitescu-qp", "anitescu-socp"):
-        box = Body.planar_box(0.2, 0.1, mass=1.0)
+        box = RigidBody.planar_box(0.2, 0.1, mass=1.0)
         sim = Simulator(
             [box], [HalfSpace([0.0, 1.0], 0.0, mu=mu)], h=0.001, gravity=[0, -G], method=method
         )
@@ -184,7 +187,7 @@ def test_relaxations_on_a_sliding_box_and_applied_forces() -> None:
         assert lifts[method] > 1e-3
     # an applied push below mu m g leaves a resting box at rest; above it, it slides
     for push, moves in [(0.3 * G, False), (0.5 * G, True)]:
-        box = Body.planar_box(0.2, 0.1, mass=1.0)
+        box = RigidBody.planar_box(0.2, 0.1, mass=1.0)
         sim = Simulator([box], [HalfSpace([0.0, 1.0], 0.0, mu=mu)], h=0.01, gravity=[0, -G])
         sim.place(0, [0.0, 0.05, 0.0])
         sim.apply(0, [push, 0.0, 0.0])
@@ -198,8 +201,8 @@ def test_relaxations_on_a_sliding_box_and_applied_forces() -> None:
 def test_spatial_stack_and_fixed_box(method: str) -> None:
     """Spatial box-box contacts: a box rests on a box on the floor, and a ball comes to
     rest on a fixed box (fixed spatial geometry)."""
-    lower = Body.box([1.0, 1.0, 0.4], mass=2.0, mu=0.5)
-    upper = Body.box([0.4, 0.4, 0.2], mass=1.0, mu=0.5)
+    lower = RigidBody.box([1.0, 1.0, 0.4], mass=2.0, mu=0.5)
+    upper = RigidBody.box([0.4, 0.4, 0.2], mass=1.0, mu=0.5)
     h = 0.01
     sim = Simulator(
         [lower, upper],
@@ -218,8 +221,8 @@ def test_spatial_stack_and_fixed_box(method: str) -> None:
     assert last.normal_impulses[between].sum() == pytest.approx(1.0 * G * h, rel=1e-5)
     assert last.normal_impulses[~between].sum() == pytest.approx(3.0 * G * h, rel=1e-5)
 
-    table = Body.box([2.0, 2.0, 0.5], mass=1.0, mu=0.5)
-    ball = Body.sphere(0.1, mass=1.0)
+    table = RigidBody.box([2.0, 2.0, 0.5], mass=1.0, mu=0.5)
+    ball = RigidBody.sphere(0.1, mass=1.0)
     sim = Simulator([table, ball], [], h=0.002, gravity=[0, 0, -G], method=method)
     sim.place(0, [0.0, 0.0, 0.25, 0.0, 0.0, 0.0])
     sim.fix(0)
@@ -236,7 +239,7 @@ def test_pyramid_friction_is_anisotropic() -> None:
     exact = v0**2 / (2 * mu * G)
     distances = []
     for angle in (0.0, math.pi / 4):
-        box = Body.box([0.2, 0.2, 0.1], mass=1.0)
+        box = RigidBody.box([0.2, 0.2, 0.1], mass=1.0)
         sim = Simulator(
             [box], [HalfSpace([0, 0, 1.0], 0.0, mu=mu)], h=0.001, gravity=[0, 0, -G], edges=4
         )
@@ -251,7 +254,7 @@ def test_pyramid_friction_is_anisotropic() -> None:
 def test_planar_sliding_modes_follow_the_symbolic_convention() -> None:
     """On a floor, sliding toward +x is mode 'r' (as in mechmanip.symbolic.contact_dynamics)."""
     for v, mode in [(1.0, "r"), (-1.0, "l")]:
-        box = Body.planar_box(0.2, 0.1)
+        box = RigidBody.planar_box(0.2, 0.1)
         sim = Simulator([box], [HalfSpace([0.0, 1.0], 0.0, mu=0.2)], h=0.001, gravity=[0, -G])
         sim.place(0, [0.0, 0.05, 0.0], [v, 0.0, 0.0])
         sim.step()
@@ -265,7 +268,7 @@ def test_a_fast_plastic_body_is_caught_before_it_penetrates(method: str) -> None
     penetration and, with restitution 0, no rebound (a contact found only after it
     penetrated was once pushed out at gap / h)."""
     floor = HalfSpace([0.0, 1.0], 0.0, mu=0.5)
-    sim = Simulator([Body.disc(0.1)], [floor], h=0.01, gravity=[0, -9.81], method=method)
+    sim = Simulator([RigidBody.disc(0.1)], [floor], h=0.01, gravity=[0, -9.81], method=method)
     sim.place(0, [0.0, 0.55, 0.0], velocity=[0.0, -20.0, 0.0])
     heights, speeds = [], []
     for _ in range(10):
@@ -278,9 +281,103 @@ def test_a_fast_plastic_body_is_caught_before_it_penetrates(method: str) -> None
 
 
 def test_run_shows_a_progress_bar_on_request(capsys: pytest.CaptureFixture[str]) -> None:
-    sim = Simulator([Body.disc(1.0)], [], h=0.1, gravity=[0.0, -1.0])
+    sim = Simulator([RigidBody.disc(1.0)], [], h=0.1, gravity=[0.0, -1.0])
     quiet = sim.run(1.0)
     assert capsys.readouterr().err == ""
     loud = sim.run(1.0, progress=True)
     assert "10/10" in capsys.readouterr().err
     assert loud.times.shape == quiet.times.shape == (11,)
+
+
+def test_spatial_pyramids_default_to_the_package_edge_count() -> None:
+    from mechmanip.tolerances import PYRAMID_EDGES
+
+    floor = HalfSpace([0, 0, 1.0], 0.0, mu=0.5)
+    sim = Simulator([RigidBody.box([0.2, 0.2, 0.1])], [floor], h=0.01, gravity=[0, 0, -G])
+    assert sim.edges == PYRAMID_EDGES == 8
+    sim.place(0, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0])
+    sim.step()
+    r = sim.step()
+    assert r.contacts.shape[0] == 4 and set(r.modes) == {"f"}
+    assert r.normal_impulses.sum() == pytest.approx(G * 0.01, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    "method,solver,word",
+    [("stewart-trinkle", "lemke", "solved"), ("anitescu-qp", "clarabel", "Solved")],
+)
+def test_step_results_follow_the_result_protocol(method: str, solver: str, word: str) -> None:
+    floor = HalfSpace([0.0, 1.0], 0.0, mu=0.5)
+    sim = Simulator([RigidBody.disc(0.1)], [floor], h=0.01, gravity=[0, -G], method=method)
+    sim.place(0, [0.0, 0.1, 0.0])
+    r = sim.step()
+    assert r.status is Status.SOLVED and r.holds and r.decided
+    assert r.stats.solver.split("/")[0] == solver and r.stats.status == word
+    assert r.stats.iterations > 0 and r.stats.seconds >= 0.0
+    assert r.stats.inaccurate is False
+    sim.place(0, [0.0, 5.0, 0.0])
+    free = sim.step()
+    assert free.holds and free.stats.solver == "free" and free.contacts.shape == (0, 3)
+
+
+def test_old_step_status_string_warns() -> None:
+    floor = HalfSpace([0.0, 1.0], 0.0)
+    sim = Simulator([RigidBody.disc(0.1)], [floor], h=0.01, gravity=[0, -G])
+    sim.place(0, [0.0, 0.1, 0.0])
+    r = sim.step()
+    with pytest.warns(DeprecationWarning, match="solver_status"):
+        assert r.solver_status == "lemke"
+
+
+def test_old_body_type_warns_and_gives_the_equivalent_rigid_body() -> None:
+    with pytest.warns(DeprecationWarning, match="Body.planar_box"):
+        old = Body.planar_box(0.2, 0.1, mass=2.0, mu=0.3)
+    new = RigidBody.planar_box(0.2, 0.1, mass=2.0, mu=0.3)
+    assert isinstance(old, RigidBody)
+    assert np.array_equal(old.points, new.points) and old.mu == new.mu
+    assert np.array_equal(old.inertia, new.inertia)
+    for name, args in [("box", ([0.2, 0.3, 0.1],)), ("disc", (0.5,)), ("sphere", (0.5,))]:
+        with pytest.warns(DeprecationWarning, match=f"Body.{name}"):
+            body = getattr(Body, name)(*args, mass=3.0)
+        ref = getattr(RigidBody, name)(*args, mass=3.0)
+        assert np.array_equal(body.inertia, ref.inertia) and body.radius == ref.radius
+    # hand-built points and packed face rows (width 5): a PointSet with the same faces
+    w, hh = 0.1, 0.05
+    rows = [[0.0, 1.0, hh, -w, w], [0.0, -1.0, hh, -w, w], [1.0, 0.0, w, -hh, hh],
+            [-1.0, 0.0, w, -hh, hh]]  # fmt: skip
+    corners = [[-w, -hh], [w, -hh], [w, hh], [-w, hh]]
+    with pytest.warns(DeprecationWarning, match="RigidBody"):
+        hand = Body(1.0, [[(4 * w * w + 4 * hh * hh) / 12]], corners, faces=rows, mu=0.5)
+    assert isinstance(hand.shape, PointSet) and np.array_equal(hand.com, [0.0, 0.0])
+    faces = hand.faces()
+    assert np.array_equal(faces.tangent, [[-1.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+    assert np.array_equal(faces.lower[:, 0], [-w, -w, -hh, -hh])
+    with pytest.warns(DeprecationWarning), pytest.raises(ValidationError, match="unit face"):
+        Body(1.0, [[1.0]], corners, faces=[[0.0, 2.0, hh, -w, w]])
+    with pytest.warns(DeprecationWarning), pytest.raises(ValidationError, match="positive-def"):
+        Body(1.0, np.zeros((1, 1)), np.zeros((1, 2)))
+
+
+def test_hand_built_point_sets_with_faces_stack_like_the_builders() -> None:
+    """A box as a PointSet with hand-built Faces (spatial: t1 and ranges along t1, n x t1)
+    carries another box exactly as the builder's box does."""
+    lower = RigidBody.box([1.0, 1.0, 0.4], mass=2.0, mu=0.5)
+    f = lower.faces()
+    hand = RigidBody(
+        2.0,
+        lower.inertia,
+        PointSet(lower.points, 0.0, Faces(f.normal, f.offset, f.tangent, f.lower, f.upper)),
+        com=[0.0, 0.0, 0.0],
+        mu=0.5,
+    )
+    finals = []
+    for base in (lower, hand):
+        upper = RigidBody.box([0.4, 0.4, 0.2], mass=1.0, mu=0.5)
+        floor = HalfSpace([0, 0, 1.0], 0.0, mu=0.5)
+        sim = Simulator([base, upper], [floor], h=0.01, gravity=[0, 0, -G])
+        sim.place(0, [0.0, 0.0, 0.2, 0.0, 0.0, 0.0])
+        sim.place(1, [0.1, -0.1, 0.5, 0.0, 0.0, 0.0])
+        run = sim.run(0.2, record_steps=True)
+        assert (run.steps[-1].contacts[:, 2] == -1).sum() == 4
+        finals.append(run.poses[-1])
+    assert np.array_equal(finals[0], finals[1])

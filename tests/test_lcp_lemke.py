@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog
 
-from mechmanip import ValidationError
+from mechmanip import Status, ValidationError
 from mechmanip.lcp.complementarity import (
-    LCPStatus,
     all_lcp_solutions,
     lcp_residual,
     lemke,
@@ -25,7 +24,7 @@ def _feasible(m: np.ndarray, q: np.ndarray) -> bool:
 
 
 def _check(r, m, q) -> None:
-    assert r.solved
+    assert r.holds
     assert lcp_residual(m, q, r.z) <= 1e-9 * max(1.0, np.abs(r.z).max())
     assert np.allclose(r.w, m @ r.z + q)
 
@@ -52,17 +51,17 @@ def test_psd_lcps_solve_iff_feasible(rng) -> None:
         q = rng.normal(size=n)
         r = lemke(m, q)
         reference = _feasible(m, q)
-        if r.solved:
+        if r.holds:
             _check(r, m, q)
             solved += 1
             assert reference
             qp = solve_lcp(m, q, method="qp")
             assert (
-                qp.solved
+                qp.holds
                 and abs(qp.z @ m @ qp.z / 2 + q @ qp.z - (r.z @ m @ r.z / 2 + q @ r.z)) < 1e-6
             )
         else:
-            assert r.status is LCPStatus.RAY_TERMINATION
+            assert r.status is Status.RAY_TERMINATION
             rays += 1
             assert not reference
     assert solved > 20 and rays > 20
@@ -83,8 +82,8 @@ def test_copositive_plus_and_degenerate_problems(rng) -> None:
             m[1] = m[0]
             q[1] = q[0]
         r = lemke(m, q)
-        assert r.solved == _feasible(m, q), (m, q)
-        if r.solved:
+        assert r.holds == _feasible(m, q), (m, q)
+        if r.holds:
             _check(r, m, q)
 
 
@@ -92,7 +91,7 @@ def test_ray_termination_when_there_is_no_solution() -> None:
     m = -np.eye(2)
     q = np.array([1.0, -1.0])
     r = lemke(m, q)
-    assert r.status is LCPStatus.RAY_TERMINATION
+    assert r.status is Status.RAY_TERMINATION
     assert all_lcp_solutions(m, q) == []
 
 
@@ -112,7 +111,7 @@ def test_compiled_and_python_kernels_agree(rng) -> None:
         m = a @ a.T + np.eye(n)
         q = rng.normal(size=n)
         a1, a2 = lemke(m, q), lemke(m, q, compiled=False)
-        assert a1.iterations == a2.iterations
+        assert a1.stats.iterations == a2.stats.iterations
         assert np.allclose(a1.z, a2.z, atol=1e-10)
 
 
@@ -125,7 +124,7 @@ def test_solvers_agree_where_the_solution_is_unique(rng) -> None:
         ref = lemke(m, q).z
         for method in ("qp", "casadi-qp", "casadi-nlp"):
             r = solve_lcp(m, q, method=method)
-            assert r.solved, method
+            assert r.holds, method
             assert np.allclose(r.z, ref, atol=1e-5), method
 
 
@@ -133,8 +132,8 @@ def test_iteration_limit_and_bad_input() -> None:
     n = 6
     m = np.eye(n) + np.triu(np.ones((n, n)), 1) * 2  # Murty-type: many pivots
     q = -np.ones(n)
-    r = lemke(m, q, max_iter=1)
-    assert r.status is LCPStatus.ITERATION_LIMIT
+    r = lemke(m, q, max_iterations=1)
+    assert r.status is Status.ITERATION_LIMIT
     with pytest.raises(ValidationError, match=r"shape \(2, 2\)"):
         lemke(np.eye(3), np.ones(2))
     with pytest.raises(ValidationError, match="finite"):
@@ -147,3 +146,64 @@ def test_iteration_limit_and_bad_input() -> None:
         solve_lcp(np.eye(2), [1.0, 1.0], method="pivot")
     with pytest.raises(ValidationError, match="max_size"):
         all_lcp_solutions(np.eye(20), np.ones(20))
+
+
+def test_results_follow_the_result_protocol() -> None:
+    m, q = np.array([[2.0, 1.0], [1.0, 2.0]]), np.array([-5.0, -6.0])
+    r = lemke(m, q)
+    assert r.status is Status.SOLVED is Status.HOLDS and r.holds and r.decided
+    assert r.stats.solver.startswith("lemke/") and r.stats.status == "solved"
+    assert r.stats.iterations == 3 and r.stats.seconds >= 0.0
+    ray = lemke(-np.eye(2), [1.0, -1.0])
+    assert not ray.holds and not ray.decided and ray.stats.status == "ray termination"
+    limit = lemke(np.eye(6) + np.triu(np.ones((6, 6)), 1) * 2, -np.ones(6), max_iterations=1)
+    assert limit.status is Status.LIMIT and limit.stats.iterations == 1
+    qp = solve_lcp(m, q, method="qp")
+    assert qp.holds and qp.stats.solver == "clarabel-qp" and qp.stats.status == "Solved"
+    assert qp.stats.iterations > 0 and qp.stats.inaccurate is False
+    # an unbounded QP (M = 0, q < 0): the LCP has no solution, as Clarabel says it
+    none = solve_lcp(np.zeros((1, 1)), [-1.0], method="qp")
+    assert none.status is Status.INFEASIBLE and none.stats.status == "DualInfeasible"
+
+
+def test_old_names_warn() -> None:
+    import mechmanip.lcp.complementarity as lcp_module
+
+    with pytest.warns(DeprecationWarning, match="LCPStatus"):
+        old = lcp_module.LCPStatus
+    assert old is Status and old.SOLVED is Status.HOLDS
+    assert old.ITERATION_LIMIT is Status.LIMIT and old.INFEASIBLE is Status.FAILS
+    r = lemke(np.eye(2), [-1.0, 2.0])
+    with pytest.warns(DeprecationWarning, match="holds"):
+        assert r.solved
+    with pytest.warns(DeprecationWarning, match="stats.iterations"):
+        assert r.iterations == r.stats.iterations
+    with pytest.warns(DeprecationWarning, match="stats.solver"):
+        assert r.method == r.stats.solver
+    with pytest.warns(DeprecationWarning, match="stats.seconds"):
+        assert r.seconds == r.stats.seconds
+
+
+@pytest.mark.parametrize(
+    "old,new,value",
+    [("max_iter", "max_iterations", 1), ("pivot_tol", "pivot_atol", 1e-3),
+     ("tie_tol", "tie_atol", 1e-3)],
+)  # fmt: skip
+def test_old_keywords_warn_and_still_work(old: str, new: str, value: float) -> None:
+    m = np.eye(6) + np.triu(np.ones((6, 6)), 1) * 2
+    q = -np.ones(6)
+    with pytest.warns(DeprecationWarning, match=f"{old}=.*{new}="):
+        r = lemke(m, q, **{old: value})
+    ref = lemke(m, q, **{new: value})
+    assert r.status is ref.status and np.array_equal(r.z, ref.z)
+    with pytest.raises(TypeError, match="unexpected keyword"):
+        lemke(m, q, tolerance=1e-3)
+
+
+def test_the_old_module_path_is_a_warning_alias() -> None:
+    import importlib
+
+    old = importlib.import_module("mechmanip.lcp.lemke")
+    with pytest.warns(DeprecationWarning, match="complementarity"):
+        fn = old.lemke
+    assert fn is lemke
