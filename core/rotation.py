@@ -32,7 +32,7 @@ import math
 import numpy as np
 
 from mechmanip.errors import ValidationError
-from mechmanip.tolerances import GEOMETRY_ATOL, UNIT_ATOL
+from mechmanip.tolerances import GEOMETRY_ATOL, ROTATION_ATOL, SKEW_ATOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import (
     as_finite_array,
@@ -101,7 +101,7 @@ def cross_matrix(v: ArrayLike) -> FloatArray:
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
-def uncross_matrix(m: ArrayLike, *, atol: float = 1e-9) -> FloatArray:
+def uncross_matrix(m: ArrayLike, *, atol: float = SKEW_ATOL) -> FloatArray:
     """Return ``v`` with ``cross_matrix(v) == m`` for a skew-symmetric ``m``.
 
     Raises
@@ -380,7 +380,7 @@ def rotation_from_quaternion(q: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatA
     )
 
 
-def quaternion_from_rotation(rotation: ArrayLike, *, atol: float = 1e-8) -> FloatArray:
+def quaternion_from_rotation(rotation: ArrayLike, *, atol: float = ROTATION_ATOL) -> FloatArray:
     """Unit quaternion of a rotation matrix by the largest-component method (eq. 3.89-3.98).
 
     Each of ``4 q_i^2`` is a combination of diagonal entries; the largest is
@@ -499,7 +499,7 @@ def rotation_from_euler_zyz(alpha: float, beta: float, gamma: float) -> FloatArr
 
 
 def euler_zyz_from_rotation(
-    rotation: ArrayLike, *, atol: float = 1e-8
+    rotation: ArrayLike, *, atol: float = ROTATION_ATOL
 ) -> tuple[float, float, float]:
     """ZYZ Euler angles of a rotation matrix, uniform at ``sin(beta) = 0`` (eq. 3.38-3.48).
 
@@ -631,7 +631,9 @@ def random_rotations(n: int, *, rng: np.random.Generator | int | None = None) ->
 # ----------------------------------------------------------------------------
 
 
-def transform(rotation: ArrayLike, translation: ArrayLike, *, atol: float = 1e-8) -> FloatArray:
+def transform(
+    rotation: ArrayLike, translation: ArrayLike, *, atol: float = ROTATION_ATOL
+) -> FloatArray:
     """The 4x4 homogeneous transform ``[[R, d], [0, 1]]`` of ``x -> R x + d`` (eq. 3.102).
 
     Examples
@@ -648,7 +650,7 @@ def transform(rotation: ArrayLike, translation: ArrayLike, *, atol: float = 1e-8
     return t
 
 
-def transform_parts(t: ArrayLike, *, atol: float = 1e-8) -> tuple[FloatArray, FloatArray]:
+def transform_parts(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> tuple[FloatArray, FloatArray]:
     """Split a homogeneous transform into ``(R, d)``, checking its structure.
 
     Raises

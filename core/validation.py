@@ -35,7 +35,7 @@ from mechmanip.errors import (
     ShapeError,
     ValidationError,
 )
-from mechmanip.tolerances import UNIT_ATOL
+from mechmanip.tolerances import ROTATION_ATOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 
 __all__ = [
@@ -295,7 +295,7 @@ def as_matrix(value: ArrayLike, rows: int, cols: int, *, name: str = "matrix") -
 
 
 def as_rotation_matrix(
-    value: ArrayLike, *, name: str = "rotation", atol: float = 1e-8
+    value: ArrayLike, *, name: str = "rotation", atol: float = ROTATION_ATOL
 ) -> FloatArray:
     """Return ``value`` as a 3x3 rotation matrix, checking ``R^T R = I`` and ``det R = +1``.
 
@@ -303,8 +303,8 @@ def as_rotation_matrix(
     ----------
     atol : float
         Accepted max-norm deviation of ``R^T R`` from the identity and of
-        ``det R`` from 1 (default ``1e-8``, generous enough for products of a
-        few thousand rotations).
+        ``det R`` from 1 (default :data:`~mechmanip.tolerances.ROTATION_ATOL`
+        ``= 1e-8``, generous enough for products of a few thousand rotations).
 
     Raises
     ------
