@@ -433,7 +433,19 @@ def polhode(
 
 
 class SpinStatus(enum.Enum):
-    """Linearised stability of steady spin about a principal axis."""
+    """Linearised stability of steady spin about a principal axis (a classification).
+
+    Not a decision status of :class:`mechmanip.results.Status`: a spin's
+    stability is a property with four outcomes (unstable, neutral, degenerate,
+    or undetermined while the moments are symbols), none of which is a yes or
+    no to a question with a certificate, and no solver runs. So it stays its
+    own classification enum, and :class:`SpinStability` is not a result.
+
+    Examples
+    --------
+    >>> SpinStatus("neutral") is SpinStatus.NEUTRAL
+    True
+    """
 
     UNSTABLE = "unstable"
     NEUTRAL = "neutral"  # purely imaginary eigenvalues: linearly (marginally) stable

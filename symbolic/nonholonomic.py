@@ -31,8 +31,10 @@ Matrix([[-sin(theta), cos(theta), 0]])
 
 from __future__ import annotations
 
+import time
+import warnings
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -40,6 +42,7 @@ import sympy as sp
 
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ShapeError, SolverError, ValidationError
+from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.symbolic.compile import as_symbols, to_numpy
 from mechmanip.tolerances import BRACKET_ODE_ATOL, ODE_RTOL, RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
@@ -487,13 +490,15 @@ def is_involutive(fields: Sequence[Any], q: Sequence[Any], *, rank_rtol: float =
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class FrobeniusResult(ArrayValue):
-    """Outcome of the Frobenius test (Mason 2001, theorem 2.8).
+class FrobeniusResult(Decision, ArrayValue):
+    """Outcome of the Frobenius test (Mason 2001, theorem 2.8), a decision.
 
     Attributes
     ----------
-    holonomic : bool
-        True when the (regular) distribution is involutive, hence integrable.
+    status : Status
+        ``Status.HOLDS`` when the (regular) distribution is involutive, hence
+        integrable (holonomic); ``Status.FAILS`` otherwise, with a witness.
+        ``.holds`` is the decision (the old ``.holonomic`` warns).
     distribution_rank : int
         Generic dimension of the distribution.
     closure_rank : int
@@ -502,21 +507,36 @@ class FrobeniusResult(ArrayValue):
         A bracket outside the distribution when not holonomic.
     witness_word : tuple of int or None
         Its bracket word.
+    stats : SolverStats
+        ``solver`` ``"generic-rank"`` (ranks at seeded random configurations),
+        ``iterations`` the brackets taken into the closure. Not compared by ``==``.
 
     Examples
     --------
     >>> import sympy as sp
     >>> x, y, t = sp.symbols("x y theta")
     >>> r = frobenius_test([sp.Matrix([0, 0, 1]), sp.Matrix([sp.cos(t), sp.sin(t), 0])], [x, y, t])
-    >>> r.holonomic, r.witness_word
-    (False, (0, 1))
+    >>> r.status, r.holds, r.witness_word
+    (<Status.FAILS: 'fails'>, False, (0, 1))
     """
 
-    holonomic: bool
+    status: Status
     distribution_rank: int
     closure_rank: int
     witness: sp.ImmutableMatrix | None
     witness_word: tuple[int, ...] | None
+    stats: SolverStats = field(compare=False)
+
+    @property
+    def holonomic(self) -> bool:
+        """Deprecated: use ``.holds``."""
+        warnings.warn(
+            "FrobeniusResult.holonomic is deprecated; use .holds "
+            "(the old name goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self.holds
 
 
 def frobenius_test(
@@ -541,14 +561,18 @@ def frobenius_test(
     --------
     >>> import sympy as sp
     >>> x, y, t = sp.symbols("x y theta")
-    >>> frobenius_test([sp.Matrix([sp.cos(t), sp.sin(t), 0])], [x, y, t]).holonomic
+    >>> frobenius_test([sp.Matrix([sp.cos(t), sp.sin(t), 0])], [x, y, t]).holds
     True
     """
+    started = time.perf_counter()
     c = involutive_closure(fields, q, rank_rtol=rank_rtol)
-    if c.involutive:
-        return FrobeniusResult(True, c.distribution_rank, c.rank, None, None)
     k = c.distribution_rank
-    return FrobeniusResult(False, k, c.rank, c.basis[k], c.words[k])
+    status = Status.HOLDS if c.involutive else Status.FAILS
+    word = "involutive" if c.involutive else "not involutive"
+    stats = SolverStats("generic-rank", word, c.rank - k, time.perf_counter() - started)
+    if c.involutive:
+        return FrobeniusResult(status, k, c.rank, None, None, stats)
+    return FrobeniusResult(status, k, c.rank, c.basis[k], c.words[k], stats)
 
 
 def pfaffian_vector_fields(

@@ -16,7 +16,8 @@ from mechmanip.errors import (
     ValidationError,
 )
 from mechmanip.lcp.routh import (
-    ImpactStatus,
+    BodyImpact,
+    RouthImpact,
     body_impact,
     contact_impulse_matrix,
     impulse_space_impact,
@@ -24,7 +25,7 @@ from mechmanip.lcp.routh import (
     particle_impact_naive_coulomb,
     routh_impact,
 )
-from mechmanip.symbolic import impact as symbolic
+from mechmanip.results import POSITIVE, SolverStats, Status
 
 EX1 = (1.0, 1.0, (1.0, -2.0), (-1.0, -1.0))  # m, rho, r, c0 of example 1
 EX2 = (1.0, 1.0, (-1.0, -4.0), (-1.0, 0.0))  # the sliding rod of example 2
@@ -41,7 +42,7 @@ def test_example_1_lines_and_end_of_impact() -> None:
         [2.0, 2.0],
     ]  # s-line -1 + 5 It + 2 In, c-line -1 + 2 It + 2 In
     r = routh_impact(*EX1, 0.5, 0.3)
-    assert r.status is ImpactStatus.IMPACT
+    assert r.status is Status.IMPACT
     assert [s.label for s in r.stages] == ["l/compression", "r/compression", "r/restitution"]
     assert r.impulse[1] == pytest.approx(1.5 * r.compression_impulse, rel=1e-12)
     assert r.sticking_slope == pytest.approx(-0.4)
@@ -94,10 +95,10 @@ def test_exercise_9_1_initial_angular_velocity() -> None:
     # omega = 1 rad/s (counter-clockwise): contact velocity (-1, -1) + (2, 1) = (1, 0)
     b = body_impact(1, 1, (1, -2), (-1, -1), 1.0, 0.5, 0.3)
     np.testing.assert_allclose(b.contact.initial_velocity, [1.0, 0.0])
-    assert b.contact.status is ImpactStatus.GRAZING  # right sliding lifts the contact for mu < 1
-    assert routh_impact(1, 1, (1, -2), (1, 0), 0.5, 0.99).status is ImpactStatus.GRAZING
+    assert b.contact.status is Status.GRAZING  # right sliding lifts the contact for mu < 1
+    assert routh_impact(1, 1, (1, -2), (1, 0), 0.5, 0.99).status is Status.GRAZING
     r = routh_impact(1, 1, (1, -2), (1, 0), 0.5, 1.5)  # mu > 1: a tangential impact
-    assert r.status is ImpactStatus.IMPACT and r.modes == "rf"
+    assert r.status is Status.IMPACT and r.modes == "rf"
     # clockwise instead: c0 = (-3, -2)
     b = body_impact(1, 1, (1, -2), (-1, -1), -1.0, 0.5, 0.3)
     np.testing.assert_allclose(b.contact.initial_velocity, [-3.0, -2.0])
@@ -136,18 +137,22 @@ def test_particle_bad_model_gains_energy_staged_does_not() -> None:
 
 
 @pytest.mark.parametrize("law", ["poisson", "newton"])
-def test_particle_agrees_with_symbolic_engine(law: str) -> None:
+def test_particle_closed_forms_eq_9_13_to_9_25(law: str) -> None:
     rng = np.random.default_rng(3)
     for _ in range(20):
         m, e = rng.uniform(0.5, 3), rng.uniform(0, 1)
-        v0 = [rng.uniform(-2, 2), rng.uniform(-2, -0.1)]
-        _, v1 = symbolic.particle_impact(m, v0, e, law=law)  # type: ignore[arg-type]
-        np.testing.assert_allclose(particle_impact(m, v0, e, 0.0, law=law).velocity, v1)
+        v0 = np.array([rng.uniform(-2, 2), rng.uniform(-2, -0.1)])
+        # frictionless: v1n = -e v0n under either law (eq. 9.13, 9.18), In = (1 + e) m |v0n|
+        r = particle_impact(m, v0, e, 0.0, law=law)
+        np.testing.assert_allclose(r.velocity, [v0[0], -e * v0[1]], atol=1e-12)
+        np.testing.assert_allclose(r.impulse, [0.0, -(1 + e) * m * v0[1]], atol=1e-12)
         mu = rng.uniform(0, 2)
-        P, v1 = symbolic.particle_impact_naive_coulomb(m, v0, e, mu)
         bad = particle_impact_naive_coulomb(m, v0, e, mu)
+        s = 1.0 if v0[0] < 0 else -1.0
+        P = np.array([s * mu, 1.0]) * (-(1 + e) * m * v0[1])  # It = s mu In (eq. 9.19)
         np.testing.assert_allclose(bad.impulse, P)
-        np.testing.assert_allclose(bad.velocity, v1)
+        np.testing.assert_allclose(bad.velocity, v0 + P / m)
+        assert bad.stats.solver == "closed-form"
 
 
 # ---------------------------------------------------------------- random agreement
@@ -161,26 +166,6 @@ def _random_case(
     cn0 = 0.0 if rng.random() < 0.15 else rng.uniform(-2, -0.01)
     c0 = (rng.uniform(-2, 2), cn0)
     return m, rho, r, c0, rng.uniform(0, 1), rng.uniform(0, 2.5)
-
-
-def test_agrees_with_symbolic_routh_on_random_cases() -> None:
-    rng = np.random.default_rng(11)
-    n = 0
-    for _ in range(60):
-        m, rho, r, c0, e, mu = _random_case(rng)
-        if c0[1] == 0.0:
-            continue
-        a = routh_impact(m, rho, r, c0, e, mu)
-        b = symbolic.routh_impact(m, rho, r, c0, e, mu)
-        np.testing.assert_allclose(a.impulse, b.impulse, rtol=1e-9, atol=1e-12)
-        np.testing.assert_allclose(a.velocity, b.velocity, rtol=1e-9, atol=1e-12)
-        assert a.compression_impulse == pytest.approx(b.compression_impulse, rel=1e-9)
-        assert a.energy_change == pytest.approx(b.energy_change, rel=1e-9, abs=1e-12)
-        assert a.modes == "".join(
-            s.mode for i, s in enumerate(b.stages) if i == 0 or s.mode != b.stages[i - 1].mode
-        )
-        n += 1
-    assert n > 40
 
 
 def _newton_euler_matrix(m: float, rho: float, r: tuple[float, float]) -> np.ndarray:
@@ -275,7 +260,7 @@ def test_agrees_with_independent_fine_step_integration(law: str) -> None:
     e = np.array([c[4] for c in cases])
     mu = np.array([c[5] for c in cases])
     P, impacted = _fine_step(K, c0, mu, e, law)
-    status = np.array([res.status is ImpactStatus.IMPACT for res in results])
+    status = np.array([res.status is Status.IMPACT for res in results])
     np.testing.assert_array_equal(status, impacted)
     exact = np.array([res.impulse for res in results])
     scale = np.abs(exact).max(axis=1, keepdims=True) + 1e-12
@@ -290,7 +275,7 @@ def test_invariants_on_random_cases() -> None:
     for _ in range(400):
         m, rho, r, c0, e, mu = _random_case(rng)
         p = routh_impact(m, rho, r, c0, e, mu)
-        if p.status is not ImpactStatus.IMPACT:
+        if p.status is not Status.IMPACT:
             assert p.impulse.tolist() == [0.0, 0.0]
             continue
         It, In = p.impulse
@@ -359,7 +344,7 @@ def test_property_cone_energy_and_scaling(
     m: float, rho: float, rt: float, rn: float, ct: float, cn: float, e: float, mu: float
 ) -> None:
     r = routh_impact(m, rho, (rt, rn), (ct, cn), e, mu)  # certificates re-checked inside
-    if r.status is not ImpactStatus.IMPACT:
+    if r.status is not Status.IMPACT:
         assert cn >= -1e-12 * max(1.0, abs(ct))  # only a (numerically) tangential contact
         return
     It, In = r.impulse
@@ -408,13 +393,13 @@ def test_frictionless_sticking_line_stays_in_the_cone() -> None:
 
 def test_no_impact_results() -> None:
     s = routh_impact(*EX1[:3], (-1.0, 0.5), 0.5, 0.3)
-    assert s.status is ImpactStatus.SEPARATING and s.stages == () and s.energy_change == 0.0
+    assert s.status is Status.SEPARATING and s.stages == () and s.energy_change == 0.0
     g = routh_impact(1, 1, (0, -1), (0.0, 0.0), 0.5, 0.3)  # resting contact
-    assert g.status is ImpactStatus.GRAZING
+    assert g.status is Status.GRAZING
     g = routh_impact(1, 1, (0, -1), (1.0, 0.0), 0.5, 0.3)  # sliding, no coupling
-    assert g.status is ImpactStatus.GRAZING
+    assert g.status is Status.GRAZING
     np.testing.assert_array_equal(g.velocity, [1.0, 0.0])
-    assert particle_impact_naive_coulomb(1, [0, 1], 0.5, 1).status is ImpactStatus.SEPARATING
+    assert particle_impact_naive_coulomb(1, [0, 1], 0.5, 1).status is Status.SEPARATING
 
 
 def test_sliding_starts_from_zero_tangential_velocity() -> None:
@@ -456,3 +441,50 @@ def test_results_are_frozen() -> None:
     with pytest.raises(AttributeError):
         r.e = 0.0  # type: ignore[misc]
     assert r == routh_impact(*EX1, 0.5, 0.3) and hash(r) == hash(routh_impact(*EX1, 0.5, 0.3))
+
+
+# ---------------------------------------------------------------- the result protocol
+
+
+def test_results_follow_the_protocol() -> None:
+    r = routh_impact(*EX1, 0.5, 0.3)
+    assert isinstance(r, RouthImpact) and r.status is Status.IMPACT and r.holds and r.decided
+    assert isinstance(r.stats, SolverStats) and r.stats.solver == "routh"
+    assert r.stats.status == "impact" and r.stats.iterations == len(r.stages) == 3
+    assert r.stats.seconds >= 0.0
+    for res in (
+        routh_impact(*EX1[:3], (-1.0, 0.5), 0.5, 0.3),
+        routh_impact(1, 1, (0, -1), (1.0, 0.0), 0.5, 0.3),
+    ):
+        assert res.status in (Status.SEPARATING, Status.GRAZING) and res.status in POSITIVE
+        assert res.holds and res.stats.iterations == 0
+    b = body_impact(1, 1, (1, -2), (-1, -1), 0, 0.5, 0.3)
+    assert isinstance(b, BodyImpact) and b.holds and b.status is b.contact.status
+    assert b.stats is b.contact.stats
+
+
+def test_a_lying_tracer_is_caught_by_the_re_check(monkeypatch: pytest.MonkeyPatch) -> None:
+    from mechmanip.errors import CertificateError
+    from mechmanip.lcp import routh
+
+    real = routh._trace
+
+    def wrong(*args: object) -> object:
+        status, stages, inc = real(*args)  # type: ignore[arg-type]
+        m, ph, a, b, d, f = stages[-1]
+        return status, [*stages[:-1], (m, ph, a, b, d + 0.1, f)], inc  # leaves the cone
+
+    monkeypatch.setattr(routh, "_trace", wrong)
+    with pytest.raises(CertificateError):
+        routh_impact(*EX1, 0.5, 0.3)
+
+
+def test_impact_status_is_a_deprecated_alias_of_status() -> None:
+    import mechmanip.lcp
+    import mechmanip.lcp.impact_results
+    import mechmanip.lcp.routh
+
+    for module in (mechmanip.lcp, mechmanip.lcp.routh, mechmanip.lcp.impact_results):
+        with pytest.warns(DeprecationWarning, match="ImpactStatus"):
+            old = module.ImpactStatus  # type: ignore[attr-defined]
+        assert old is Status and old.IMPACT is Status.IMPACT

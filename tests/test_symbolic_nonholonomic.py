@@ -32,7 +32,7 @@ def test_unicycle_bracket_eq_2_20() -> None:
     assert lie_bracket(g1, g2, s.q) == sp.Matrix([-sp.sin(t), sp.cos(t), 0])
     assert lie_bracket(g2, g1, s.q) == sp.Matrix([sp.sin(t), -sp.cos(t), 0])
     r = frobenius_test(s.fields, s.q)
-    assert not r.holonomic and r.distribution_rank == 2 and r.closure_rank == 3
+    assert not r.holds and r.distribution_rank == 2 and r.closure_rank == 3
     assert r.witness == sp.Matrix([-sp.sin(t), sp.cos(t), 0])
     # the bracket violates the constraint: it is the sideways (parallel-parking) motion
     assert sp.simplify((s.constraints * r.witness)[0]) == -1
@@ -51,7 +51,7 @@ def test_unsteered_cart_is_holonomic() -> None:
     s = unsteered_cart()
     fields = pfaffian_vector_fields(s.constraints, s.q)
     assert len(fields) == 1
-    assert frobenius_test(fields, s.q).holonomic
+    assert frobenius_test(fields, s.q).holds
     assert accessibility_rank(fields, s.q) == 1
 
 
@@ -67,7 +67,7 @@ def test_exercise_2_10_planar_body_two_constraints_holonomic(rng: np.random.Gene
         )
         fields = pfaffian_vector_fields(W, [x, y, t])
         assert len(fields) == 1
-        assert frobenius_test(fields, [x, y, t]).holonomic
+        assert frobenius_test(fields, [x, y, t]).holds
 
 
 def test_kinematic_car_rank_4_and_word_lengths() -> None:
@@ -223,5 +223,19 @@ def test_bracket_leibniz_rule_property(cf: list[int], cg: list[int], ca: list[in
 def test_frobenius_reports_the_full_closure_rank() -> None:
     car = kinematic_car()
     r = frobenius_test(car.fields, car.q)
-    assert not r.holonomic and r.distribution_rank == 2 and r.closure_rank == 4
+    assert not r.holds and r.distribution_rank == 2 and r.closure_rank == 4
     assert r.witness_word == (0, 1)
+
+
+def test_frobenius_result_is_a_decision_and_holonomic_warns() -> None:
+    from mechmanip.results import SolverStats, Status
+
+    x, y, t = sp.symbols("x y theta")
+    r = frobenius_test([sp.Matrix([0, 0, 1]), sp.Matrix([sp.cos(t), sp.sin(t), 0])], [x, y, t])
+    assert r.status is Status.FAILS and not r.holds and r.decided
+    assert isinstance(r.stats, SolverStats) and r.stats.solver == "generic-rank"
+    assert r.stats.iterations == r.closure_rank - r.distribution_rank == 1
+    h = frobenius_test([sp.Matrix([sp.cos(t), sp.sin(t), 0])], [x, y, t])
+    assert h.status is Status.HOLDS and h.holds and h.witness is None
+    with pytest.warns(DeprecationWarning, match="holonomic"):
+        assert h.holonomic is True

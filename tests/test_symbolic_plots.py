@@ -11,11 +11,13 @@ import numpy as np
 import pytest
 
 from mechmanip.errors import ValidationError
+from mechmanip.lcp import impact_plots
+from mechmanip.lcp.routh import routh_impact
+from mechmanip.symbolic import plots
 from mechmanip.symbolic.euler import torque_free_motion
 from mechmanip.symbolic.examples import unicycle
-from mechmanip.symbolic.impact import routh_impact
 from mechmanip.symbolic.nonholonomic import bracket_motion
-from mechmanip.symbolic.plots import plot_bracket_motion, plot_impulse_space, plot_polhodes
+from mechmanip.symbolic.plots import plot_bracket_motion, plot_polhodes
 
 
 def test_bracket_motion_plot_draws_path_and_prediction() -> None:
@@ -44,9 +46,11 @@ def test_polhode_plot_is_3d_and_on_the_ellipsoid() -> None:
         plot_polhodes([])
 
 
-def test_impulse_space_plot_traces_stages() -> None:
-    res = routh_impact(1, 1, (1, -2), (-1, -1), 0.5, 0.3)
-    ax = plot_impulse_space(res, 1, 1, (1, -2), (-1, -1), 0.3)
+def test_impulse_space_plot_is_a_deprecated_alias_of_the_lcp_plot() -> None:
+    with pytest.warns(DeprecationWarning, match="plot_impulse_space"):
+        old = plots.plot_impulse_space  # type: ignore[attr-defined]
+    assert old is impact_plots.plot_impulse_space
+    ax = old(routh_impact(1, 1, (1, -2), (-1, -1), 0.5, 0.3))
     labels = [line.get_label() for line in ax.lines]
-    assert "sticking line" in labels and "compression line" in labels
+    assert "s-line" in labels and "c-line" in labels
     plt.close(ax.figure)
