@@ -14,17 +14,24 @@ import math
 import numpy as np
 
 from mechmanip.app.tour import TourExample, TourResult
+from mechmanip.body import RigidBody
 from mechmanip.contact import Contact
 from mechmanip.lcp.complementarity import all_lcp_solutions, lemke
-from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+from mechmanip.lcp.dynamics import HalfSpace, Simulator
 from mechmanip.lcp.modes import (
-    DynamicsStatus,
-    PlanarBody,
     contact_mode_arrangement,
     mode_dynamics,
     mode_wrench_cone,
 )
-from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tilt_plan
+from mechmanip.lcp.tray import (
+    allen_wrench,
+    simulate_tilt,
+    tilt_mode_map,
+    tilt_plan,
+    tray_body,
+    tray_contacts,
+)
+from mechmanip.results import Status
 from mechmanip.tolerances import TOUR_ATOL, TOUR_SOLVER_ATOL, TOUR_TIME_STEP
 
 __all__ = [
@@ -56,11 +63,11 @@ def lemke_nonunique_lcp() -> TourResult:
     q = np.array([-1.0, -1.0])
     r = lemke(m, q)
     sols = all_lcp_solutions(m, q)
-    ok = r.solved and len(sols) == 3 and any(np.allclose(r.z, s) for s in sols)
+    ok = r.holds and len(sols) == 3 and any(np.allclose(r.z, s) for s in sols)
     return TourResult(
         "LCP with M = [[1, 2], [2, 1]], q = (-1, -1)",
         "section 5.10 (LCP formulations); non-uniqueness as in Painleve's problems",
-        f"Lemke: z = ({r.z[0]:.4f}, {r.z[1]:.4f}) after {r.iterations} pivots; "
+        f"Lemke: z = ({r.z[0]:.4f}, {r.z[1]:.4f}) after {r.stats.iterations} pivots; "
         f"{len(sols)} solutions by enumeration",
         "three solutions: (1, 0), (0, 1), (1/3, 1/3)",
         ok,
@@ -76,7 +83,7 @@ def sliding_block_on_incline() -> TourResult:
     True
     """
     a, mu, t = 0.5, 0.3, 0.5
-    block = Body.planar_box(0.2, 0.1, mass=1.0)
+    block = RigidBody.planar_box(0.2, 0.1, mass=1.0)
     slope = HalfSpace([-math.sin(a), math.cos(a)], 0.0, mu=mu)
     sim = Simulator([block], [slope], h=0.005, gravity=[0.0, -G])
     sim.place(0, [0.0, 0.05 / math.cos(a), a])
@@ -101,7 +108,7 @@ def sliding_box_stopping_distance() -> TourResult:
     True
     """
     mu, v0 = 0.4, 2.0
-    box = Body.planar_box(0.2, 0.1, mass=1.0)
+    box = RigidBody.planar_box(0.2, 0.1, mass=1.0)
     sim = Simulator([box], [HalfSpace([0.0, 1.0], 0.0, mu=mu)], h=0.001, gravity=[0.0, -G])
     sim.place(0, [0.0, 0.05, 0.0], [v0, 0.0, 0.0])
     run = sim.run(0.8)
@@ -125,7 +132,7 @@ def ball_bounce_height() -> TourResult:
     True
     """
     e, h0 = 0.7, 1.0
-    ball = Body.disc(0.1, mass=1.0)
+    ball = RigidBody.disc(0.1, mass=1.0)
     sim = Simulator(
         [ball], [HalfSpace([0.0, 1.0], 0.0, restitution=e)], h=TOUR_TIME_STEP, gravity=[0, -G]
     )
@@ -142,9 +149,9 @@ def ball_bounce_height() -> TourResult:
     )
 
 
-def _rod(theta: float, mu: float) -> PlanarBody:
+def _rod(theta: float, mu: float) -> RigidBody:
     end = [-4.0 * math.cos(theta), -4.0 * math.sin(theta)]
-    return PlanarBody(1.0, 1.0, [Contact(end, [0.0, 1.0], mu=mu)])
+    return RigidBody(1.0, 1.0, contacts=[Contact(end, [0.0, 1.0], mu=mu)])
 
 
 def sliding_rod_inconsistency() -> TourResult:
@@ -162,7 +169,7 @@ def sliding_rod_inconsistency() -> TourResult:
         "section 8.8, eq. 8.127; m = I = 1, l = 4, theta = 30 deg, friction angle 75 deg",
         f"{r.status.value}: consistent modes {list(r.modes)} of candidates {list(r.candidates)}",
         "no contact mode works (inconsistent)",
-        r.status is DynamicsStatus.INCONSISTENT,
+        r.status is Status.INCONSISTENT,
     )
 
 
@@ -178,7 +185,7 @@ def standing_rod_indeterminacy() -> TourResult:
     r = mode_dynamics(_rod(t, mu), [-G, 0.0, 0.0])
     fn = G * 16.0 * math.sin(t) * math.cos(t) / (1.0 + 16.0)  # g m^2 l^2 sin cos / (I + m l^2)
     fixed = [s for s in r.solutions if s.mode == "f"]
-    ok = r.status is DynamicsStatus.INDETERMINATE and r.modes == ("f", "l") and bool(fixed)
+    ok = r.status is Status.INDETERMINATE and r.modes == ("f", "l") and bool(fixed)
     ok = ok and abs(float(fixed[0].forces[0, 1]) - fn) < TOUR_ATOL * fn
     return TourResult(
         "standing rod: frictional indeterminacy",
@@ -205,7 +212,7 @@ def allen_wrench_contact_modes() -> TourResult:
     >>> allen_wrench_contact_modes().agrees
     True
     """
-    arr = contact_mode_arrangement(allen_wrench().contacts("corner"))
+    arr = contact_mode_arrangement(tray_contacts(allen_wrench(), "corner"))
     return TourResult(
         "allen wrench in the corner: kinematically feasible contact modes",
         "section 8.10, figure 8.8 (contacts numbered counter-clockwise from the left wall's top)",
@@ -224,7 +231,7 @@ def rsrs_not_by_tilting() -> TourResult:
     True
     """
     w = allen_wrench()
-    cone = mode_wrench_cone(w.planar_body("corner"), "rsrs")
+    cone = mode_wrench_cone(tray_body(w, "corner"), "rsrs")
     moments = cone.about_com()[:, 2]
     tilt = tilt_mode_map(w, "corner").modes
     ok = cone.generators.shape[0] == 3 and bool(np.all(moments > 0)) and "rsrs" not in tilt
