@@ -5,9 +5,12 @@ The main entry points, importable from here or from their modules:
 * :func:`form_closure`, :func:`force_closure`, :func:`force_closure_batch`
   (:mod:`mechmanip.convex.closure`);
 * :func:`equilibrium` (:mod:`mechmanip.convex.static_equilibrium`);
-* :func:`cone_contains`, :func:`cone_is_full_space` (:mod:`mechmanip.convex.cones`),
-  :func:`cone_faces`, :func:`cone_edges`, :func:`supplementary_cone`,
-  :func:`twist_cone` (:mod:`mechmanip.convex.duality`);
+* the cone value :class:`PolyhedralCone` (:mod:`mechmanip.convex.polyhedral`),
+  taken by :func:`cone_contains`, :func:`cone_is_full_space`
+  (:mod:`mechmanip.convex.cones`), :func:`cone_faces`, :func:`cone_edges`,
+  :func:`supplementary_cone` (:mod:`mechmanip.convex.cone_duality`) and
+  :func:`twist_cone` (:mod:`mechmanip.convex.twist_cones`; all four also from
+  :mod:`mechmanip.convex.duality`);
 * :func:`ferrari_canny` (:mod:`mechmanip.convex.quality`);
 * :func:`grasp_synthesis`, :func:`closure_exists_on_polygon`
   (:mod:`mechmanip.convex.synthesis`);
@@ -20,8 +23,17 @@ The main entry points, importable from here or from their modules:
 * pushing: :func:`voting_theorem`, :func:`stable_pushing_region`,
   :func:`minimum_power_motion`, :func:`simulate_pushing`
   (:mod:`mechmanip.convex.pushing`; plots in :mod:`mechmanip.convex.plots`);
-* peg-in-hole wedging and jamming: :func:`peg_in_hole`, :func:`analyse_peg`,
-  :class:`PegStatus` (:mod:`mechmanip.convex.assembly`).
+* peg-in-hole wedging and jamming: :func:`peg_in_hole`, :func:`analyse_peg`
+  (:mod:`mechmanip.convex.assembly`).
+
+Every decision returns a result of the one protocol (:mod:`mechmanip.results`):
+``status`` is a :class:`~mechmanip.results.Status` (``Status.CLOSURE is
+Status.HOLDS``; the peg's ``WEDGED``, ``JAMMED`` and ``FREE`` are members
+too), ``holds`` is the decision, ``stats`` the solver's report, and the proof
+has its canonical name (``multipliers``, ``contact_forces``, ``escape_twist``,
+``separating_vector``). The old status enums (``ClosureStatus``,
+``EquilibriumStatus``, ``QualityStatus``, ``SynthesisStatus``,
+``ExistenceStatus``, ``PegStatus``) are deprecated aliases of ``Status``.
 
 Examples
 --------
@@ -29,15 +41,18 @@ Examples
 >>> from mechmanip.convex.examples import square_fingers
 >>> form_closure(square_fingers()).holds
 True
+>>> from mechmanip.convex import equilibrium
+>>> callable(equilibrium)
+True
 """
 
 from __future__ import annotations
 
 from mechmanip._deprecation import install_moved_modules, module_getattr
-from mechmanip.convex.assembly import PegStatus, analyse_peg, peg_in_hole
+from mechmanip.convex.assembly import analyse_peg, peg_in_hole
 from mechmanip.convex.closure import force_closure, force_closure_batch, form_closure
+from mechmanip.convex.cone_duality import cone_edges, cone_faces, supplementary_cone
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
-from mechmanip.convex.duality import cone_edges, cone_faces, supplementary_cone, twist_cone
 from mechmanip.convex.limit_surface import (
     center_of_friction,
     fit_ellipsoid,
@@ -48,6 +63,7 @@ from mechmanip.convex.limit_surface import (
     twist_from_load,
 )
 from mechmanip.convex.modeling import closure_problem, equilibrium_problem
+from mechmanip.convex.polyhedral import PolyhedralCone
 from mechmanip.convex.pushing import (
     minimum_power_motion,
     simulate_pushing,
@@ -57,9 +73,10 @@ from mechmanip.convex.pushing import (
 from mechmanip.convex.quality import ferrari_canny
 from mechmanip.convex.static_equilibrium import equilibrium
 from mechmanip.convex.synthesis import closure_exists_on_polygon, grasp_synthesis
+from mechmanip.convex.twist_cones import twist_cone
 
 __all__ = [
-    "PegStatus",
+    "PolyhedralCone",
     "analyse_peg",
     "center_of_friction",
     "closure_exists_on_polygon",
@@ -99,6 +116,7 @@ install_moved_modules("mechmanip.convex")
 __getattr__ = module_getattr(
     "mechmanip.convex",
     {
+        "PegStatus": ("mechmanip.results", "Status"),
         "plan_stable_pushes": ("mechmanip.planning.push_planning", "plan_stable_pushes"),
         "stable_push_actions": ("mechmanip.planning.push_planning", "stable_push_actions"),
     },

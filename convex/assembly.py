@@ -44,18 +44,21 @@ Examples
 
 from __future__ import annotations
 
-import enum
 import math
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
+from mechmanip._deprecation import module_getattr
 from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
-from mechmanip.convex.closure import ClosureResult, force_closure
+from mechmanip.convex.closure import force_closure
 from mechmanip.convex.cones import ConeMembership, cone_contains
+from mechmanip.convex.statics_results import ClosureResult
 from mechmanip.errors import ValidationError
+from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.tolerances import GEOMETRY_ATOL
 from mechmanip.typing import ArrayLike, BoolArray, FloatArray
 from mechmanip.validation import as_finite_array, as_friction, as_positive, as_vector, frozen_copy
@@ -64,7 +67,6 @@ __all__ = [
     "JammingStrip",
     "PegAnalysis",
     "PegInHole",
-    "PegStatus",
     "analyse_peg",
     "compliance_centre_jams",
     "jamming_strip",
@@ -215,21 +217,23 @@ def nguyen_wedged(peg: PegInHole) -> bool:
     return peg.depth < peg.mu * peg.peg_width and h < peg.mu * peg.hole_width
 
 
-class PegStatus(enum.Enum):
-    """Outcome for a peg under an applied wrench."""
-
-    WEDGED = "wedged"  # force closure: every wrench is balanced
-    JAMMED = "jammed"  # this wrench is balanced by the contacts
-    FREE = "free"  # the contacts cannot balance it
+# PegStatus (WEDGED, JAMMED, FREE) is now the one vocabulary mechmanip.results.Status,
+# whose members of those names are the same; the old name stays for one release and warns.
+__getattr__ = module_getattr(
+    "mechmanip.convex.assembly", {"PegStatus": ("mechmanip.results", "Status")}
+)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class PegAnalysis(ArrayValue):
+class PegAnalysis(ArrayValue, Decision):
     """Wedging and jamming of a two-point peg under an applied wrench, with proofs.
 
     Attributes
     ----------
-    status : PegStatus
+    status : Status
+        ``WEDGED`` (force closure: every wrench is balanced), ``JAMMED`` (this
+        wrench is balanced by the contacts), both with :attr:`holds` true (the
+        contacts hold the peg), or ``FREE`` (they cannot balance it).
     wedged : bool
         Force closure of the contacts.
     jammed : bool
@@ -241,6 +245,9 @@ class PegAnalysis(ArrayValue):
         separating twist-like direction when the peg moves).
     contact_forces : numpy.ndarray, shape (2, 2) or None
         Balancing forces at the two contacts when jammed (exercise 7.18).
+    stats : SolverStats
+        ``"nnls"`` (the closure and membership decisions) and the wall time;
+        ``attempts`` lists an LP fallback of the membership test.
 
     Examples
     --------
@@ -249,12 +256,13 @@ class PegAnalysis(ArrayValue):
     'FREE'
     """
 
-    status: PegStatus
+    status: Status
     wedged: bool
     jammed: bool
     closure: ClosureResult
     balance: ConeMembership
     contact_forces: FloatArray | None
+    stats: SolverStats
 
     def __post_init__(self) -> None:
         self._freeze_arrays()
@@ -289,6 +297,7 @@ def analyse_peg(peg: PegInHole | Sequence[Contact], wrench: ArrayLike) -> PegAna
     >>> analyse_peg(peg, [*f, top[0] * f[1] - top[1] * f[0]]).status.name
     'JAMMED'
     """
+    start = time.perf_counter()
     items = _contacts(peg)
     w = as_vector(wrench, 3, name="wrench")
     closure = force_closure(items)
@@ -305,12 +314,17 @@ def analyse_peg(peg: PegInHole | Sequence[Contact], wrench: ArrayLike) -> PegAna
             k += gens.shape[0]
         forces = frozen_copy(np.array(per))
     if closure.holds:
-        status = PegStatus.WEDGED
+        status = Status.WEDGED
     elif balance.holds:
-        status = PegStatus.JAMMED
+        status = Status.JAMMED
     else:
-        status = PegStatus.FREE
-    return PegAnalysis(status, closure.holds, balance.holds, closure, balance, forces)
+        status = Status.FREE
+    b = balance.stats
+    stats = SolverStats(
+        b.solver, b.status, b.iterations, time.perf_counter() - start, b.attempts,
+        b.inaccurate or closure.stats.inaccurate,
+    )  # fmt: skip
+    return PegAnalysis(status, closure.holds, balance.holds, closure, balance, forces, stats)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -389,7 +403,7 @@ def _line_intersection(p: FloatArray, u: FloatArray, q: FloatArray, v: FloatArra
 
 
 def jamming_strip(
-    peg: PegInHole | Sequence[Contact], direction: ArrayLike, *, atol: float = 1e-12
+    peg: PegInHole | Sequence[Contact], direction: ArrayLike, *, atol: float = GEOMETRY_ATOL
 ) -> JammingStrip:
     """The strip of balanced lines of action for an applied force of given direction (7.5).
 
@@ -567,7 +581,7 @@ def compliance_centre_jams(
 
 
 def rcc_axis_interval(
-    peg: PegInHole, direction: ArrayLike, *, atol: float = 1e-12
+    peg: PegInHole, direction: ArrayLike, *, atol: float = GEOMETRY_ATOL
 ) -> tuple[float, float]:
     """Stretch ``[s_low, s_high]`` of the axis (``tip + s axis``) where a compliance centre jams.
 

@@ -40,25 +40,31 @@ True
 
 from __future__ import annotations
 
-import enum
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
-from mechmanip._values import ArrayValue
+from mechmanip._deprecation import module_getattr
 from mechmanip.contact import Contact, stacked_wrench_matrix, validate_contacts
-from mechmanip.convex.cones import CERTIFICATE_ATOL, _full_space
+from mechmanip.convex.cones import full_space_test
+from mechmanip.convex.statics_results import ClosureResult, cone_blocks, scale_moments
 from mechmanip.errors import CertificateError, ValidationError
+from mechmanip.results import SolverStats, Status
 from mechmanip.screws import power_covector
-from mechmanip.tolerances import INTERIOR_POINT_ATOL, RANK_RTOL, UNIT_ATOL
+from mechmanip.tolerances import (
+    CERTIFICATE_ATOL,
+    INTERIOR_POINT_ATOL,
+    PYRAMID_EDGES,
+    RANK_RTOL,
+    SCALE_FLOOR,
+    UNIT_ATOL,
+)
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_edge_count, as_finite_array, as_positive, frozen_copy
 
 __all__ = [
     "ClosureResult",
-    "ClosureStatus",
     "force_closure",
     "force_closure_batch",
     "force_closure_planar_batch",
@@ -66,78 +72,19 @@ __all__ = [
 ]
 
 
-class ClosureStatus(enum.Enum):
-    """Outcome of a closure test."""
-
-    CLOSURE = "closure"
-    NOT_CLOSURE = "not_closure"
-
-
-@dataclass(frozen=True, slots=True, eq=False)
-class ClosureResult(ArrayValue):
-    """A closure decision with its proof.
-
-    Attributes
-    ----------
-    status : ClosureStatus
-    margin : float
-        Positive when closure holds, negative when not (see
-        :class:`~mechmanip.convex.cones.FullSpaceTest`; for exact cones, the
-        smallest relative depth of a contact force inside its cone).
-    wrenches : numpy.ndarray, shape (d, K)
-        The generator columns ``W`` used (pyramid) or the cone bases ``B``
-        stacked side by side (exact cones).
-    owner : numpy.ndarray of int, shape (K,)
-        Contact index of each column.
-    multipliers : numpy.ndarray or None
-        Closure: strictly positive ``k`` (pyramid) or forces ``y`` strictly
-        inside their cones (exact), with ``W k = 0``, scaled to ``sum = 1``.
-    escape_twist : numpy.ndarray or None
-        No closure: a unit twist ``t`` (``(vx, vy, omega)`` planar, ``(omega, v0)``
-        spatial) on which every contact wrench does non-negative power,
-        ``W^T power_covector(t) >= 0``: a motion no contact can resist.
-    rank : int
-        Rank of ``W``.
-    solver : str
-        ``"nnls"`` (pyramid) or ``"clarabel"`` / ``"cvxpy"`` (exact).
-    seconds : float
-        Wall time of the decision.
-
-    Examples
-    --------
-    >>> from mechmanip import Contact
-    >>> r = form_closure([Contact.frictionless([0, 0], [0, 1])])
-    >>> r.status, r.holds
-    (<ClosureStatus.NOT_CLOSURE: 'not_closure'>, False)
-    """
-
-    status: ClosureStatus
-    margin: float
-    wrenches: FloatArray
-    owner: IntArray
-    multipliers: FloatArray | None
-    escape_twist: FloatArray | None
-    rank: int
-    solver: str
-    seconds: float
-
-    def __post_init__(self) -> None:
-        for array in (self.wrenches, self.owner, self.multipliers, self.escape_twist):
-            if array is not None:
-                array.setflags(write=False)
-
-    @property
-    def holds(self) -> bool:
-        """Whether closure holds."""
-        return self.status is ClosureStatus.CLOSURE
+# ClosureStatus is now the one vocabulary mechmanip.results.Status (CLOSURE is HOLDS,
+# NOT_CLOSURE is FAILS); the old name stays for one release and warns.
+__getattr__ = module_getattr(
+    "mechmanip.convex.closure", {"ClosureStatus": ("mechmanip.results", "Status")}
+)
 
 
-def _scaled(w: FloatArray, torque_scale: float) -> FloatArray:
-    """Divide the moment rows of a (d, K) wrench matrix by a characteristic length."""
-    out = w.copy()
-    moments = slice(2, 3) if w.shape[0] == 3 else slice(3, 6)
-    out[moments] /= torque_scale
-    return out
+def _elapsed(stats: SolverStats, start: float) -> SolverStats:
+    """``stats`` with the wall time of the whole decision."""
+    return SolverStats(
+        stats.solver, stats.status, stats.iterations, time.perf_counter() - start,
+        stats.attempts, stats.inaccurate,
+    )  # fmt: skip
 
 
 def _pyramid_closure(
@@ -153,28 +100,22 @@ def _pyramid_closure(
     as_edge_count(edges)
     w, owner = stacked_wrench_matrix(contacts, int(edges), bool(inscribed))
     if torque_scale != 1.0:
-        w = _scaled(w, torque_scale)
-    test = _full_space(w.T, atol=atol, rtol=rtol, start=start)
-    status = ClosureStatus.CLOSURE if test.holds else ClosureStatus.NOT_CLOSURE
+        w = scale_moments(w, torque_scale)
+    test = full_space_test(w.T, atol=atol, rtol=rtol, start=start)
     w.setflags(write=False)  # freshly built here: freeze in place instead of copying
-    escape = test.escape
+    escape = test.separating_vector
     if escape is not None and escape.shape[0] == 6:
         escape = frozen_copy(power_covector(escape))
     return ClosureResult(
-        status,
+        test.status,
         test.margin,
         w,
         owner,
         test.multipliers,
         escape,
         test.rank,
-        "nnls",
-        time.perf_counter() - start,
+        _elapsed(test.stats, start),
     )
-
-
-def _cone_blocks(contacts: list[Contact], torque_scale: float) -> list[FloatArray]:
-    return [_scaled(np.array(c.friction_cone().basis), torque_scale) for c in contacts]
 
 
 def _check_cone_closure(
@@ -219,7 +160,7 @@ def _clarabel_cone_closure(
 ) -> ClosureResult:
     from mechmanip.convex.socp import project_onto_cone_sum
 
-    blocks = _cone_blocks(contacts, torque_scale)
+    blocks = cone_blocks(contacts, torque_scale)
     b_all = np.hstack(blocks)
     d, _ = b_all.shape
     owner = np.concatenate([np.full(b.shape[1], i, dtype=np.int64) for i, b in enumerate(blocks)])
@@ -227,36 +168,42 @@ def _clarabel_cone_closure(
     rank = int(np.sum(sv > rtol * float(sv[0])))
 
     def result(
-        status: ClosureStatus, margin: float, k: FloatArray | None, t: FloatArray | None
+        status: Status,
+        margin: float,
+        k: FloatArray | None,
+        t: FloatArray | None,
+        stats: SolverStats,
     ) -> ClosureResult:
         twist = None if t is None else frozen_copy(power_covector(t))
         multipliers = None if k is None else frozen_copy(k)
         return ClosureResult(
-            status, margin, frozen_copy(b_all), owner, multipliers, twist, rank, "clarabel",
-            time.perf_counter() - start,
+            status, margin, frozen_copy(b_all), owner, multipliers, twist, rank,
+            _elapsed(stats, start),
         )  # fmt: skip
 
     if rank < d:
         _, _, vt = np.linalg.svd(b_all.T)
         t = _check_cone_escape(blocks, vt[-1] if vt.shape[0] == d else np.eye(d)[0], atol)
         # a null twist has zero power against every contact: t and -t both escape
-        return result(ClosureStatus.NOT_CLOSURE, -1.0, None, t)
+        return result(Status.FAILS, -1.0, None, t, SolverStats("closed-form", "rank-deficient"))
     axes = np.column_stack([b[:, 0] for b in blocks]).sum(axis=1)
     proj = project_onto_cone_sum(blocks, -axes)
-    scale = max(float(np.abs(b_all).max()), 1e-300)
+    scale = max(float(np.abs(b_all).max()), SCALE_FLOOR)
+    # an answer Clarabel flags as inaccurate is re-checked exactly as a clean one: a
+    # failed check raises CertificateError, never returns an answer
     if proj.distance <= atol * scale * len(blocks):
         k, depth = _check_cone_closure(blocks, np.array(proj.forces), atol)
-        return result(ClosureStatus.CLOSURE, depth, k, None)
+        return result(Status.HOLDS, depth, k, None, proj.stats)
     t = _check_cone_escape(blocks, np.array(proj.separating), atol)
-    margin = -proj.distance / max(float(np.linalg.norm(axes)), 1e-300)
-    return result(ClosureStatus.NOT_CLOSURE, margin, None, t)
+    margin = -proj.distance / max(float(np.linalg.norm(axes)), SCALE_FLOOR)
+    return result(Status.FAILS, margin, None, t, proj.stats)
 
 
 def force_closure(
     contacts: Sequence[Contact],
     *,
     friction: str = "pyramid",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
     torque_scale: float = 1.0,
     atol: float = CERTIFICATE_ATOL,
@@ -274,7 +221,8 @@ def force_closure(
         Linearised friction cones (exact in the plane) or exact second-order
         cones (solved with Clarabel).
     edges : int
-        Pyramid edges per spatial Coulomb contact.
+        Pyramid edges per spatial Coulomb contact (default
+        :data:`mechmanip.tolerances.PYRAMID_EDGES`).
     inscribed : bool
         Inscribed (conservative) or circumscribed pyramids.
     torque_scale : float
@@ -529,7 +477,7 @@ def force_closure_batch(
     normals: ArrayLike,
     mu: ArrayLike | float = 0.0,
     *,
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
@@ -577,8 +525,8 @@ def force_closure_batch(
     holds = np.empty(bsz, dtype=bool)
     escape = np.zeros((bsz, 6))
     for b in range(bsz):
-        test = _full_space(g_all[b], atol=atol, rtol=rtol, start=0.0)
+        test = full_space_test(g_all[b], atol=atol, rtol=rtol, start=0.0)
         holds[b] = test.holds
-        if test.escape is not None:
-            escape[b] = power_covector(test.escape)
+        if test.separating_vector is not None:
+            escape[b] = power_covector(test.separating_vector)
     return holds, escape

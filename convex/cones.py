@@ -24,12 +24,18 @@ Examples
 True
 >>> cone_contains(square[:2], [1.0, 2.0]).multipliers
 array([1., 2.])
+
+Both take a :class:`~mechmanip.convex.polyhedral.PolyhedralCone` as well as
+the rows of ``G``, and return a :class:`~mechmanip.results.Decision` (``holds``,
+``status``, ``stats``) with its proof under the canonical certificate names
+(``multipliers``, ``separating_vector``).
 """
 
 from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,8 +43,17 @@ from scipy.optimize import nnls as _scipy_nnls
 
 from mechmanip._values import ArrayValue
 from mechmanip.convex.nnls import nnls_checked, reference_nnls
+from mechmanip.convex.polyhedral import PolyhedralCone
 from mechmanip.errors import CertificateError, SolverError, ValidationError
-from mechmanip.tolerances import RANK_RTOL
+from mechmanip.results import Decision, SolverStats, Status
+from mechmanip.solvers import LPSolution, solve_lp
+from mechmanip.tolerances import (
+    CERTIFICATE_ATOL,
+    GRAM_RANK_RTOL,
+    HIGHS_FEASIBILITY_ATOL,
+    RANK_RTOL,
+    SCALE_FLOOR,
+)
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_vector, frozen_copy
 
@@ -48,26 +63,41 @@ __all__ = [
     "FullSpaceTest",
     "cone_contains",
     "cone_is_full_space",
+    "full_space_test",
     "generator_matrix",
 ]
 
-#: Default tolerance of decisions and certificate checks, relative to the
-#: scale of the data (the largest generator norm).
-CERTIFICATE_ATOL: float = 1e-9
-
 # HiGHS's default feasibility tolerances (1e-7) are looser than the certificate checks;
 # near-degenerate cones (two nearly parallel generators) need the LPs solved tighter.
-_HIGHS_TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+_HIGHS_TIGHT = {
+    "primal_feasibility_tolerance": HIGHS_FEASIBILITY_ATOL,
+    "dual_feasibility_tolerance": HIGHS_FEASIBILITY_ATOL,
+}
 
 
-def generator_matrix(generators: ArrayLike, *, name: str = "generators") -> FloatArray:
+def generator_matrix(
+    generators: ArrayLike | PolyhedralCone, *, name: str = "generators"
+) -> FloatArray:
     """Validate cone generators as a finite ``(k, d)`` array with ``k >= 1``, ``d >= 1``.
+
+    A :class:`~mechmanip.convex.polyhedral.PolyhedralCone` gives its generators
+    (it must have them: :func:`mechmanip.convex.duality.cone_edges` finds the
+    generators of a cone given by its faces).
 
     Examples
     --------
     >>> generator_matrix([[1, 0], [0, 1]]).shape
     (2, 2)
+    >>> generator_matrix(PolyhedralCone.from_generators([[1.0, 2.0]]))
+    array([[1., 2.]])
     """
+    if isinstance(generators, PolyhedralCone):
+        if generators.generators is None:
+            raise ValidationError(
+                "Expected a cone with generators, got one given by face normals only "
+                "(cone_edges(cone).cone has both)"
+            )
+        generators = generators.generators
     g = as_finite_array(generators, name=name, shape=(None, None))
     if g.shape[0] == 0 or g.shape[1] == 0:
         raise ValidationError(
@@ -77,44 +107,62 @@ def generator_matrix(generators: ArrayLike, *, name: str = "generators") -> Floa
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class ConeMembership(ArrayValue):
+class ConeMembership(ArrayValue, Decision):
     """Whether ``v`` is in ``pos(G)``, with the proof.
 
     Attributes
     ----------
-    holds : bool
-        ``v`` is in the cone.
+    status : Status
+        ``HOLDS`` (``v`` is in the cone) or ``FAILS``; :attr:`holds` is the decision.
     multipliers : numpy.ndarray, shape (k,)
-        Non-negative ``x`` minimising ``|G^T x - v|`` (``G^T x = v`` when ``holds``).
-    separating : numpy.ndarray, shape (d,) or None
-        When ``v`` is outside: ``s`` with ``G s <= 0`` and ``s . v > 0``.
+        Non-negative ``x`` minimising ``|G^T x - v|`` (``G^T x = v`` when it holds).
+    separating_vector : numpy.ndarray, shape (d,) or None
+        When ``v`` is outside: a unit ``y`` with ``G y >= 0`` and ``y . v < 0``
+        (Farkas's lemma; :data:`mechmanip.results.CERTIFICATE_NAMES`).
     residual : float
         ``|G^T x - v|``.
+    stats : SolverStats
+        ``"nnls"`` (SciPy's NNLS, KKT-checked, with a BVLS fallback) or
+        ``"highs"`` when the LP fallback answered (``attempts`` then lists both).
 
     Examples
     --------
     >>> m = cone_contains([[1.0, 0.0]], [-1.0, 0.0])
-    >>> m.holds, m.separating
-    (False, array([-1.,  0.]))
+    >>> m.holds, m.separating_vector
+    (False, array([1., 0.]))
     """
 
-    holds: bool
+    status: Status
     multipliers: FloatArray
-    separating: FloatArray | None
+    separating_vector: FloatArray | None
     residual: float
+    stats: SolverStats
+
+    @property
+    def separating(self) -> FloatArray | None:
+        """Deprecated: ``-separating_vector`` (``G s <= 0``, ``s . v > 0``), the old sign."""
+        warnings.warn(
+            "ConeMembership.separating is deprecated; use .separating_vector, which has "
+            "the opposite sign (G y >= 0, y . v < 0); the old name goes in the next release",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        y = self.separating_vector
+        return None if y is None else frozen_copy(-y + 0.0)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class FullSpaceTest(ArrayValue):
+class FullSpaceTest(ArrayValue, Decision):
     """Whether ``pos(G) = R^d`` (theorem 5.5), with the proof.
 
     Attributes
     ----------
-    holds : bool
+    status : Status
+        ``HOLDS`` (the generators positively span ``R^d``) or ``FAILS``.
     multipliers : numpy.ndarray or None
-        When ``holds``: strictly positive ``k`` with ``G^T k = 0``, scaled to
+        When it holds: strictly positive ``k`` with ``G^T k = 0``, scaled to
         ``sum(k) = 1``.
-    escape : numpy.ndarray or None
+    separating_vector : numpy.ndarray or None
         When not: a unit ``t`` with ``G t >= 0`` (no generator has a negative
         component along ``t``, so ``-t`` is not in the cone).
     margin : float
@@ -123,19 +171,45 @@ class FullSpaceTest(ArrayValue):
         (``-1`` when the rank is short or there are at most ``d`` generators).
     rank : int
         Numerical rank of ``G``.
+    stats : SolverStats
+        ``"nnls"``, ``"bvls"`` (the reference solver, after a failed NNLS
+        certificate), ``"highs"`` (the LP fallback near the boundary) or
+        ``"closed-form"`` (at most ``d`` generators).
 
     Examples
     --------
-    >>> cone_is_full_space([[1.0, 0.0], [0.0, 1.0]]).escape
+    >>> cone_is_full_space([[1.0, 0.0], [0.0, 1.0]]).separating_vector
     array([0.70710678, 0.70710678])
     """
 
-    holds: bool
+    status: Status
     multipliers: FloatArray | None
-    escape: FloatArray | None
+    separating_vector: FloatArray | None
     margin: float
     rank: int
-    seconds: float
+    stats: SolverStats
+
+    @property
+    def escape(self) -> FloatArray | None:
+        """Deprecated name of :attr:`separating_vector`."""
+        warnings.warn(
+            "FullSpaceTest.escape is deprecated; use .separating_vector "
+            "(the old name goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self.separating_vector
+
+    @property
+    def seconds(self) -> float:
+        """Deprecated: ``stats.seconds``."""
+        warnings.warn(
+            "FullSpaceTest.seconds is deprecated; use .stats.seconds "
+            "(the old name goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self.stats.seconds
 
 
 def _scale(g: FloatArray) -> float:
@@ -143,15 +217,26 @@ def _scale(g: FloatArray) -> float:
     return s if s > 0.0 else 1.0
 
 
+def _nnls_stats(start: float, solver: str = "nnls", attempts: tuple[str, ...] = ()) -> SolverStats:
+    return SolverStats(solver, "solved", 0, time.perf_counter() - start, attempts)
+
+
+def _lp_stats(sol: LPSolution, start: float, attempts: tuple[str, ...]) -> SolverStats:
+    s = sol.stats
+    return SolverStats(
+        "highs", s.status, s.iterations, time.perf_counter() - start, attempts, s.inaccurate
+    )
+
+
 def cone_contains(
-    generators: ArrayLike, v: ArrayLike, *, atol: float = CERTIFICATE_ATOL
+    generators: ArrayLike | PolyhedralCone, v: ArrayLike, *, atol: float = CERTIFICATE_ATOL
 ) -> ConeMembership:
-    """Decide ``v in pos(G)`` and return the multipliers or a separating direction.
+    """Decide ``v in pos(G)`` and return the multipliers or a separating vector.
 
     Parameters
     ----------
-    generators : array_like, shape (k, d)
-        Rows are the cone's generators.
+    generators : array_like, shape (k, d), or PolyhedralCone
+        Rows are the cone's generators (a cone value must have generators).
     v : array_like, shape (d,)
     atol : float
         Membership holds when the residual is at most ``atol`` times
@@ -164,70 +249,77 @@ def cone_contains(
     Raises
     ------
     CertificateError
-        If the separating direction fails its NumPy re-check.
+        If the separating vector fails its NumPy re-check.
+    SolverError
+        If HiGHS fails on the LP fallback.
 
     Examples
     --------
     >>> cone_contains([[1.0, 0.0], [1.0, 1.0]], [2.0, 1.0]).holds
     True
     """
+    start = time.perf_counter()
     g = generator_matrix(generators)
     target = as_vector(v, g.shape[1], name="v")
     scale = max(_scale(g), float(np.linalg.norm(target)))
     try:
         x = nnls_checked(g.T, target)
     except SolverError:
-        return _contains_lp(g, target, atol * scale)
+        return _contains_lp(g, target, atol * scale, start)
     r = g.T @ x - target
     res = float(np.linalg.norm(r))
     if res <= atol * scale:
-        return ConeMembership(True, frozen_copy(x), None, res)
-    s = -r / res + 0.0
-    if np.any(g @ s > atol * scale) or float(s @ target) <= 0.0:
-        return _contains_lp(g, target, atol * scale)
-    return ConeMembership(False, frozen_copy(x), frozen_copy(s), res)
+        return ConeMembership(Status.HOLDS, frozen_copy(x), None, res, _nnls_stats(start))
+    y = r / res + 0.0  # G y >= 0 and y . v = -|r|^2 / |r| < 0 at a KKT point
+    if np.any(g @ y < -atol * scale) or float(y @ target) >= 0.0:
+        return _contains_lp(g, target, atol * scale, start)
+    return ConeMembership(Status.FAILS, frozen_copy(x), frozen_copy(y), res, _nnls_stats(start))
 
 
-def _contains_lp(g: FloatArray, target: FloatArray, tol: float) -> ConeMembership:
+def _contains_lp(g: FloatArray, target: FloatArray, tol: float, start: float) -> ConeMembership:
     """Membership by LP (HiGHS) when NNLS gives no checkable answer: the separation LP
-    ``max s . v : G s <= 0, |s|_inf <= 1`` has optimum 0 exactly when ``v`` is in the cone."""
-    from scipy.optimize import linprog
-
+    ``min y . v : G y >= 0, |y|_inf <= 1`` has optimum 0 exactly when ``v`` is in the cone."""
     k, d = g.shape
-    sep = linprog(
-        -target, A_ub=g, b_ub=np.zeros(k), bounds=[(-1.0, 1.0)] * d, method="highs",
+    sep = solve_lp(
+        target, a_ub=-g, b_ub=np.zeros(k), bounds=[(-1.0, 1.0)] * d, options=_HIGHS_TIGHT
+    )
+    if sep.status is not Status.OPTIMAL or sep.x is None:
+        raise SolverError(
+            f"cone membership: HiGHS failed on the separation LP ({sep.stats.status})"
+        )
+    y = sep.x
+    if -sep.objective > tol and np.any(y):
+        y = y / float(np.linalg.norm(y)) + 0.0
+        if float((g @ y).min()) < -tol * math.sqrt(d) or float(y @ target) >= 0.0:
+            raise CertificateError("cone membership: the separating vector failed its check")
+        stats = _lp_stats(sep, start, ("nnls", "highs"))
+        return ConeMembership(Status.FAILS, np.zeros(k), frozen_copy(y), math.nan, stats)
+    cost = np.concatenate([np.zeros(k), np.ones(2 * d)])
+    fit = solve_lp(
+        cost, a_eq=np.hstack([g.T, np.eye(d), -np.eye(d)]), b_eq=target, bounds=(0.0, None),
         options=_HIGHS_TIGHT,
     )  # fmt: skip
-    if sep.status != 0:
-        raise SolverError(f"cone membership: HiGHS failed on the separation LP ({sep.message})")
-    s = np.asarray(sep.x, dtype=np.float64)
-    if -float(sep.fun) > tol and np.any(s):
-        s = s / float(np.linalg.norm(s)) + 0.0
-        if float((g @ s).max()) > tol * math.sqrt(d) or float(s @ target) <= 0.0:
-            raise CertificateError("cone membership: the separating direction failed its check")
-        return ConeMembership(False, np.zeros(k), frozen_copy(s), math.nan)
-    cost = np.concatenate([np.zeros(k), np.ones(2 * d)])
-    fit = linprog(
-        cost, A_eq=np.hstack([g.T, np.eye(d), -np.eye(d)]), b_eq=target, bounds=(0.0, None),
-        method="highs", options=_HIGHS_TIGHT,
-    )  # fmt: skip
-    if fit.status != 0:
-        raise SolverError(f"cone membership: HiGHS failed on the fitting LP ({fit.message})")
+    if fit.status is not Status.OPTIMAL or fit.x is None:
+        raise SolverError(f"cone membership: HiGHS failed on the fitting LP ({fit.stats.status})")
     x = np.asarray(fit.x[:k], dtype=np.float64)
     res = float(np.linalg.norm(g.T @ x - target))
     if res > 10.0 * tol:
         raise CertificateError(f"cone membership: the LP multipliers leave a residual {res:.3g}")
-    return ConeMembership(True, frozen_copy(x), None, res)
+    stats = _lp_stats(fit, start, ("nnls", "highs"))
+    return ConeMembership(Status.HOLDS, frozen_copy(x), None, res, stats)
 
 
 def cone_is_full_space(
-    generators: ArrayLike, *, atol: float = CERTIFICATE_ATOL, rtol: float = RANK_RTOL
+    generators: ArrayLike | PolyhedralCone,
+    *,
+    atol: float = CERTIFICATE_ATOL,
+    rtol: float = RANK_RTOL,
 ) -> FullSpaceTest:
     """Decide ``pos(G) = R^d`` (theorem 5.5) with a certificate either way.
 
     Parameters
     ----------
-    generators : array_like, shape (k, d)
+    generators : array_like, shape (k, d), or PolyhedralCone
     atol : float
         Tolerance of the membership residual and of the certificate checks,
         relative to the largest generator norm.
@@ -256,20 +348,21 @@ def cone_is_full_space(
     """
     start = time.perf_counter()
     g = generator_matrix(generators)
-    return _full_space(g, atol=atol, rtol=rtol, start=start)
+    return full_space_test(g, atol=atol, rtol=rtol, start=start)
 
 
 def _rank(g: FloatArray, rtol: float) -> int:
     """Numerical rank of ``g`` (rows are generators) at relative tolerance ``rtol``.
 
     Fast path: ``det(G^T G) / trace(G^T G)^d`` bounds ``(s_min / s_max)^2`` from
-    below, so a value above ``max(rtol^2, 1e-12)`` proves full rank without an
-    SVD (the margin over ``rtol^2`` absorbs the rounding of the determinant).
+    below, so a value above ``max(rtol^2, GRAM_RANK_RTOL)`` proves full rank
+    without an SVD (the margin over ``rtol^2`` absorbs the rounding of the
+    determinant).
     """
     d = int(g.shape[1])
     gram = g.T @ g
     trace = float(np.trace(gram))
-    if trace > 0.0 and float(np.linalg.det(gram)) > max(rtol * rtol, 1e-12) * trace**d:
+    if trace > 0.0 and float(np.linalg.det(gram)) > max(rtol * rtol, GRAM_RANK_RTOL) * trace**d:
         return d
     sv = np.linalg.svd(g, compute_uv=False)
     largest = float(sv[0])
@@ -294,24 +387,39 @@ def _too_few_generators(g: FloatArray, *, rtol: float, start: float) -> FullSpac
     sv = np.linalg.svd(g, compute_uv=False)
     if float((g @ t).min()) < -2.0 * rtol * float(sv[0]):
         raise CertificateError("full-space test: the escape of a short generator set failed")
-    return FullSpaceTest(False, None, frozen_copy(t), -1.0, rank, time.perf_counter() - start)
+    stats = _nnls_stats(start, "closed-form")
+    return FullSpaceTest(Status.FAILS, None, frozen_copy(t), -1.0, rank, stats)
 
 
-def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> FullSpaceTest:
-    """Theorem 5.5 by one NNLS solve; both certificates are checked before returning.
+def full_space_test(
+    g: FloatArray, *, atol: float = CERTIFICATE_ATOL, rtol: float = RANK_RTOL, start: float
+) -> FullSpaceTest:
+    """Theorem 5.5 by one NNLS solve on validated generator rows; both certificates checked.
 
-    SciPy's NNLS is used directly; if its answer fails the certificate check (it
-    is then not a KKT point), the slower reference BVLS solver is used instead.
+    The fast path of :func:`cone_is_full_space` (and of the closure tests),
+    without validation: ``g`` must be a finite ``(k, d)`` float array, and
+    ``start`` the :func:`time.perf_counter` value the reported time counts
+    from. SciPy's NNLS is used directly; if its answer fails the certificate
+    check (it is then not a KKT point), the slower reference BVLS solver is
+    used instead, and near the boundary of closure an LP (HiGHS).
+
+    Examples
+    --------
+    >>> import time
+    >>> square = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])
+    >>> full_space_test(square, start=time.perf_counter()).multipliers
+    array([0.25, 0.25, 0.25, 0.25])
     """
     k, d = g.shape
     if k <= d:
         return _too_few_generators(g, rtol=rtol, start=start)
     wt = g.T
-    scale = max(float(g.max()), -float(g.min()), 1e-300)  # max-norm scale of the data
+    scale = max(float(g.max()), -float(g.min()), SCALE_FLOOR)  # max-norm scale of the data
     tol = atol * scale * max(1.0, float(k))
     c = wt.sum(axis=1)
     for attempt in range(2):
         x = _scipy_nnls(wt, -c)[0] if attempt == 0 else reference_nnls(wt, -c)
+        solver, attempts = ("nnls", ()) if attempt == 0 else ("bvls", ("nnls", "bvls"))
         r = wt @ x + c
         res = math.sqrt(float(r @ r))
         if res > tol:
@@ -320,9 +428,9 @@ def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> Ful
             if float((g @ t).min()) >= -tol:
                 c_norm = math.sqrt(float(c @ c))
                 margin = -res / c_norm if c_norm > 0.0 else -1.0
-                return FullSpaceTest(
-                    False, None, frozen_copy(t), margin, _rank(g, rtol), time.perf_counter() - start
-                )
+                rank = _rank(g, rtol)
+                stats = _nnls_stats(start, solver, attempts)
+                return FullSpaceTest(Status.FAILS, None, frozen_copy(t), margin, rank, stats)
             continue  # not a KKT point: retry with the reference solver
         rank = _rank(g, rtol)
         if rank < d:
@@ -332,16 +440,15 @@ def _full_space(g: FloatArray, *, atol: float, rtol: float, start: float) -> Ful
             t = vt[-1] / float(np.linalg.norm(vt[-1]))
             if float(np.max(np.abs(g @ t))) > 2.0 * rtol * float(sv[0]) + atol * scale:
                 raise CertificateError("full-space test: the null twist failed its check")
-            seconds = time.perf_counter() - start
-            return FullSpaceTest(False, None, frozen_copy(t), -1.0, rank, seconds)
+            stats = _nnls_stats(start, solver, attempts)
+            return FullSpaceTest(Status.FAILS, None, frozen_copy(t), -1.0, rank, stats)
         multipliers = (1.0 + x) / float(k + x.sum())
         e = wt @ multipliers
         err = math.sqrt(float(e @ e))
         if err <= 10.0 * tol / k:
             margin = float(multipliers.min()) * k
-            return FullSpaceTest(
-                True, frozen_copy(multipliers), None, margin, rank, time.perf_counter() - start
-            )
+            stats = _nnls_stats(start, solver, attempts)
+            return FullSpaceTest(Status.HOLDS, frozen_copy(multipliers), None, margin, rank, stats)
     return _full_space_lp(g, tol=tol, rtol=rtol, start=start)
 
 
@@ -351,47 +458,42 @@ def _full_space_lp(g: FloatArray, *, tol: float, rtol: float, start: float) -> F
     (HiGHS). ``s > -tol`` gives an escape ``t`` (``G t >= -tol``); otherwise the
     dual LP ``max s : G^T k = 0, k >= s, sum k = 1`` gives the positive multipliers.
     """
-    from scipy.optimize import linprog
-
     k, d = g.shape
+    attempts = ("nnls", "bvls", "highs")
     sv = np.linalg.svd(g, compute_uv=False)
     rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
     cost = np.zeros(d + 1)
     cost[-1] = -1.0
-    primal = linprog(
+    primal = solve_lp(
         cost,
-        A_ub=np.hstack([-g, np.ones((k, 1))]),
+        a_ub=np.hstack([-g, np.ones((k, 1))]),
         b_ub=np.zeros(k),
         bounds=[(-1.0, 1.0)] * d + [(None, None)],
-        method="highs",
     )
-    if primal.status != 0:
-        raise SolverError(f"full-space test: HiGHS failed on the escape LP ({primal.message})")
+    if primal.status is not Status.OPTIMAL or primal.x is None:
+        raise SolverError(f"full-space test: HiGHS failed on the escape LP ({primal.stats.status})")
     t = np.asarray(primal.x[:d], dtype=np.float64)
-    if -float(primal.fun) > -tol and np.any(t):
+    if -primal.objective > -tol and np.any(t):
         t = t / float(np.linalg.norm(t)) + 0.0
         if float((g @ t).min()) >= -tol * math.sqrt(d):
-            return FullSpaceTest(
-                False, None, frozen_copy(t), 0.0, rank, time.perf_counter() - start
-            )
+            stats = _lp_stats(primal, start, attempts)
+            return FullSpaceTest(Status.FAILS, None, frozen_copy(t), 0.0, rank, stats)
     cost = np.zeros(k + 1)
     cost[-1] = -1.0
-    dual = linprog(
+    dual = solve_lp(
         cost,
-        A_ub=np.hstack([-np.eye(k), np.ones((k, 1))]),
+        a_ub=np.hstack([-np.eye(k), np.ones((k, 1))]),
         b_ub=np.zeros(k),
-        A_eq=np.vstack([np.hstack([g.T, np.zeros((d, 1))]), np.hstack([np.ones(k), [0.0]])]),
+        a_eq=np.vstack([np.hstack([g.T, np.zeros((d, 1))]), np.hstack([np.ones(k), [0.0]])]),
         b_eq=np.concatenate([np.zeros(d), [1.0]]),
         bounds=[(0.0, None)] * k + [(None, None)],
-        method="highs",
     )
-    if dual.status != 0 or rank < d:
+    if dual.status is not Status.OPTIMAL or dual.x is None or rank < d:
         raise CertificateError("full-space test: no solver produced a certificate that checks")
     multipliers = np.asarray(dual.x[:k], dtype=np.float64)
     e = g.T @ multipliers
     if not float(multipliers.min()) > 0.0 or math.sqrt(float(e @ e)) > 10.0 * tol:
         raise CertificateError("full-space test: the LP multipliers failed their check")
     margin = float(multipliers.min()) * k
-    return FullSpaceTest(
-        True, frozen_copy(multipliers), None, margin, rank, time.perf_counter() - start
-    )
+    stats = _lp_stats(dual, start, attempts)
+    return FullSpaceTest(Status.HOLDS, frozen_copy(multipliers), None, margin, rank, stats)

@@ -35,11 +35,17 @@ from typing import Any
 import numpy as np
 
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
-from mechmanip.convex.closure import ClosureResult, ClosureStatus, _scaled
-from mechmanip.convex.static_equilibrium import EquilibriumResult, EquilibriumStatus, _per_contact
+from mechmanip.convex.statics_results import (
+    ClosureResult,
+    EquilibriumResult,
+    cone_blocks,
+    per_contact_wrenches,
+    scale_moments,
+)
 from mechmanip.errors import CertificateError, SolverError, ValidationError
+from mechmanip.results import SolverStats, Status
 from mechmanip.screws import power_covector
-from mechmanip.tolerances import RANK_RTOL
+from mechmanip.tolerances import CVXPY_ATOL, PYRAMID_EDGES, RANK_RTOL, SCALE_FLOOR
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_positive, as_vector, frozen_copy
 
@@ -51,6 +57,16 @@ __all__ = [
     "solve_closure_cvxpy",
     "solve_equilibrium_cvxpy",
 ]
+
+
+def _stats(problem: Any, solver: str, start: float) -> SolverStats:
+    """cvxpy's report: its status word (``optimal``, ``optimal_inaccurate``, ...) and iterations."""
+    status = str(problem.status)
+    iterations = getattr(problem.solver_stats, "num_iters", None) or 0
+    return SolverStats(
+        f"cvxpy/{solver.lower()}", status, int(iterations), time.perf_counter() - start,
+        inaccurate=status.endswith("_inaccurate"),
+    )  # fmt: skip
 
 
 def _cvxpy() -> Any:
@@ -68,10 +84,10 @@ def _blocks(
 ) -> tuple[FloatArray, list[FloatArray], str]:
     if friction == "pyramid":
         w, owner = wrench_matrix(contacts, edges=edges, inscribed=inscribed)
-        w = _scaled(w, torque_scale)
+        w = scale_moments(w, torque_scale)
         return w, [w[:, owner == i] for i in range(len(contacts))], "rays"
     if friction == "cone":
-        blocks = [_scaled(np.array(c.friction_cone().basis), torque_scale) for c in contacts]
+        blocks = cone_blocks(contacts, torque_scale)
         return np.hstack(blocks), blocks, "soc"
     raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
 
@@ -112,7 +128,7 @@ def closure_problem(
     contacts: Sequence[Contact],
     *,
     friction: str = "pyramid",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
     torque_scale: float = 1.0,
 ) -> ClosureProblem:
@@ -155,10 +171,10 @@ def solve_closure_cvxpy(
     contacts: Sequence[Contact],
     *,
     friction: str = "pyramid",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
     torque_scale: float = 1.0,
-    atol: float = 1e-7,
+    atol: float = CVXPY_ATOL,
     rtol: float = RANK_RTOL,
     solver: str = "CLARABEL",
 ) -> ClosureResult:
@@ -190,15 +206,14 @@ def solve_closure_cvxpy(
     sv = np.linalg.svd(w, compute_uv=False)
     rank = int(np.sum(sv > rtol * float(sv[0])))
     depth = float(model.depth.value) if status.startswith("optimal") else -math.inf
-    seconds = time.perf_counter() - start
-    scale = max(float(np.abs(w).max()), 1e-300)
+    stats = _stats(model.problem, solver, start)
+    scale = max(float(np.abs(w).max()), SCALE_FLOOR)
     if depth > atol and rank == d:
         k = np.concatenate([np.asarray(f.value, dtype=np.float64) for f in model.forces])
         if float(np.linalg.norm(w @ k)) > 1e3 * atol * scale:
             raise CertificateError("cvxpy closure: the multipliers do not balance")
         return ClosureResult(
-            ClosureStatus.CLOSURE, depth, frozen_copy(w), owner, frozen_copy(k), None, rank,
-            f"cvxpy/{solver.lower()}", seconds,
+            Status.HOLDS, depth, frozen_copy(w), owner, frozen_copy(k), None, rank, stats,
         )  # fmt: skip
     if rank < d:
         t = np.linalg.svd(w.T)[2][-1]
@@ -220,8 +235,8 @@ def solve_closure_cvxpy(
     t = t / norm + 0.0
     _check_escape(w, model.forces, t, friction, 1e3 * atol * scale)
     return ClosureResult(
-        ClosureStatus.NOT_CLOSURE, min(depth, 0.0), frozen_copy(w), owner, None,
-        frozen_copy(power_covector(t)), rank, f"cvxpy/{solver.lower()}", seconds,
+        Status.FAILS, min(depth, 0.0), frozen_copy(w), owner, None,
+        frozen_copy(power_covector(t)), rank, stats,
     )  # fmt: skip
 
 
@@ -279,7 +294,7 @@ def equilibrium_problem(
     load: ArrayLike,
     *,
     friction: str = "pyramid",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
 ) -> EquilibriumProblem:
     """Build static equilibrium (section 6.5) as a cvxpy feasibility problem.
@@ -315,9 +330,9 @@ def solve_equilibrium_cvxpy(
     load: ArrayLike,
     *,
     friction: str = "pyramid",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
-    atol: float = 1e-7,
+    atol: float = CVXPY_ATOL,
     solver: str = "CLARABEL",
 ) -> EquilibriumResult:
     """Decide equilibrium through cvxpy, as the distance ``min |W k + load|`` over the cones.
@@ -344,23 +359,21 @@ def solve_equilibrium_cvxpy(
     )
     r = w @ k + w0
     res = math.sqrt(float(r @ r))
-    scale = max(float(np.abs(w).max()), float(np.abs(w0).max()), 1e-300)
-    seconds = time.perf_counter() - start
+    scale = max(float(np.abs(w).max()), float(np.abs(w0).max()), SCALE_FLOOR)
+    stats = _stats(distance, solver, start)
     if res <= atol * scale:
-        forces, wrenches = _per_contact(w, owner, k, len(items), items[0].dim)
+        forces, wrenches = per_contact_wrenches(w, owner, k, len(items), items[0].dim)
         return EquilibriumResult(
-            EquilibriumStatus.EQUILIBRIUM, frozen_copy(w0), frozen_copy(k), frozen_copy(forces),
-            frozen_copy(wrenches), None, res, frozen_copy(w), owner, f"cvxpy/{solver.lower()}",
-            seconds,
+            Status.HOLDS, frozen_copy(w0), frozen_copy(k), frozen_copy(forces),
+            frozen_copy(wrenches), None, res, frozen_copy(w), owner, stats,
         )  # fmt: skip
     t = r / res + 0.0
     _check_escape(w, model.forces, t, friction, 1e3 * atol * scale)
     if float(w0 @ t) <= 0.0:
         raise CertificateError("cvxpy equilibrium: the load does no work on the twist")
     return EquilibriumResult(
-        EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(w0), None, None, None,
-        frozen_copy(power_covector(t)), res, frozen_copy(w), owner, f"cvxpy/{solver.lower()}",
-        seconds,
+        Status.FAILS, frozen_copy(w0), None, None, None,
+        frozen_copy(power_covector(t)), res, frozen_copy(w), owner, stats,
     )  # fmt: skip
 
 

@@ -22,12 +22,10 @@ import numpy as np
 from scipy.optimize import nnls as _scipy_nnls
 
 from mechmanip.errors import SolverError
+from mechmanip.tolerances import BVLS_ATOL, NNLS_KKT_RTOL, SCALE_FLOOR
 from mechmanip.typing import FloatArray
 
 __all__ = ["NNLS_KKT_RTOL", "kkt_violation", "nnls_checked", "reference_nnls"]
-
-#: Relative tolerance of the KKT check of an NNLS solution.
-NNLS_KKT_RTOL: float = 1e-9
 
 
 def kkt_violation(a: FloatArray, b: FloatArray, x: FloatArray) -> float:
@@ -48,7 +46,7 @@ def kkt_violation(a: FloatArray, b: FloatArray, x: FloatArray) -> float:
     g = a.T @ (a @ x - b)
     a_max = float(np.abs(a).max()) if a.size else 0.0
     b_max = float(np.abs(b).max()) if b.size else 0.0
-    scale = max(1e-300, a_max * (a_max * float(np.abs(x).sum()) + b_max))
+    scale = max(SCALE_FLOOR, a_max * (a_max * float(np.abs(x).sum()) + b_max))
     negative_x = float(max(0.0, -float(x.min()))) if x.size else 0.0
     negative_g = float(max(0.0, -float(g.min()))) if g.size else 0.0
     active = x > 0.0
@@ -70,7 +68,7 @@ def reference_nnls(a: FloatArray, b: FloatArray) -> FloatArray:
     """
     from scipy.optimize import lsq_linear
 
-    result = lsq_linear(a, b, bounds=(0.0, np.inf), method="bvls", tol=1e-14, max_iter=1000)
+    result = lsq_linear(a, b, bounds=(0.0, np.inf), method="bvls", tol=BVLS_ATOL, max_iter=1000)
     return np.maximum(np.asarray(result.x, dtype=np.float64), 0.0)
 
 

@@ -54,7 +54,6 @@ the vertices of a tetrahedron whose facets are all at distance ``1 / sqrt(5)``:
 
 from __future__ import annotations
 
-import enum
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -63,44 +62,46 @@ from typing import Any
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
+from mechmanip._deprecation import module_getattr
 from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
-from mechmanip.convex.cones import CERTIFICATE_ATOL
 from mechmanip.convex.nnls import nnls_checked
+from mechmanip.convex.statics_results import warn_renamed
 from mechmanip.errors import CertificateError, SolverError, ValidationError
-from mechmanip.tolerances import RANK_RTOL
+from mechmanip.results import Decision, SolverStats, Status
+from mechmanip.tolerances import CERTIFICATE_ATOL, PYRAMID_EDGES, RANK_RTOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_positive, as_vector, frozen_copy
 
-__all__ = ["FerrariCannyResult", "QualityStatus", "ferrari_canny"]
+__all__ = ["FerrariCannyResult", "ferrari_canny"]
 
 _NORMS = ("L1", "Linf")
 _METHODS = ("support", "hull")
 
 
-class QualityStatus(enum.Enum):
-    """What the epsilon measure found.
-
-    ``CLOSURE``: the origin is interior to the wrench set (``epsilon > 0``).
-    ``NOT_CLOSURE``: the wrench set is full-dimensional but the origin is on
-    its boundary or outside (``epsilon <= 0``). ``DEGENERATE``: the generators
-    span a flat (lower-dimensional) set, so there is no closure and no
-    full-dimensional hull (qhull is not used, or failed); ``epsilon`` is then
-    ``-dist(0, P)`` (0 when the origin lies in the flat set).
-    """
-
-    CLOSURE = "closure"
-    NOT_CLOSURE = "not_closure"
-    DEGENERATE = "degenerate"
+# QualityStatus is now the one vocabulary mechmanip.results.Status: CLOSURE (HOLDS) when
+# the origin is interior to the wrench set (epsilon > 0), NOT_CLOSURE (FAILS) when the set
+# is full-dimensional but the origin is on its boundary or outside, DEGENERATE when the
+# generators span a flat set. The old name stays for one release and warns.
+__getattr__ = module_getattr(
+    "mechmanip.convex.quality", {"QualityStatus": ("mechmanip.results", "Status")}
+)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class FerrariCannyResult(ArrayValue):
+class FerrariCannyResult(ArrayValue, Decision):
     """The Ferrari-Canny epsilon of a grasp, with the hull that proves it.
 
     Attributes
     ----------
-    status : QualityStatus
+    status : Status
+        ``HOLDS`` (alias ``CLOSURE``): the origin is interior to the wrench
+        set, ``epsilon > 0``. ``FAILS`` (alias ``NOT_CLOSURE``): the set is
+        full-dimensional but the origin is on its boundary or outside
+        (``epsilon <= 0``). ``DEGENERATE``: the generators span a flat
+        (lower-dimensional) set, so there is no closure and no
+        full-dimensional hull (qhull is not used, or failed); ``epsilon`` is
+        then ``-dist(0, P)`` (0 when the origin lies in the flat set).
     epsilon : float
         ``min_{|a|=1} h_P(a)``: the inscribed-ball radius when positive, the
         signed distance ``-dist(0, P)`` when negative (origin outside), 0 on
@@ -135,10 +136,10 @@ class FerrariCannyResult(ArrayValue):
         Contact index of each column.
     rank : int
         Numerical rank of the generators.
-    iterations : int
-        Support-expansion steps (0 for hull computations).
-    seconds : float
-        Wall time.
+    stats : SolverStats
+        ``"qhull"`` (hulls) or ``"support-expansion"`` (L-infinity by support
+        points), with the support-expansion steps as ``iterations`` (0 for
+        hull computations) and the wall time.
 
     Examples
     --------
@@ -148,10 +149,10 @@ class FerrariCannyResult(ArrayValue):
     >>> from mechmanip import Contact
     >>> r = ferrari_canny([Contact.frictionless([0, 0], [0, 1])])
     >>> r.status, r.epsilon, r.worst_direction
-    (<QualityStatus.DEGENERATE: 'degenerate'>, -1.0, array([ 0., -1.,  0.]))
+    (<Status.DEGENERATE: 'degenerate'>, -1.0, array([ 0., -1.,  0.]))
     """
 
-    status: QualityStatus
+    status: Status
     epsilon: float
     worst_direction: FloatArray
     norm: str
@@ -163,25 +164,31 @@ class FerrariCannyResult(ArrayValue):
     wrenches: FloatArray
     owner: IntArray
     rank: int
-    iterations: int
-    seconds: float
-
-    @property
-    def holds(self) -> bool:
-        """Whether the grasp is in force closure (``epsilon > 0``)."""
-        return self.status is QualityStatus.CLOSURE
+    stats: SolverStats
 
     @property
     def degenerate(self) -> bool:
         """Whether the generators span only a flat set (no full-dimensional hull)."""
-        return self.status is QualityStatus.DEGENERATE
+        return self.status is Status.DEGENERATE
+
+    @property
+    def iterations(self) -> int:
+        """Deprecated: ``stats.iterations``."""
+        warn_renamed(self, "iterations", "stats.iterations")
+        return self.stats.iterations
+
+    @property
+    def seconds(self) -> float:
+        """Deprecated: ``stats.seconds``."""
+        warn_renamed(self, "seconds", "stats.seconds")
+        return self.stats.seconds
 
 
 @dataclass(frozen=True, slots=True)
 class _Hull:
     """Internal: one measured hull, before it is packed into a result."""
 
-    status: QualityStatus
+    status: Status
     epsilon: float
     direction: FloatArray
     gap: float
@@ -262,7 +269,7 @@ def _flat_or_outside(
     g: FloatArray,
     *,
     tol: float,
-    status: QualityStatus,
+    status: Status,
     fallback: FloatArray,
     points: FloatArray,
     normals: FloatArray,
@@ -302,14 +309,14 @@ def _l1_hull(g: FloatArray, *, tol: float, rtol: float) -> tuple[_Hull, int]:
     empty_n, empty_b = np.zeros((0, d)), np.zeros(0)
     if affine < d:
         return _flat_or_outside(
-            g, tol=tol, status=QualityStatus.DEGENERATE, fallback=avt[-1],
+            g, tol=tol, status=Status.DEGENERATE, fallback=avt[-1],
             points=g, normals=empty_n, offsets=empty_b,
         ), rank  # fmt: skip
     try:
         hull = _qhull(g)
     except QhullError:
         return _flat_or_outside(
-            g, tol=tol, status=QualityStatus.DEGENERATE, fallback=avt[-1],
+            g, tol=tol, status=Status.DEGENERATE, fallback=avt[-1],
             points=g, normals=empty_n, offsets=empty_b,
         ), rank  # fmt: skip
     normals, offsets = _facets(hull)
@@ -323,10 +330,10 @@ def _l1_hull(g: FloatArray, *, tol: float, rtol: float) -> tuple[_Hull, int]:
         if abs(gap) > tol:
             raise CertificateError(f"epsilon: the nearest facet is not supporting (gap {gap:.3g})")
         return _Hull(
-            QualityStatus.CLOSURE, eps, a, max(gap, 0.0), vertices, normals, offsets
+            Status.HOLDS, eps, a, max(gap, 0.0), vertices, normals, offsets
         ), rank  # fmt: skip
     return _flat_or_outside(
-        g, tol=tol, status=QualityStatus.NOT_CLOSURE, fallback=normals[i],
+        g, tol=tol, status=Status.FAILS, fallback=normals[i],
         points=vertices, normals=normals, offsets=offsets,
     ), rank  # fmt: skip
 
@@ -456,7 +463,7 @@ def _linf_expand(
     finally:
         hull.close()
     return _Hull(
-        QualityStatus.CLOSURE, best, best_a, max(best - nearest, 0.0), vertices, normals, offsets,
+        Status.HOLDS, best, best_a, max(best - nearest, 0.0), vertices, normals, offsets,
         steps,
     )  # fmt: skip
 
@@ -497,14 +504,14 @@ def _linf_minkowski(blocks: list[FloatArray], *, tol: float, rtol: float) -> _Hu
     gap = eps - float(offsets[i])
     if abs(gap) > tol:
         raise CertificateError(f"epsilon: the nearest facet is not supporting (gap {gap:.3g})")
-    return _Hull(QualityStatus.CLOSURE, eps, a, max(gap, 0.0), points, normals, offsets)
+    return _Hull(Status.HOLDS, eps, a, max(gap, 0.0), points, normals, offsets)
 
 
 def ferrari_canny(
     contacts: Sequence[Contact],
     *,
     norm: str = "L1",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
     torque_scale: float = 1.0,
     origin: ArrayLike | None = None,
@@ -557,7 +564,7 @@ def ferrari_canny(
     atol : float
         Tolerance of the decisions and certificate checks, relative to the
         largest generator norm (default
-        :data:`mechmanip.convex.cones.CERTIFICATE_ATOL`). ``epsilon`` within
+        :data:`mechmanip.tolerances.CERTIFICATE_ATOL`). ``epsilon`` within
         ``atol`` of 0 counts as "not in closure", and is reported as 0 when
         the origin is within ``atol`` of the set.
     rtol : float
@@ -626,17 +633,17 @@ def ferrari_canny(
     g = np.ascontiguousarray(w.T)
     tol = atol * float(np.max(np.linalg.norm(g, axis=1)))
     l1, rank = _l1_hull(g, tol=tol, rtol=rtol)
-    result, exact = l1, True
+    result, exact, solver = l1, True, "qhull"
     if norm == "Linf":
         blocks = [g[owner == i] for i in range(len(items))]
-        if l1.status is not QualityStatus.CLOSURE:
+        if l1.status is not Status.HOLDS:
             # the origin is in P_inf and on its boundary: h(a) = 0 along the L1 direction
             height = float(_linf_support(blocks, l1.direction[None, :])[0][0])
             result = _Hull(l1.status, 0.0, l1.direction, height, l1.points, l1.normals, l1.offsets)
             exact = False
         elif method == "support":
             result = _linf_expand(blocks, g, tol=tol, rtol=rtol, batch=2 * g.shape[1])
-            exact = False
+            exact, solver = False, "support-expansion"
         else:
             result = _linf_minkowski(blocks, tol=tol, rtol=rtol)
     return FerrariCannyResult(
@@ -652,6 +659,5 @@ def ferrari_canny(
         frozen_copy(w),
         _frozen_int(owner),
         rank,
-        result.iterations,
-        time.perf_counter() - start,
+        SolverStats(solver, "ok", result.iterations, time.perf_counter() - start),
     )

@@ -19,19 +19,23 @@ Examples
 >>> from mechmanip.convex.socp import project_onto_cone_sum
 >>> basis = [np.array([[1.0, 0.0], [0.0, 1.0]])]       # the 2-D cone |y1| <= y0
 >>> proj = project_onto_cone_sum(basis, np.array([1.0, 0.5]))
->>> bool(proj.distance < 1e-7)
-True
+>>> bool(proj.distance < 1e-7), proj.stats.solver
+(True, 'clarabel')
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from mechmanip._values import ArrayValue
 from mechmanip.errors import SolverError
+from mechmanip.results import SolverStats, Status
+from mechmanip.solvers import solve_conic
+from mechmanip.tolerances import SOCP_ATOL
 from mechmanip.typing import FloatArray
 from mechmanip.validation import frozen_copy
 
@@ -55,8 +59,10 @@ class ConeProjection(ArrayValue):
         ``B_i^T u`` lies in ``Q_i`` for every block (the solver's dual iterate is
         interior to the cones, so this holds robustly), and ``target . u < 0``
         when the distance is positive.
-    status : str
-        Clarabel's status.
+    stats : SolverStats
+        Clarabel's own status word (``"Solved"`` or ``"AlmostSolved"``, the
+        latter with ``inaccurate``), iterations and time. Callers re-check the
+        forces or the separating direction before using either.
 
     Examples
     --------
@@ -70,11 +76,26 @@ class ConeProjection(ArrayValue):
     residual: FloatArray
     distance: float
     separating: FloatArray
-    status: str
+    stats: SolverStats
+
+    @property
+    def status(self) -> str:
+        """Deprecated: Clarabel's status word, ``stats.status``."""
+        warnings.warn(
+            "ConeProjection.status is deprecated; use .stats.status "
+            "(the old name goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self.stats.status
 
 
 def project_onto_cone_sum(
-    blocks: list[FloatArray], target: FloatArray, *, tol: float = 1e-10
+    blocks: list[FloatArray],
+    target: FloatArray,
+    *,
+    atol: float = SOCP_ATOL,
+    tol: float | None = None,
 ) -> ConeProjection:
     """Project ``target`` onto ``sum_i B_i Q_i`` with Clarabel (see the module docstring).
 
@@ -84,8 +105,11 @@ def project_onto_cone_sum(
         Cone bases; ``m_i = 1`` is a ray (``y >= 0``), larger ``m_i`` a
         second-order cone ``||y[1:]|| <= y[0]``.
     target : numpy.ndarray, shape (d,)
-    tol : float
-        Clarabel's feasibility and gap tolerances.
+    atol : float
+        Clarabel's feasibility and gap tolerances
+        (:data:`mechmanip.tolerances.SOCP_ATOL`).
+    tol : float, optional
+        Deprecated spelling of ``atol``.
 
     Raises
     ------
@@ -101,6 +125,14 @@ def project_onto_cone_sum(
     import clarabel
     from scipy import sparse
 
+    if tol is not None:
+        warnings.warn(
+            "project_onto_cone_sum(tol=...) is deprecated; use atol= "
+            "(the old keyword goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        atol = tol
     b_all = np.hstack(blocks)
     d, n = b_all.shape
     # x = (y, s);  slacks: (s, B y - v) in SOC(d + 1), then y_i in Q_i
@@ -116,26 +148,22 @@ def project_onto_cone_sum(
     ]
     q = np.zeros(n + 1)
     q[-1] = 1.0
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_feas = tol
-    settings.tol_gap_abs = tol
-    settings.tol_gap_rel = tol
-    solver = clarabel.DefaultSolver(sparse.csc_matrix((n + 1, n + 1)), q, a, rhs, cones, settings)
-    sol = solver.solve()
-    status = str(sol.status)
-    if status not in ("Solved", "AlmostSolved"):
-        raise SolverError(f"Clarabel failed to project onto the friction cones: status {status}")
-    y = np.asarray(sol.x, dtype=np.float64)[:n].copy()
+    settings = {"tol_feas": atol, "tol_gap_abs": atol, "tol_gap_rel": atol}
+    sol = solve_conic(sparse.csc_matrix((n + 1, n + 1)), q, a, rhs, cones, settings=settings)
+    if sol.status is not Status.OPTIMAL:
+        raise SolverError(
+            f"Clarabel failed to project onto the friction cones: status {sol.stats.status}"
+        )
+    y = sol.x[:n].copy()
     offset = 0
     for m in sizes:  # interior-point answers sit a hair outside their cones
         block = y[offset : offset + m]
         block[0] = max(block[0], float(np.linalg.norm(block[1:])) if m > 1 else 0.0)
         offset += m
     r = b_all @ y - target
-    u = -np.asarray(sol.z, dtype=np.float64)[1 : d + 1]
+    u = -sol.z[1 : d + 1]
     norm_u = float(np.linalg.norm(u))
     u = u / norm_u if norm_u > 0.0 else u
     return ConeProjection(
-        frozen_copy(y), frozen_copy(r), math.sqrt(float(r @ r)), frozen_copy(u + 0.0), status
+        frozen_copy(y), frozen_copy(r), math.sqrt(float(r @ r)), frozen_copy(u + 0.0), sol.stats
     )

@@ -29,97 +29,56 @@ each other, so the individual forces are not unique (section 6.5, example 2).
 
 from __future__ import annotations
 
-import enum
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
-from mechmanip._values import ArrayValue
+from mechmanip._deprecation import module_getattr
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
-from mechmanip.convex.cones import CERTIFICATE_ATOL
 from mechmanip.convex.nnls import nnls_checked
+from mechmanip.convex.statics_results import EquilibriumResult, per_contact_wrenches
 from mechmanip.errors import CertificateError, SolverError, ValidationError
+from mechmanip.results import SolverStats, Status
 from mechmanip.screws import power_covector
-from mechmanip.tolerances import INTERIOR_POINT_ATOL
+from mechmanip.solvers import LPSolution, solve_lp
+from mechmanip.tolerances import (
+    CERTIFICATE_ATOL,
+    INTERIOR_POINT_ATOL,
+    PYRAMID_EDGES,
+    SCALE_FLOOR,
+)
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_vector, frozen_copy
 
-__all__ = ["EquilibriumResult", "EquilibriumStatus", "equilibrium"]
+__all__ = ["EquilibriumResult", "equilibrium"]
+
+# EquilibriumStatus is now the one vocabulary mechmanip.results.Status (EQUILIBRIUM is
+# HOLDS, NO_EQUILIBRIUM is FAILS); the old name stays for one release and warns.
+__getattr__ = module_getattr(
+    "mechmanip.convex.static_equilibrium", {"EquilibriumStatus": ("mechmanip.results", "Status")}
+)
 
 
-class EquilibriumStatus(enum.Enum):
-    """Outcome of an equilibrium test."""
-
-    EQUILIBRIUM = "equilibrium"
-    NO_EQUILIBRIUM = "no_equilibrium"
+def _stats(solver: str, status: str, start: float) -> SolverStats:
+    return SolverStats(solver, status, 0, time.perf_counter() - start)
 
 
-@dataclass(frozen=True, slots=True, eq=False)
-class EquilibriumResult(ArrayValue):
-    """An equilibrium decision with its proof.
-
-    Attributes
-    ----------
-    status : EquilibriumStatus
-    load : numpy.ndarray
-        The applied wrench that was to be balanced.
-    multipliers : numpy.ndarray or None
-        Equilibrium: the non-negative generator multipliers (pyramid) or the
-        stacked cone forces (exact), with ``wrenches @ multipliers = -load``.
-    contact_forces : numpy.ndarray or None, shape (n, 2) or (n, 3)
-        Equilibrium: the force each contact applies to the body.
-    contact_wrenches : numpy.ndarray or None, shape (n, d)
-        Equilibrium: each contact's wrench (includes soft-finger torsion).
-    twist : numpy.ndarray or None
-        No equilibrium: a unit twist ``t`` (``(vx, vy, omega)`` planar,
-        ``(omega, v0)`` spatial) with ``wrenches^T u >= 0`` and ``load . u > 0``
-        for ``u = power_covector(t)``: every contact does non-negative power on
-        the motion, the load positive power.
-    residual : float
-        ``|wrenches @ multipliers + load|`` of the best non-negative combination.
-    wrenches : numpy.ndarray, shape (d, K)
-    owner : numpy.ndarray of int, shape (K,)
-    solver : str
-    seconds : float
-
-    Examples
-    --------
-    >>> from mechmanip import Contact
-    >>> r = equilibrium([Contact([0, 0], [0, 1])], [0.0, 1.0, 0.0])   # a load pulling away
-    >>> r.holds, r.twist
-    (False, array([0., 1., 0.]))
-    """
-
-    status: EquilibriumStatus
-    load: FloatArray
-    multipliers: FloatArray | None
-    contact_forces: FloatArray | None
-    contact_wrenches: FloatArray | None
-    twist: FloatArray | None
-    residual: float
-    wrenches: FloatArray
-    owner: IntArray
-    solver: str
-    seconds: float
-
-    def __post_init__(self) -> None:
-        self._freeze_arrays()
-
-    @property
-    def holds(self) -> bool:
-        """Whether the contacts can balance the load."""
-        return self.status is EquilibriumStatus.EQUILIBRIUM
+def _elapsed(stats: SolverStats, start: float) -> SolverStats:
+    """A solver's own report with the wall time of the whole decision."""
+    return SolverStats(
+        stats.solver, stats.status, stats.iterations, time.perf_counter() - start,
+        stats.attempts, stats.inaccurate,
+    )  # fmt: skip
 
 
-def _per_contact(
-    w: FloatArray, owner: IntArray, k: FloatArray, n: int, dim: int
-) -> tuple[FloatArray, FloatArray]:
-    wrenches = np.zeros((n, w.shape[0]))
-    np.add.at(wrenches, owner, (w * k).T)
-    return wrenches[:, :dim].copy(), wrenches
+def _lp_stats(sol: LPSolution, start: float) -> SolverStats:
+    s = sol.stats
+    return SolverStats(
+        "highs", s.status, s.iterations, time.perf_counter() - start, ("nnls", "highs"),
+        s.inaccurate,
+    )  # fmt: skip
 
 
 def _check_infeasible(w: FloatArray, load: FloatArray, t: FloatArray, tol: float) -> FloatArray:
@@ -142,7 +101,7 @@ def _equilibrium_pyramid(
     start: float,
 ) -> EquilibriumResult:
     w, owner = wrench_matrix(items, edges=edges, inscribed=inscribed)
-    scale = max(float(np.abs(w).max()), float(np.abs(load).max()), 1e-300)
+    scale = max(float(np.abs(w).max()), float(np.abs(load).max()), SCALE_FLOOR)
     tol = atol * scale * max(1.0, float(w.shape[1]))
     try:
         k = nnls_checked(w, -load)
@@ -154,17 +113,17 @@ def _equilibrium_pyramid(
         # a residual too small to give a clean certificate: decide by LP
         return _equilibrium_lp(items, load, w, owner, tol=tol, start=start)
     if res <= tol:
-        forces, wrenches = _per_contact(w, owner, k, len(items), items[0].dim)
+        forces, wrenches = per_contact_wrenches(w, owner, k, len(items), items[0].dim)
         return EquilibriumResult(
-            EquilibriumStatus.EQUILIBRIUM, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
-            frozen_copy(wrenches), None, res, frozen_copy(w), owner, "nnls",
-            time.perf_counter() - start,
+            Status.HOLDS, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
+            frozen_copy(wrenches), None, res, frozen_copy(w), owner,
+            _stats("nnls", "solved", start),
         )  # fmt: skip
     t = _check_infeasible(w, load, r, tol)
     return EquilibriumResult(
-        EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
+        Status.FAILS, frozen_copy(load), None, None, None,
         frozen_copy(power_covector(t)), res,
-        frozen_copy(w), owner, "nnls", time.perf_counter() - start,
+        frozen_copy(w), owner, _stats("nnls", "solved", start),
     )  # fmt: skip
 
 
@@ -183,37 +142,33 @@ def _equilibrium_lp(
     when equilibrium holds (Farkas), and then the forces come from
     ``min |W k + load|_1, k >= 0``.
     """
-    from scipy.optimize import linprog
-
     d, m = w.shape
-    escape = linprog(-load, A_ub=-w.T, b_ub=np.zeros(m), bounds=[(-1.0, 1.0)] * d, method="highs")
-    if escape.status != 0:
-        raise SolverError(f"equilibrium: HiGHS failed on the escape LP ({escape.message})")
-    u = np.asarray(escape.x, dtype=np.float64)
-    if -float(escape.fun) > tol and np.any(u):
+    escape = solve_lp(-load, a_ub=-w.T, b_ub=np.zeros(m), bounds=[(-1.0, 1.0)] * d)
+    if escape.status is not Status.OPTIMAL or escape.x is None:
+        raise SolverError(f"equilibrium: HiGHS failed on the escape LP ({escape.stats.status})")
+    u = escape.x
+    if -escape.objective > tol and np.any(u):
         t = _check_infeasible(w, load, u, tol * math.sqrt(d))
         return EquilibriumResult(
-            EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
-            frozen_copy(power_covector(t)), math.nan, frozen_copy(w), owner, "highs",
-            time.perf_counter() - start,
+            Status.FAILS, frozen_copy(load), None, None, None,
+            frozen_copy(power_covector(t)), math.nan, frozen_copy(w), owner,
+            _lp_stats(escape, start),
         )  # fmt: skip
     cost = np.concatenate([np.zeros(m), np.ones(2 * d)])
-    balance = linprog(
-        cost, A_eq=np.hstack([w, np.eye(d), -np.eye(d)]), b_eq=-load, bounds=(0.0, None),
-        method="highs",
-    )  # fmt: skip
-    if balance.status != 0:
-        raise SolverError(f"equilibrium: HiGHS failed on the balance LP ({balance.message})")
+    balance = solve_lp(
+        cost, a_eq=np.hstack([w, np.eye(d), -np.eye(d)]), b_eq=-load, bounds=(0.0, None)
+    )
+    if balance.status is not Status.OPTIMAL or balance.x is None:
+        raise SolverError(f"equilibrium: HiGHS failed on the balance LP ({balance.stats.status})")
     k = np.asarray(balance.x[:m], dtype=np.float64)
     r = w @ k + load
     res = math.sqrt(float(r @ r))
     if res > 10.0 * tol:
         raise CertificateError(f"equilibrium: the LP forces leave a residual of {res:.3g}")
-    forces, wrenches = _per_contact(w, owner, k, len(items), items[0].dim)
+    forces, wrenches = per_contact_wrenches(w, owner, k, len(items), items[0].dim)
     return EquilibriumResult(
-        EquilibriumStatus.EQUILIBRIUM, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
-        frozen_copy(wrenches), None, res, frozen_copy(w), owner, "highs",
-        time.perf_counter() - start,
+        Status.HOLDS, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
+        frozen_copy(wrenches), None, res, frozen_copy(w), owner, _lp_stats(balance, start),
     )  # fmt: skip
 
 
@@ -227,15 +182,15 @@ def _equilibrium_cone(
     sizes = [b.shape[1] for b in blocks]
     owner = np.repeat(np.arange(len(items), dtype=np.int64), sizes)
     proj = project_onto_cone_sum(blocks, -load)
-    scale = max(float(np.abs(b_all).max()), float(np.abs(load).max()), 1e-300)
+    scale = max(float(np.abs(b_all).max()), float(np.abs(load).max()), SCALE_FLOOR)
     tol = cone_atol * scale * len(blocks)
     if proj.distance <= tol:
         y = np.array(proj.forces)
-        forces, wrenches = _per_contact(b_all, owner, y, len(items), items[0].dim)
+        forces, wrenches = per_contact_wrenches(b_all, owner, y, len(items), items[0].dim)
         return EquilibriumResult(
-            EquilibriumStatus.EQUILIBRIUM, frozen_copy(load), frozen_copy(y), frozen_copy(forces),
-            frozen_copy(wrenches), None, proj.distance, frozen_copy(b_all), owner, "clarabel",
-            time.perf_counter() - start,
+            Status.HOLDS, frozen_copy(load), frozen_copy(y), frozen_copy(forces),
+            frozen_copy(wrenches), None, proj.distance, frozen_copy(b_all), owner,
+            _elapsed(proj.stats, start),
         )  # fmt: skip
     t = np.array(proj.separating)
     for i, b in enumerate(blocks):
@@ -246,9 +201,9 @@ def _equilibrium_cone(
     if float(load @ t) <= 0.0:
         raise CertificateError("equilibrium (exact cones): the load does no work on the twist")
     return EquilibriumResult(
-        EquilibriumStatus.NO_EQUILIBRIUM, frozen_copy(load), None, None, None,
+        Status.FAILS, frozen_copy(load), None, None, None,
         frozen_copy(power_covector(t + 0.0)), proj.distance, frozen_copy(b_all), owner,
-        "clarabel", time.perf_counter() - start,
+        _elapsed(proj.stats, start),
     )  # fmt: skip
 
 
@@ -257,7 +212,7 @@ def equilibrium(
     load: ArrayLike,
     *,
     friction: str = "pyramid",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
     atol: float = CERTIFICATE_ATOL,
     cone_atol: float = INTERIOR_POINT_ATOL,

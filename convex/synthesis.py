@@ -34,45 +34,53 @@ grasp (four fingers, theorem 5.6):
 
 from __future__ import annotations
 
-import enum
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
+from mechmanip._deprecation import module_getattr
 from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, ContactModel, validate_contacts
-from mechmanip.convex.closure import ClosureResult, force_closure
-from mechmanip.convex.cones import CERTIFICATE_ATOL
+from mechmanip.convex.closure import force_closure
+from mechmanip.convex.statics_results import ClosureResult, warn_renamed
 from mechmanip.errors import CertificateError, ShapeError, SolverError, ValidationError
-from mechmanip.tolerances import GEOMETRY_ATOL, RANK_RTOL
+from mechmanip.results import Decision, SolverStats, Status
+from mechmanip.tolerances import (
+    CERTIFICATE_ATOL,
+    GEOMETRY_ATOL,
+    PYRAMID_EDGES,
+    RANK_RTOL,
+    SYNTHESIS_MIN_INSET,
+)
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_finite_array, as_friction, as_positive, frozen_copy
 
 __all__ = [
     "ClosureExistence",
-    "ExistenceStatus",
     "GraspSynthesis",
-    "SynthesisStatus",
     "closure_exists_on_polygon",
     "grasp_synthesis",
     "polygon_boundary_contacts",
 ]
 
 
-class SynthesisStatus(enum.Enum):
-    """Outcome of GRASP: a minimal closure grasp, or candidates not in closure."""
+# SynthesisStatus (CLOSURE, NOT_CLOSURE) and ExistenceStatus (EXISTS, NONE) are now the one
+# vocabulary mechmanip.results.Status (CLOSURE and EXISTS are HOLDS, NOT_CLOSURE and NONE
+# are FAILS); the old names stay for one release and warn.
+__getattr__ = module_getattr(
+    "mechmanip.convex.synthesis",
+    {
+        "SynthesisStatus": ("mechmanip.results", "Status"),
+        "ExistenceStatus": ("mechmanip.results", "Status"),
+    },
+)
 
-    CLOSURE = "closure"
-    NOT_CLOSURE = "not_closure"
 
-
-class ExistenceStatus(enum.Enum):
-    """Whether a closure grasp exists among the contacts on a polygon's edges."""
-
-    EXISTS = "exists"
-    NONE = "none"
+def _stats(tests: int, status: Status, start: float) -> SolverStats:
+    """GRASP's report: the closure decisions made, as iterations."""
+    return SolverStats("grasp", status.value, tests, time.perf_counter() - start)
 
 
 def _frozen_int(values: Sequence[int] | IntArray) -> IntArray:
@@ -82,15 +90,16 @@ def _frozen_int(values: Sequence[int] | IntArray) -> IntArray:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class GraspSynthesis(ArrayValue):
+class GraspSynthesis(ArrayValue, Decision):
     """The result of the GRASP procedure, with its proofs.
 
     Attributes
     ----------
-    status : SynthesisStatus
-        ``CLOSURE`` when a minimal closure grasp was found; ``NOT_CLOSURE``
-        when the candidates themselves are not in closure (then nothing is
-        removed, and ``closure`` holds the escaping twist).
+    status : Status
+        ``HOLDS`` (alias ``CLOSURE``) when a minimal closure grasp was found;
+        ``FAILS`` (alias ``NOT_CLOSURE``) when the candidates themselves are
+        not in closure (then nothing is removed, and ``closure`` holds the
+        escaping twist).
     kept : numpy.ndarray of int, shape (count,)
         Indices of the kept fingers in the candidate list, increasing.
     contacts : tuple of Contact
@@ -108,8 +117,8 @@ class GraspSynthesis(ArrayValue):
         Candidate indices in the order they were deleted.
     closure_tests : int
         Number of closure decisions made.
-    seconds : float
-        Wall time.
+    stats : SolverStats
+        ``"grasp"``, with the closure decisions as ``iterations`` and the wall time.
 
     Examples
     --------
@@ -121,19 +130,20 @@ class GraspSynthesis(ArrayValue):
     (array([0, 1]), 2, (2, 3))
     """
 
-    status: SynthesisStatus
+    status: Status
     kept: IntArray
     contacts: tuple[Contact, ...]
     closure: ClosureResult
     necessity: FloatArray
     removed: IntArray
     closure_tests: int
-    seconds: float
+    stats: SolverStats
 
     @property
-    def holds(self) -> bool:
-        """Whether a closure grasp was found."""
-        return self.status is SynthesisStatus.CLOSURE
+    def seconds(self) -> float:
+        """Deprecated: ``stats.seconds``."""
+        warn_renamed(self, "seconds", "stats.seconds")
+        return self.stats.seconds
 
     @property
     def count(self) -> int:
@@ -165,7 +175,7 @@ def grasp_synthesis(
     candidates: Sequence[Contact],
     *,
     friction: str = "pyramid",
-    edges: int = 8,
+    edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
     torque_scale: float = 1.0,
     order: Sequence[int] | ArrayLike | None = None,
@@ -218,7 +228,7 @@ def grasp_synthesis(
     >>> r.count, r.kept
     (4, array([1, 2, 5, 6]))
     >>> grasp_synthesis(fingers[:3]).status
-    <SynthesisStatus.NOT_CLOSURE: 'not_closure'>
+    <Status.FAILS: 'fails'>
     """
     start = time.perf_counter()
     items = validate_contacts(candidates)
@@ -238,8 +248,9 @@ def grasp_synthesis(
     initial = decide(range(len(items)))
     if not initial.holds:
         return GraspSynthesis(
-            SynthesisStatus.NOT_CLOSURE, _frozen_int(range(len(items))), tuple(items), initial,
-            frozen_copy(np.zeros((0, d))), _frozen_int([]), tests, time.perf_counter() - start,
+            Status.FAILS, _frozen_int(range(len(items))), tuple(items), initial,
+            frozen_copy(np.zeros((0, d))), _frozen_int([]), tests,
+            _stats(tests, Status.FAILS, start),
         )  # fmt: skip
     kept = list(range(len(items)))
     removed: list[int] = []
@@ -278,9 +289,9 @@ def grasp_synthesis(
     kept_sorted = sorted(kept)
     rows = [escapes[kept.index(i)] for i in kept_sorted]
     return GraspSynthesis(
-        SynthesisStatus.CLOSURE, _frozen_int(kept_sorted), tuple(items[i] for i in kept_sorted),
+        Status.HOLDS, _frozen_int(kept_sorted), tuple(items[i] for i in kept_sorted),
         final, frozen_copy(np.array(rows).reshape(len(rows), d)), _frozen_int(removed), tests,
-        time.perf_counter() - start,
+        _stats(tests, Status.HOLDS, start),
     )  # fmt: skip
 
 
@@ -432,49 +443,58 @@ def polygon_boundary_contacts(
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class ClosureExistence(ArrayValue):
+class ClosureExistence(ArrayValue, Decision):
     """Whether some finite set of edge contacts grasps a polygon in closure, with a witness.
 
     Attributes
     ----------
-    status : ExistenceStatus
+    status : Status
+        ``HOLDS`` (alias ``EXISTS``) or ``FAILS`` (alias ``NONE``).
     endpoint_closure : ClosureResult
         The exact decision: closure of the contacts at both endpoints of every
         edge (edge normals, friction ``mu``). When it fails, its escape twist
         ``t`` has ``w . t >= 0`` for every wrench any edge contact can apply.
     grasp : tuple of Contact
-        ``EXISTS``: a minimal closure grasp (at most 6 fingers) with every
-        finger strictly inside an edge; empty for ``NONE``.
+        ``HOLDS``: a minimal closure grasp (at most 6 fingers) with every
+        finger strictly inside an edge; empty for ``FAILS``.
     closure : ClosureResult or None
-        The closure certificate of ``grasp`` (``None`` for ``NONE``).
+        The closure certificate of ``grasp`` (``None`` for ``FAILS``).
     edges : numpy.ndarray of int
         Edge index of each finger of ``grasp``.
     params : numpy.ndarray
         Edge parameter ``t`` in ``(0, 1)`` of each finger.
     inset : float
         The inset finally used to move the fingers off the vertices.
-    seconds : float
+    stats : SolverStats
+        ``"grasp"``, with the closure decisions of the final GRASP run as
+        ``iterations`` and the wall time.
 
     Examples
     --------
     >>> r = closure_exists_on_polygon([[0, 0], [3, 0], [0, 1]])
-    >>> r.exists, len(r.grasp) <= 6
+    >>> r.holds, len(r.grasp) <= 6
     (True, True)
     """
 
-    status: ExistenceStatus
+    status: Status
     endpoint_closure: ClosureResult
     grasp: tuple[Contact, ...]
     closure: ClosureResult | None
     edges: IntArray
     params: FloatArray
     inset: float
-    seconds: float
+    stats: SolverStats
 
     @property
     def exists(self) -> bool:
-        """Whether a closure grasp exists."""
-        return self.status is ExistenceStatus.EXISTS
+        """Deprecated name of :attr:`holds`."""
+        return self._deprecated_holds("exists")
+
+    @property
+    def seconds(self) -> float:
+        """Deprecated: ``stats.seconds``."""
+        warn_renamed(self, "seconds", "stats.seconds")
+        return self.stats.seconds
 
 
 def closure_exists_on_polygon(
@@ -482,7 +502,7 @@ def closure_exists_on_polygon(
     *,
     mu: float = 0.0,
     inset: float = 0.1,
-    min_inset: float = 1e-6,
+    min_inset: float = SYNTHESIS_MIN_INSET,
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
     geometry_atol: float = GEOMETRY_ATOL,
@@ -543,7 +563,7 @@ def closure_exists_on_polygon(
     Examples
     --------
     >>> r = closure_exists_on_polygon([[-1, -1], [1, -1], [1, 1], [-1, 1]])
-    >>> r.exists, len(r.grasp), bool(r.closure.holds)
+    >>> r.holds, len(r.grasp), bool(r.closure.holds)
     (True, 4, True)
     >>> r.edges, r.params
     (array([0, 1, 2, 3]), array([0.9, 0.1, 0.9, 0.1]))
@@ -561,8 +581,8 @@ def closure_exists_on_polygon(
     decision = force_closure(endpoints, atol=atol, rtol=rtol)
     if not decision.holds:
         return ClosureExistence(
-            ExistenceStatus.NONE, decision, (), None, _frozen_int([]), frozen_copy(np.zeros(0)),
-            fraction, time.perf_counter() - start,
+            Status.FAILS, decision, (), None, _frozen_int([]), frozen_copy(np.zeros(0)),
+            fraction, _stats(1, Status.FAILS, start),
         )  # fmt: skip
     reduced = grasp_synthesis(endpoints, atol=atol, rtol=rtol)
     chosen = [ends[i] for i in reduced.kept]
@@ -574,9 +594,9 @@ def closure_exists_on_polygon(
         if witness.holds:
             final = [moved[i] for i in witness.kept]
             return ClosureExistence(
-                ExistenceStatus.EXISTS, decision, witness.contacts, witness.closure,
+                Status.HOLDS, decision, witness.contacts, witness.closure,
                 _frozen_int([e for e, _ in final]), frozen_copy(np.array([t for _, t in final])),
-                step, time.perf_counter() - start,
+                step, _stats(witness.closure_tests, Status.HOLDS, start),
             )  # fmt: skip
         step /= 2.0
     raise SolverError(

@@ -14,7 +14,6 @@ from mechmanip import Contact
 from mechmanip.contact import wrench_matrix
 from mechmanip.convex.assembly import (
     PegInHole,
-    PegStatus,
     analyse_peg,
     compliance_centre_jams,
     jamming_strip,
@@ -27,6 +26,7 @@ from mechmanip.convex.closure import force_closure
 from mechmanip.convex.cones import cone_contains
 from mechmanip.errors import FrictionError, ValidationError
 from mechmanip.planning.assembly import and_or_graph, dressing_separable, egg_separable
+from mechmanip.results import Status
 
 
 def _random_peg(rng: np.random.Generator) -> PegInHole:
@@ -71,7 +71,7 @@ def test_wedging_is_force_closure_and_nguyen() -> None:
         assert r.wedged == nguyen_wedged(peg)
         wedged += r.wedged
         if r.wedged:
-            assert r.status is PegStatus.WEDGED and r.jammed
+            assert r.status is Status.WEDGED and r.jammed
     assert 15 < wedged < 285  # both cases are exercised
 
 

@@ -194,8 +194,8 @@ def test_cone_membership_certificates(rng) -> None:
             assert np.all(m.multipliers >= 0)
             assert np.allclose(g.T @ m.multipliers, v, atol=1e-8)
         else:
-            s = m.separating
-            assert np.all(g @ s <= 1e-9) and s @ v > 0
+            y = m.separating_vector
+            assert np.all(g @ y >= -1e-9) and y @ v < 0
     assert cone_is_full_space(np.vstack([np.eye(3), -np.ones((1, 3))])).holds
     assert not cone_is_full_space(np.eye(3)).holds
 
@@ -293,7 +293,7 @@ def test_at_most_d_generators_never_span(rng) -> None:
             g = rng.normal(size=(k, d))
             test = cone_is_full_space(g)
             assert not test.holds
-            assert float((g @ test.escape).min()) >= -1e-12
+            assert float((g @ test.separating_vector).min()) >= -1e-12
 
 
 def test_membership_in_a_thin_cone_gives_a_checked_answer() -> None:
@@ -314,5 +314,5 @@ def test_membership_in_a_thin_cone_gives_a_checked_answer() -> None:
     assert result.multipliers == pytest.approx(exact, rel=1e-5)
     outside = cone_contains(g, -v)
     assert not outside.holds
-    s = outside.separating
-    assert float((g @ s).max()) <= 1e-8 and float(s @ -v) > 0.0
+    y = outside.separating_vector
+    assert float((g @ y).min()) >= -1e-8 and float(y @ -v) < 0.0

@@ -20,15 +20,15 @@ def _check(result, contacts=None) -> None:
     w, load = result.wrenches, result.load
     size = max(np.abs(w).max(), np.abs(load).max())
     if result.holds:
-        accuracy = (1e-6 if result.solver == "clarabel" else 1e-8) * size
-        assert np.all(result.multipliers >= -1e-12) or result.solver == "clarabel"
+        accuracy = (1e-6 if result.stats.solver == "clarabel" else 1e-8) * size
+        assert np.all(result.multipliers >= -1e-12) or result.stats.solver == "clarabel"
         assert np.linalg.norm(w @ result.multipliers + load) < accuracy
         assert np.allclose(result.contact_wrenches.sum(axis=0), -load, atol=accuracy)
         return
-    u = power_covector(result.twist)
+    u = power_covector(result.escape_twist)
     assert load @ u > 0
     scale = 1e-8 * max(np.abs(w).max(), np.abs(load).max()) * w.shape[1]
-    if result.solver in ("nnls", "highs"):
+    if result.stats.solver in ("nnls", "highs"):
         assert np.min(w.T @ u) >= -scale
     else:  # exact cones: B_i^T u lies in each second-order cone
         offset = 0
@@ -64,7 +64,7 @@ def test_block_on_incline_stays_iff_tan_alpha_at_most_mu(mu: float) -> None:
         assert result.holds == (math.tan(alpha) <= mu), alpha
         _check(result)
         if not result.holds:  # the certificate is a slide down the slope
-            assert result.twist[0] < 0
+            assert result.escape_twist[0] < 0
 
 
 def test_beam_in_the_chasm_is_force_closure_and_can_hold_its_weight() -> None:
@@ -80,7 +80,7 @@ def test_beam_in_the_chasm_is_force_closure_and_can_hold_its_weight() -> None:
     smooth = [Contact([-1, 0], [1, 0]), Contact([1, 0], [-1, 0])]
     assert not force_closure(smooth).holds
     fall = equilibrium(smooth, gravity)
-    assert not fall.holds and fall.twist[1] < 0
+    assert not fall.holds and fall.escape_twist[1] < 0
 
 
 def test_triangle_needs_friction_for_closure() -> None:
@@ -150,7 +150,7 @@ def test_box_on_a_plane_resists_pushes_up_to_mu_times_weight() -> None:
             assert result.holds is expected, (push, friction)
             _check(result)
             if not expected:
-                assert result.twist[3] > 0.5  # the escape slides the box along +x
+                assert result.escape_twist[3] > 0.5  # the escape slides the box along +x
 
 
 def test_equilibrium_rejects_bad_input() -> None:

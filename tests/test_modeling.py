@@ -31,7 +31,7 @@ def test_cvxpy_closure_matches_direct(dim: int, friction: str, rng) -> None:
             continue
         compared += 1
         assert via.holds == direct.holds
-        assert via.solver.startswith("cvxpy")
+        assert via.stats.solver.startswith("cvxpy")
         if not via.holds:
             assert via.escape_twist is not None
             if friction == "pyramid":

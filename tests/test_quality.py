@@ -12,7 +12,8 @@ from scipy.spatial import ConvexHull
 
 from mechmanip import Contact, ShapeError, ValidationError
 from mechmanip.convex.closure import force_closure
-from mechmanip.convex.quality import FerrariCannyResult, QualityStatus, ferrari_canny
+from mechmanip.convex.quality import FerrariCannyResult, ferrari_canny
+from mechmanip.results import SolverStats, Status
 
 F = Contact.frictionless
 #: figure 5.8 (signs restored): wrenches (0,1,-1), (1,0,1), (0,-1,-1), (-1,0,1)
@@ -100,7 +101,7 @@ def test_square_l1_epsilon_is_distance_to_tetrahedron_facets() -> None:
     # facets of conv{(0,1,-1), (1,0,1), (0,-1,-1), (-1,0,1)}: normals (+-2,0,-1)/sqrt5 and
     # (0,+-2,1)/sqrt5, all at distance 1/sqrt5 (e.g. (2,0,-1).(0,1,-1)/sqrt5 = 1/sqrt5)
     r = ferrari_canny(SQUARE)
-    assert r.status is QualityStatus.CLOSURE and r.holds and r.exact_hull
+    assert r.status is Status.CLOSURE and r.holds and r.exact_hull
     assert r.epsilon == pytest.approx(1 / np.sqrt(5), abs=1e-12)
     np.testing.assert_allclose(r.facet_offsets, np.full(4, 1 / np.sqrt(5)), atol=1e-12)
     normals = np.array([[2, 0, -1], [-2, 0, -1], [0, 2, 1], [0, -2, 1]]) / np.sqrt(5)
@@ -133,7 +134,7 @@ def test_square_linf_epsilon_is_zonotope_facet_distance(method: str) -> None:
 
 def test_single_finger_signed_distance_is_negative() -> None:
     r = ferrari_canny([F([0, 0], [0, 1])])
-    assert r.status is QualityStatus.DEGENERATE and r.degenerate and not r.holds
+    assert r.status is Status.DEGENERATE and r.degenerate and not r.holds
     assert r.epsilon == pytest.approx(-1.0, abs=1e-12)
     np.testing.assert_allclose(r.worst_direction, [0, -1, 0], atol=1e-12)
     # two parallel pushes at x = +-1: segment (0,1,-1)-(0,1,1), nearest point (0,1,0)
@@ -145,7 +146,7 @@ def test_single_finger_signed_distance_is_negative() -> None:
 
 def test_antipodal_frictionless_pair_is_flat_with_zero_epsilon() -> None:
     r = ferrari_canny([F([1, 0], [-1, 0]), F([-1, 0], [1, 0])])
-    assert r.status is QualityStatus.DEGENERATE and r.epsilon == 0.0 and r.rank == 1
+    assert r.status is Status.DEGENERATE and r.epsilon == 0.0 and r.rank == 1
     # the worst direction is normal to the flat set: h(a) = 0
     assert np.max(np.abs(_rows(r) @ r.worst_direction)) < 1e-12
     assert r.facet_normals.shape == (0, 3)
@@ -199,7 +200,7 @@ def test_l1_matches_independent_hull_and_distance(rng: np.random.Generator) -> N
         grasp = _planar_grasp(rng, int(rng.integers(3, 6)))
         r = ferrari_canny(grasp)
         g = _rows(r)
-        if r.status is QualityStatus.CLOSURE:
+        if r.status is Status.CLOSURE:
             hull = ConvexHull(g)
             assert r.epsilon == pytest.approx(float(np.min(-hull.equations[:, -1])), abs=1e-10)
             inside += 1
@@ -240,7 +241,7 @@ def test_linf_support_expansion_certificate(rng: np.random.Generator) -> None:
     assert np.all(r.points @ r.worst_direction <= r.epsilon + 1e-9)
     assert np.max(r.points @ r.facet_normals.T - r.facet_offsets) < 1e-8
     assert float(np.min(r.facet_offsets)) == pytest.approx(r.epsilon, abs=1e-8)
-    assert r.iterations > 0 and not r.exact_hull
+    assert r.stats.iterations > 0 and not r.exact_hull
 
 
 def test_linf_contains_l1(rng: np.random.Generator) -> None:
@@ -349,8 +350,9 @@ def test_result_is_frozen_and_compares_by_value() -> None:
     with pytest.raises(dataclasses.FrozenInstanceError):
         r.epsilon = 1.0  # type: ignore[misc]
     again = ferrari_canny(SQUARE)
-    assert dataclasses.replace(r, seconds=0.0) == dataclasses.replace(again, seconds=0.0)
-    assert r.seconds >= 0.0 and r.gap <= 1e-9
+    untimed = SolverStats("qhull", "ok")
+    assert dataclasses.replace(r, stats=untimed) == dataclasses.replace(again, stats=untimed)
+    assert r.stats.seconds >= 0.0 and r.gap <= 1e-9
 
 
 def test_invalid_arguments_raise_validation_errors() -> None:

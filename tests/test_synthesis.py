@@ -11,13 +11,12 @@ from scipy.spatial import ConvexHull
 from mechmanip import Contact, FrictionError, ShapeError, ValidationError, wrench_matrix
 from mechmanip.convex.closure import force_closure, form_closure
 from mechmanip.convex.synthesis import (
-    ExistenceStatus,
     GraspSynthesis,
-    SynthesisStatus,
     closure_exists_on_polygon,
     grasp_synthesis,
     polygon_boundary_contacts,
 )
+from mechmanip.results import Status
 from mechmanip.screws import power_covector
 
 F = Contact.frictionless
@@ -69,7 +68,7 @@ def _cube_candidates() -> list[Contact]:
 
 def _assert_minimal(result: GraspSynthesis, candidates: list[Contact], **options) -> None:
     """Closure holds, every kept finger is necessary, and the proofs check out."""
-    assert result.holds and result.status is SynthesisStatus.CLOSURE
+    assert result.holds and result.status is Status.CLOSURE
     kept = [candidates[i] for i in result.kept]
     assert list(result.contacts) == kept
     assert force_closure(kept, **options).holds
@@ -161,13 +160,13 @@ def test_exact_cones_are_supported(rng: np.random.Generator) -> None:
     r = grasp_synthesis(candidates, friction="cone")
     assert r.holds
     _assert_minimal(r, candidates, friction="cone")
-    assert r.closure.solver == "clarabel"
+    assert r.closure.stats.solver == "clarabel"
 
 
 def test_candidates_not_in_closure_are_a_result_not_an_error() -> None:
     three = [F([0, -1], [0, 1]), F([1, 0], [-1, 0]), F([-1, 0], [1, 0])]
     r = grasp_synthesis(three)
-    assert r.status is SynthesisStatus.NOT_CLOSURE and not r.holds
+    assert r.status is Status.NOT_CLOSURE and not r.holds
     assert r.kept.tolist() == [0, 1, 2] and r.removed.size == 0
     t = r.closure.escape_twist
     assert t is not None
@@ -251,7 +250,7 @@ def test_polygon_validation() -> None:
 
 
 def _assert_witness(result, v: np.ndarray) -> None:
-    assert result.exists and result.status is ExistenceStatus.EXISTS
+    assert result.holds and result.status is Status.EXISTS
     assert result.endpoint_closure.holds
     assert int(result.endpoint_closure.owner.max()) + 1 == 2 * len(v)  # both ends of every edge
     assert 1 <= len(result.grasp) <= 6
@@ -308,7 +307,7 @@ def test_regular_64_gon_has_closure_but_a_disc_does_not() -> None:
     b = np.linspace(0, 2 * np.pi, 200, endpoint=False)
     disc = [F([np.cos(t), np.sin(t)], [-np.cos(t), -np.sin(t)]) for t in b]
     assert not form_closure(disc).holds
-    assert grasp_synthesis(disc).status is SynthesisStatus.NOT_CLOSURE
+    assert grasp_synthesis(disc).status is Status.NOT_CLOSURE
 
 
 def test_existence_validation() -> None:
