@@ -1,10 +1,11 @@
-"""Minimum-power pushing timings: mechmanip (Clarabel directly) against cvxpy rebuilt per call.
+"""Minimum-power pushing timings: mechmanip (Clarabel, through its seam) against cvxpy per call.
 
 Run with ``python benchmarks/bench_pushing.py [--trials N]``. For random point
 pushes of sliders with ``n`` point supports it times
 
 * ``minimum_power_motion`` (Coulomb friction at the pusher, by fixed-point
-  iteration of Clarabel SOCPs built directly);
+  iteration of Clarabel SOCPs built directly and solved through
+  ``mechmanip.solvers.solve_conic``);
 * the same Coulomb fixed point with each SOCP written in cvxpy and rebuilt per
   iteration (what a user writing the model would do; plain fixed-point updates,
   so it also takes more iterations than mechmanip's secant steps);
@@ -81,7 +82,7 @@ def main() -> None:
         start = time.perf_counter()
         theirs = [by_cvxpy(s, ct, mu) for s, ct, mu in cases]
         t_cvx = (time.perf_counter() - start) / len(cases)
-        from mechmanip.convex.pushing import _solve_min_power
+        from mechmanip.convex.minimum_power import _solve_min_power
 
         start = time.perf_counter()
         for s, ct, _ in cases:

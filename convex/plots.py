@@ -15,11 +15,12 @@ Examples
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
+from mechmanip._deprecation import module_getattr
+from mechmanip.convex.ic_bounds import push_bounds
 from mechmanip.convex.limit_surface import (
     EllipsoidLimitSurface,
     SupportDistribution,
@@ -27,12 +28,11 @@ from mechmanip.convex.limit_surface import (
     limit_surface_facets,
     limit_surface_section,
 )
-from mechmanip.convex.pushing import PushTrajectory, StablePushingRegion, push_bounds
+from mechmanip.convex.push_simulation import PushTrajectory
+from mechmanip.convex.stable_pushing import StablePushingRegion
 from mechmanip.errors import ValidationError
+from mechmanip.geometry import Polygon
 from mechmanip.plotting import axes_or_new
-
-if TYPE_CHECKING:
-    from mechmanip.planning.push_planning import PushPlan
 from mechmanip.typing import ArrayLike
 from mechmanip.validation import as_finite_array, as_vector
 
@@ -40,12 +40,24 @@ __all__ = [
     "plot_ic_bounds",
     "plot_limit_surface",
     "plot_limit_surface_section",
-    "plot_push_plan",
     "plot_push_trajectory",
     "plot_stable_pushing_region",
 ]
 
 _LABELS = ("fx", "fy", "n")
+
+# plot_push_plan draws a plan of the planning layer: it moved there (one release).
+__getattr__ = module_getattr(
+    "mechmanip.convex.plots",
+    {"plot_push_plan": ("mechmanip.planning.push_plots", "plot_push_plan")},
+)
+
+
+def _outline(slider: Polygon | ArrayLike) -> Any:
+    """Vertices of a slider outline given as a Polygon or as an array."""
+    if isinstance(slider, Polygon):
+        return slider.vertices
+    return as_finite_array(slider, name="slider", shape=(None, 2))
 
 
 def plot_limit_surface_section(
@@ -156,7 +168,8 @@ def plot_ic_bounds(
     >>> {"tip line", "bisector", "strip"} <= {line.get_label() for line in ax.lines}
     True
     """
-    from matplotlib.patches import Circle, Polygon
+    from matplotlib.patches import Circle
+    from matplotlib.patches import Polygon as Patch
 
     p = as_vector(contact_point, 2, name="contact point")
     c = as_vector(center, 2, name="center")
@@ -173,7 +186,7 @@ def plot_ic_bounds(
     ax.add_patch(Circle(tuple(c), radius, fill=False, linestyle=":", color="0.5"))
     if support_region is not None:
         reg = as_finite_array(support_region, name="support region", shape=(None, 2))
-        ax.add_patch(Polygon(reg, closed=True, alpha=0.3, color="0.6"))
+        ax.add_patch(Patch(reg, closed=True, alpha=0.3, color="0.6"))
         if force is not None:
             f = as_vector(force, 2, name="force")
             fu = f / float(np.linalg.norm(f))
@@ -195,7 +208,7 @@ def plot_ic_bounds(
 def plot_stable_pushing_region(
     region: StablePushingRegion,
     *,
-    slider: ArrayLike | None = None,
+    slider: Polygon | ArrayLike | None = None,
     window: float | None = None,
     ax: Any = None,
 ) -> Any:
@@ -212,7 +225,7 @@ def plot_stable_pushing_region(
     >>> len(ax.patches) == len(r.pieces) + 1
     True
     """
-    from matplotlib.patches import Polygon
+    from matplotlib.patches import Polygon as Patch
 
     ax = axes_or_new(ax)
     size = float(window) if window is not None else region.extent / 5.0
@@ -223,7 +236,7 @@ def plot_stable_pushing_region(
         color = "C0" if sign > 0 else "C3"
         name = "+ centres (counter-clockwise)" if sign > 0 else "- centres (clockwise)"
         ax.add_patch(
-            Polygon(
+            Patch(
                 poly,
                 closed=True,
                 alpha=0.35,
@@ -246,8 +259,8 @@ def plot_stable_pushing_region(
             fontweight="bold",
         )
     if slider is not None:
-        sl = as_finite_array(slider, name="slider", shape=(None, 2))
-        ax.add_patch(Polygon(sl, closed=True, fill=False, color="k"))
+        sl = _outline(slider)
+        ax.add_patch(Patch(sl, closed=True, fill=False, color="k"))
     seg = region.contact_segment
     ax.plot(seg[:, 0], seg[:, 1], "k-", linewidth=3, label="contact")
     ax.plot(*region.center, "k+", label="centre of friction")
@@ -266,7 +279,7 @@ def plot_stable_pushing_region(
 
 def plot_push_trajectory(
     trajectory: PushTrajectory,
-    slider: ArrayLike,
+    slider: Polygon | ArrayLike,
     *,
     pusher: ArrayLike | None = None,
     every: int = 1,
@@ -286,7 +299,7 @@ def plot_push_trajectory(
     >>> len(plot_push_trajectory(traj, sq).lines)
     5
     """
-    poly = as_finite_array(slider, name="slider", shape=(None, 2))
+    poly = _outline(slider)
     face = None if pusher is None else as_finite_array(pusher, name="pusher", shape=(2, 2))
     if every < 1:
         raise ValidationError(f"Expected every >= 1, got {every!r}")
@@ -308,82 +321,4 @@ def plot_push_trajectory(
             seg = face @ rot.T + np.array([x, y])
             ax.plot(seg[:, 0], seg[:, 1], "k-", linewidth=2)
     ax.set_aspect("equal", adjustable="datalim")
-    return ax
-
-
-def plot_push_plan(
-    plan: PushPlan,
-    obstacles: Sequence[ArrayLike] = (),
-    *,
-    goal: ArrayLike | None = None,
-    per_step: int = 1,
-    ax: Any = None,
-) -> Any:
-    """Plot a stable pushing plan (figure 7.20): obstacles, slider outlines, pusher.
-
-    Obstacles are grey patches; the slider's outline is drawn at every
-    ``per_step``-th fraction of each NHP step (darker later), the pusher as a
-    thick segment on the pushed edge at the same instants, the path of the
-    contact midpoint as a dashed line, and the goal outline in red.
-
-    Examples
-    --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
-    >>> from mechmanip.planning.push_planning import plan_stable_pushes
-    >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
-    >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 3, 0], dt=1.0)
-    >>> ax = plot_push_plan(plan, goal=[0, 3, 0])
-    >>> len(ax.lines)    # 4 outlines, 4 pusher segments, the contact path, the goal
-    10
-    """
-    from matplotlib.patches import Polygon
-
-    if not isinstance(per_step, int) or per_step < 1:
-        raise ValidationError(f"Expected per_step >= 1, got {per_step!r}")
-    ax = axes_or_new(ax)
-    for k, ob in enumerate(obstacles):
-        pts = as_finite_array(ob, name=f"obstacles[{k}]", shape=(None, 2))
-        ax.add_patch(
-            Polygon(pts, closed=True, color="0.55", label="obstacle" if k == 0 else "_obstacle")
-        )
-    poly = plan.slider
-    seg = plan.region.contact_segment
-    mid = seg.mean(axis=0)
-
-    def place(q: Any, pts: Any) -> Any:
-        rot = np.array([[math.cos(q[2]), -math.sin(q[2])], [math.sin(q[2]), math.cos(q[2])]])
-        return pts @ rot.T + q[:2]
-
-    poses = plan.sample(per_step) if plan.found else np.zeros((0, 3))
-    for k, q in enumerate(poses):
-        outline = place(q, np.vstack([poly, poly[:1]]))
-        shade = 0.25 + 0.75 * k / max(1, len(poses) - 1)
-        ax.plot(
-            outline[:, 0],
-            outline[:, 1],
-            "-",
-            color="C0",
-            alpha=shade,
-            label="slider" if k == 0 else "_slider",
-        )
-        blade = place(q, seg)
-        ax.plot(
-            blade[:, 0],
-            blade[:, 1],
-            "-",
-            color="k",
-            linewidth=3,
-            label="pusher" if k == 0 else "_pusher",
-        )
-    if poses.shape[0]:
-        track = np.array([place(q, mid[None, :])[0] for q in poses])
-        ax.plot(track[:, 0], track[:, 1], "k--", linewidth=0.8, label="contact path")
-    if goal is not None:
-        qg = as_vector(goal, 3, name="goal")
-        outline = place(qg, np.vstack([poly, poly[:1]]))
-        ax.plot(outline[:, 0], outline[:, 1], "r-", linewidth=1.5, label="goal")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.autoscale_view()
-    ax.legend(loc="best", fontsize="small", framealpha=0.8)
     return ax

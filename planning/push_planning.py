@@ -30,34 +30,41 @@ Examples
 >>> from mechmanip.planning.push_planning import plan_stable_pushes
 >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
 >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 8, 0], dt=1.0)
->>> plan.status.name, [(a.name, d) for a, d in plan.segments]
-('FOUND', [('straight', 8.0)])
+>>> plan.holds, plan.status, [(a.name, d) for a, d in plan.segments]
+(True, <Status.HOLDS: 'holds'>, [('straight', 8.0)])
 """
 
 from __future__ import annotations
 
 import itertools
 import math
+import time
+import warnings
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shapely
 from scipy.linalg import expm
 
 from mechmanip._values import ArrayValue
-from mechmanip.contact import planar_cross
-from mechmanip.convex.pushing import StablePushingRegion, stable_pushing_region
-from mechmanip.errors import CertificateError, ShapeError, ValidationError
+from mechmanip.body import RigidBody
+from mechmanip.convex.push_simulation import as_slider_polygon
+from mechmanip.convex.stable_pushing import StablePushingRegion, stable_pushing_region
+from mechmanip.errors import CertificateError, ValidationError
+from mechmanip.geometry import Polygon, cross2, perp
 from mechmanip.planar import OrientedPoint
 from mechmanip.planning.cspace import Geometry, obstacle_geometry, place_polygon
-from mechmanip.planning.search import (
-    Action,
-    PlanStatus,
-    collision_checker,
-    nonholonomic_planner,
+from mechmanip.planning.search import Action, collision_checker, nonholonomic_planner
+from mechmanip.results import Decision, SolverStats, Status
+from mechmanip.tolerances import (
+    GEOMETRY_ATOL,
+    PUSH_ACTION_MARGIN,
+    PUSH_PLAN_ANGLE_ATOL,
+    PUSH_PLAN_CHECK_RTOL,
+    PUSH_PLAN_GOAL_RTOL,
+    PUSH_PLAN_MAX_ITERATIONS,
 )
-from mechmanip.tolerances import GEOMETRY_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_friction, as_positive, as_vector, frozen_copy
 
@@ -68,16 +75,13 @@ __all__ = [
     "stable_push_actions",
 ]
 
-#: Relative slack of the goal check in the certificate (the search's own test is exact).
-_GOAL_RTOL = 1e-9
-
 
 def _advance(q: FloatArray, twist: FloatArray, t: float) -> FloatArray:
     """The pose reached from ``q`` by the constant body twist ``twist`` for time ``t`` (exact)."""
     th = float(q[2])
     c, s = math.cos(th), math.sin(th)
     w = float(twist[2])
-    if abs(w * t) <= 1e-15:
+    if abs(w * t) <= PUSH_PLAN_ANGLE_ATOL:
         v = twist[:2] * t
         return np.array([q[0] + c * v[0] - s * v[1], q[1] + s * v[0] + c * v[1], th])
     # body-fixed centre (where the body velocity vanishes), placed in the world
@@ -113,7 +117,7 @@ class PushAction(ArrayValue):
     Examples
     --------
     >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
-    >>> from mechmanip.convex.pushing import stable_pushing_region
+    >>> from mechmanip.convex.stable_pushing import stable_pushing_region
     >>> acts = stable_push_actions(stable_pushing_region(rect[:2], [0, 1], 0.5, rect))
     >>> straight = acts[0]
     >>> straight.name, straight.action.step(np.zeros(3), 2.0).round(12) + 0.0
@@ -136,7 +140,7 @@ class PushAction(ArrayValue):
         Examples
         --------
         >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
-        >>> from mechmanip.convex.pushing import stable_pushing_region
+        >>> from mechmanip.convex.stable_pushing import stable_pushing_region
         >>> acts = stable_push_actions(stable_pushing_region(rect[:2], [0, 1], 0.5, rect))
         >>> acts[0].turning_radius
         inf
@@ -171,7 +175,7 @@ def stable_push_actions(
     count: int = 2,
     speed: float = 1.0,
     max_radius: float | None = None,
-    margin: float = 1e-3,
+    margin: float = PUSH_ACTION_MARGIN,
     straight: bool = True,
     axle: ArrayLike | None = None,
 ) -> tuple[PushAction, ...]:
@@ -220,7 +224,7 @@ def stable_push_actions(
 
     Examples
     --------
-    >>> from mechmanip.convex.pushing import stable_pushing_region
+    >>> from mechmanip.convex.stable_pushing import stable_pushing_region
     >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
     >>> acts = stable_push_actions(stable_pushing_region(rect[:2], [0, 1], 0.5, rect))
     >>> [a.name for a in acts]
@@ -295,14 +299,17 @@ def stable_push_actions(
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class PushPlan(ArrayValue):
-    """A stable pushing plan and its re-checked certificate.
+class PushPlan(ArrayValue, Decision):
+    """A stable pushing plan and its re-checked certificate (a result :class:`Decision`).
 
     Attributes
     ----------
-    status : PlanStatus
+    status : Status
+        ``FOUND`` (the alias of ``HOLDS``; :attr:`holds` is the decision),
+        ``NO_PATH`` (``FAILS``: no stable push, or the search was exhausted),
+        ``START_IN_COLLISION``, ``GOAL_IN_COLLISION`` or ``LIMIT``.
     path : numpy.ndarray, shape (k, 3)
-        Slider poses at the NHP nodes (empty unless FOUND).
+        The certificate: slider poses at the NHP nodes (empty unless FOUND).
     pusher_path : numpy.ndarray, shape (k, 3)
         Poses of the pusher frame (origin at the contact midpoint, x along
         the edge, y along the pushing normal).
@@ -318,21 +325,22 @@ class PushPlan(ArrayValue):
     dt : float
     cost : float
         NHP cost (pusher path length plus switch penalties).
-    expanded : int
-        NHP expansions.
     clearance : float
         Least distance from the slider (at the finer sampling) to an obstacle
         (``inf`` without obstacles; 0 unless FOUND).
+    stats : SolverStats
+        ``solver="nhp"``, the planner's status word, ``iterations`` its
+        expansions, ``seconds`` the whole planning with the re-check.
 
     Examples
     --------
     >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
     >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 4, 0], dt=1.0)
-    >>> plan.found, plan.duration, plan.pusher_path[-1].round(12) + 0.0
+    >>> plan.holds, plan.duration, plan.pusher_path[-1].round(12) + 0.0
     (True, 4.0, array([0., 3., 0.]))
     """
 
-    status: PlanStatus
+    status: Status
     path: FloatArray
     pusher_path: FloatArray
     segments: tuple[tuple[PushAction, float], ...]
@@ -342,23 +350,29 @@ class PushPlan(ArrayValue):
     pusher_offset: FloatArray
     dt: float
     cost: float
-    expanded: int
     clearance: float
+    stats: SolverStats
 
     def __post_init__(self) -> None:
+        if not isinstance(self.status, Status):
+            raise ValidationError(f"Expected status as a Status, got {self.status!r}")
         self._freeze_arrays()
 
     @property
     def found(self) -> bool:
-        """Whether a plan was found.
+        """Deprecated: use :attr:`holds` (whether a plan was found)."""
+        return self._deprecated_holds("found")
 
-        Examples
-        --------
-        >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
-        >>> plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 0, 0]).found
-        True
-        """
-        return self.status is PlanStatus.FOUND
+    @property
+    def expanded(self) -> int:
+        """Deprecated: the NHP expansions, now ``stats.iterations``."""
+        warnings.warn(
+            "PushPlan.expanded is deprecated; use .stats.iterations "
+            "(the old name goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self.stats.iterations
 
     @property
     def duration(self) -> float:
@@ -424,18 +438,16 @@ def _compose(pose: FloatArray, offset: FloatArray) -> FloatArray:
     )
 
 
-def _convex_ccw(poly: FloatArray) -> None:
-    n = poly.shape[0]
-    if n < 3:
-        raise ShapeError(f"Expected a slider polygon of at least 3 vertices, got {n}")
-    for i in range(n):
-        a, b, c = poly[i], poly[(i + 1) % n], poly[(i + 2) % n]
-        if planar_cross(b - a, c - b) <= GEOMETRY_ATOL * max(1.0, float(np.linalg.norm(b - a))):
-            raise ValidationError("Expected a strictly convex counter-clockwise slider polygon")
+def _strictly_convex(poly: Polygon) -> None:
+    """Refuse collinear consecutive edges: every edge of the slider must be a face."""
+    e = poly.edges
+    turns = cross2(e, np.roll(e, -1, axis=0))
+    if np.any(turns <= GEOMETRY_ATOL * np.maximum(1.0, np.linalg.norm(e, axis=1))):
+        raise ValidationError("Expected a strictly convex counter-clockwise slider polygon")
 
 
 def plan_stable_pushes(
-    slider: ArrayLike,
+    slider: Polygon | RigidBody | ArrayLike,
     contact_edge: int,
     mu: float,
     support_region: ArrayLike,
@@ -452,12 +464,14 @@ def plan_stable_pushes(
     axle: ArrayLike | None = None,
     dt: float | None = None,
     resolution: ArrayLike | None = None,
-    goal_tolerance: float | None = None,
+    goal_atol: float | None = None,
     switch_penalty: float | Callable[[Action, Action], float] = 1.0,
     pusher_depth: float = 0.0,
     samples_per_step: int = 4,
     check_samples: int = 16,
-    max_expansions: int = 20_000,
+    max_iterations: int = PUSH_PLAN_MAX_ITERATIONS,
+    goal_tolerance: float | None = None,
+    max_expansions: int | None = None,
 ) -> PushPlan:
     """Plan a collision-free path of stable pushes with NHP (section 7.3, figure 7.20).
 
@@ -474,12 +488,13 @@ def plan_stable_pushes(
     centre in the region (``region.contains``); re-integrating the segments
     from the start reproduces every node; at ``check_samples`` instants per
     step the placed slider does not meet an obstacle and is inside the
-    workspace (shapely); the end is within ``goal_tolerance`` of the goal.
+    workspace (shapely); the end is within ``goal_atol`` of the goal.
 
     Parameters
     ----------
-    slider : array_like, shape (m, 2)
-        Convex counter-clockwise polygon, slider frame.
+    slider : Polygon, RigidBody or array_like, shape (m, 2)
+        Strictly convex polygon (a :class:`~mechmanip.geometry.Polygon`, a
+        body with a polygon shape, or counter-clockwise vertices), slider frame.
     contact_edge : int
         Index of the pushed edge.
     mu : float
@@ -499,19 +514,22 @@ def plan_stable_pushes(
         NHP step; default ``D / (4 speed)``.
     resolution : array_like, shape (3,), optional
         NHP pruning cells; default ``(D/8, D/8, pi/16)``.
-    goal_tolerance : float, optional
+    goal_atol : float, optional
         Default: half the larger of the weighted cell diagonal and the step
         length ``speed * dt``.
     switch_penalty : float or callable
         NHP cost of a change of action (default 1).
     pusher_depth : float
         Depth of the pusher blade for collisions (default 0: slider only).
-    samples_per_step, max_expansions : int
-        Passed to :func:`nonholonomic_planner` (default 4 and 20,000: the
-        plane is unbounded without a workspace, so the bound ends a hopeless
-        search with status LIMIT).
+    samples_per_step, max_iterations : int
+        Passed to :func:`nonholonomic_planner` (default 4 and
+        :data:`~mechmanip.tolerances.PUSH_PLAN_MAX_ITERATIONS` = 20,000
+        expansions: the plane is unbounded without a workspace, so the bound
+        ends a hopeless search with status LIMIT).
     check_samples : int
         Instants per step of the certificate's collision re-check.
+    goal_tolerance, max_expansions : optional
+        Deprecated spellings of ``goal_atol`` and ``max_iterations`` (warn).
 
     Returns
     -------
@@ -536,11 +554,26 @@ def plan_stable_pushes(
     >>> rect = [[-2, -1], [2, -1], [2, 1], [-2, 1]]
     >>> wall = [[-10, 8], [1, 8], [1, 9], [-10, 9]]         # in the way of a straight push
     >>> plan = plan_stable_pushes(rect, 0, 0.5, rect, [0, 0, 0], [0, 14, 0], [wall])
-    >>> plan.found, plan.clearance > 0, len(plan.segments) > 1
+    >>> plan.holds, plan.clearance > 0, len(plan.segments) > 1
     (True, True, True)
     """
-    poly = as_finite_array(slider, name="slider polygon", shape=(None, 2))
-    _convex_ccw(poly)
+    started = time.perf_counter()
+    for old, new, value in (
+        ("goal_tolerance", "goal_atol", goal_tolerance),
+        ("max_expansions", "max_iterations", max_expansions),
+    ):
+        if value is not None:
+            warnings.warn(
+                f"plan_stable_pushes({old}=...) is deprecated; use {new}=... "
+                "(the old name goes in the next release)",
+                DeprecationWarning,
+                stacklevel=2,
+            )
+    goal_atol = goal_tolerance if goal_tolerance is not None else goal_atol
+    max_iterations = max_expansions if max_expansions is not None else max_iterations
+    shape = as_slider_polygon(slider, orient=False)
+    _strictly_convex(shape)
+    poly = shape.vertices
     m = poly.shape[0]
     if isinstance(contact_edge, bool) or not isinstance(contact_edge, int | np.integer):
         raise ValidationError(f"Expected contact_edge as an integer, got {contact_edge!r}")
@@ -552,7 +585,7 @@ def plan_stable_pushes(
     a, b = poly[contact_edge], poly[(contact_edge + 1) % m]
     edge = b - a
     length = float(np.linalg.norm(edge))
-    normal = np.array([-edge[1], edge[0]]) / length
+    normal = perp(edge) / length
     region = stable_pushing_region(
         np.array([a, b]), normal, mu_, support_region, center=center, radius=radius
     )
@@ -579,14 +612,14 @@ def plan_stable_pushes(
     weights = np.array([1.0, 1.0, 0.5 * diam])
     tol = (
         0.5 * max(float(np.linalg.norm(weights * res)), v * step)
-        if goal_tolerance is None
-        else as_positive(goal_tolerance, name="goal_tolerance", allow_zero=True)
+        if goal_atol is None
+        else as_positive(goal_atol, name="goal_atol", allow_zero=True)
     )
     has_obstacles = not (isinstance(obstacles, Sequence) and len(obstacles) == 0)
     collides = collision_checker(body, obstacles if has_obstacles else (), workspace=workspace)
     empty = np.zeros((0, 3))
 
-    def result(status: PlanStatus, expanded: int = 0) -> PushPlan:
+    def result(status: Status, stats: SolverStats) -> PushPlan:
         return PushPlan(
             status,
             empty,
@@ -598,12 +631,12 @@ def plan_stable_pushes(
             frozen_copy(offset),
             step,
             0.0,
-            expanded,
             0.0,
+            replace(stats, seconds=time.perf_counter() - started),
         )
 
     if not acts:
-        return result(PlanStatus.NO_PATH)
+        return result(Status.NO_PATH, SolverStats("nhp", "no stable push"))
     nhp = nonholonomic_planner(
         q0,
         qg,
@@ -613,13 +646,13 @@ def plan_stable_pushes(
         resolution=res,
         periods=[None, None, 2 * math.pi],
         weights=weights,
-        goal_tolerance=tol,
+        goal_atol=tol,
         switch_penalty=switch_penalty,
         samples_per_step=samples_per_step,
-        max_expansions=max_expansions,
+        max_iterations=max_iterations,
     )
-    if not nhp.found:
-        return result(nhp.status, nhp.expanded)
+    if not nhp.holds:
+        return result(nhp.status, nhp.stats)
     by_name = {x.name: x for x in acts}
     segments = tuple(
         (by_name[name], step * sum(1 for _ in group))
@@ -642,7 +675,7 @@ def plan_stable_pushes(
     )
     pusher = np.array([_compose(q, offset) for q in nhp.path])
     return PushPlan(
-        PlanStatus.FOUND,
+        Status.FOUND,
         nhp.path,
         pusher,
         segments,
@@ -652,8 +685,8 @@ def plan_stable_pushes(
         frozen_copy(offset),
         step,
         float(nhp.cost),
-        nhp.expanded,
         clearance,
+        replace(nhp.stats, seconds=time.perf_counter() - started),
     )
 
 
@@ -695,7 +728,9 @@ def _certify(
         if w != 0.0:
             s = np.array([-act.twist[1] / w, act.twist[0] / w])
             if not np.allclose(
-                s, act.center.euclidean, atol=1e-9 * max(1.0, float(np.linalg.norm(s)))
+                s,
+                act.center.euclidean,
+                atol=PUSH_PLAN_CHECK_RTOL * max(1.0, float(np.linalg.norm(s))),
             ):
                 raise CertificateError(f"Action {name!r} does not turn about its centre")
     geom = obstacle_geometry(obstacles) if has_obstacles else None
@@ -708,7 +743,7 @@ def _certify(
         nxt = _pose_of(_matrix_of(path[k]) @ expm(_hat(by_name[name].twist) * step))
         diff = nxt - path[k + 1]
         diff[2] = math.remainder(float(diff[2]), 2 * math.pi)
-        if not np.allclose(diff, 0.0, atol=1e-9 * scale):
+        if not np.allclose(diff, 0.0, atol=PUSH_PLAN_CHECK_RTOL * scale):
             raise CertificateError(f"Step {k} does not reproduce the planned pose")
         for j in range(checks + 1):
             placed = shapely.Polygon(place_polygon(body, step_of(path[k], step * j / checks)))
@@ -721,6 +756,6 @@ def _certify(
                 raise CertificateError(f"The slider leaves the workspace during step {k}")
     d = path[-1] - goal
     d[2] = math.remainder(float(d[2]), 2 * math.pi)
-    if float(np.linalg.norm(weights * d)) > tol * (1.0 + _GOAL_RTOL):
+    if float(np.linalg.norm(weights * d)) > tol * (1.0 + PUSH_PLAN_GOAL_RTOL):
         raise CertificateError("The plan does not end within the goal tolerance")
     return clearance

@@ -353,3 +353,16 @@ def test_zero_friction_and_single_support() -> None:
     p = frictional_load(one, [1, 0, 0]).load  # moment of the single force about the origin
     assert np.allclose(p, [0.5, 0, -1.0])
     assert frictional_load(one, [2, -1, 1]).stationary == (0,)  # rotation about the support
+
+
+def test_normal_cone_records_the_solver_and_the_old_tol_keyword_warns() -> None:
+    from mechmanip.convex.limit_surface import barbell, twist_from_load
+
+    cone = twist_from_load(barbell(), [1.0, 0.0, 1.0])
+    assert cone.stats.solver == "clarabel" and cone.stats.status in ("Solved", "AlmostSolved")
+    assert cone.stats.iterations > 0 and cone.stats.seconds > 0.0
+    with pytest.warns(DeprecationWarning, match="solver_rtol"):
+        old = twist_from_load(barbell(), [1.0, 0.0, 1.0], tol=1e-9)
+    assert np.allclose(
+        old.twist, twist_from_load(barbell(), [1.0, 0.0, 1.0], solver_rtol=1e-9).twist
+    )

@@ -21,7 +21,7 @@ from mechmanip.planning.push_planning import (
     plan_stable_pushes,
     stable_push_actions,
 )
-from mechmanip.planning.search import PlanStatus
+from mechmanip.results import Status
 
 RECT = np.array([[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
 FACE = np.array([[-2.0, 0.0], [2.0, 0.0]])  # the line pusher in the pusher frame
@@ -169,7 +169,7 @@ def test_zero_friction_has_no_stable_push_and_plans_nothing() -> None:
     region = stable_pushing_region(RECT[:2], [0, 1], 0.0, RECT)
     assert stable_push_actions(region) == ()
     plan = plan_stable_pushes(RECT, 0, 0.0, RECT, [0, 0, 0], [0, 4, 0])
-    assert plan.status is PlanStatus.NO_PATH and not plan.found and plan.path.shape == (0, 3)
+    assert plan.status is Status.NO_PATH and not plan.holds and plan.path.shape == (0, 3)
 
 
 # --- execution by the quasistatic simulator ----------------------------------------------
@@ -181,7 +181,7 @@ def test_plan_executes_without_slip_or_roll_on_random_supports() -> None:
     ('ff') at every step and the slider follows the planned poses."""
     t0 = time.perf_counter()
     plan = _wall_plan()
-    assert plan.found and len({a.name for a, _ in plan.segments}) >= 3
+    assert plan.holds and len({a.name for a, _ in plan.segments}) >= 3
     poses = plan.sample(3)
     rng = np.random.default_rng(11)
     worst = 0.0
@@ -208,9 +208,9 @@ def test_random_scenes_execute_as_planned() -> None:
         c, h = np.array([rng.uniform(-3, 3), rng.uniform(6, 9)]), rng.uniform(1, 2.5, 2)
         flip = h * np.array([1.0, -1.0])
         block = np.array([c - h, c + flip, c + h, c - flip])
-        plan = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 0, 0], goal, [block], max_expansions=5000)
-        assert plan.status in (PlanStatus.FOUND, PlanStatus.NO_PATH, PlanStatus.LIMIT)
-        if not plan.found:
+        plan = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 0, 0], goal, [block], max_iterations=5000)
+        assert plan.status in (Status.FOUND, Status.NO_PATH, Status.LIMIT)
+        if not plan.holds:
             continue
         found += 1
         assert plan.clearance > 0
@@ -242,7 +242,7 @@ def test_simulation_detects_an_unstable_centre() -> None:
 
 def test_plan_goes_around_an_obstacle() -> None:
     plan = _wall_plan()
-    assert plan.found
+    assert plan.holds
     # the straight push would hit the wall
     wall = shapely.Polygon(WALL)
     straight = [np.array([0.0, y, 0.0]) for y in np.linspace(0, 14, 57)]
@@ -283,7 +283,9 @@ def test_enclosed_goal_is_not_found() -> None:
         workspace=room,
         resolution=[1.0, 1.0, math.pi / 8],
     )
-    assert plan.status is PlanStatus.NO_PATH and plan.path.shape == (0, 3) and plan.expanded > 10
+    assert (
+        plan.status is Status.NO_PATH and plan.path.shape == (0, 3) and plan.stats.iterations > 10
+    )
     assert time.perf_counter() - t0 < 10
     # control: the same ring with a doorway in its bottom wall lets the slider in
     door = ring.difference(shapely.box(-3.2, 7, 3.2, 11))
@@ -298,17 +300,17 @@ def test_enclosed_goal_is_not_found() -> None:
         workspace=room,
         resolution=[1.0, 1.0, math.pi / 8],
     )
-    assert opened.found and opened.clearance > 0
+    assert opened.holds and opened.clearance > 0
     blocked = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 8.5, 0], [0, 14, 0], [WALL])
-    assert blocked.status is PlanStatus.START_IN_COLLISION
+    assert blocked.status is Status.START_IN_COLLISION
 
 
 def test_pusher_blade_counts_for_collisions() -> None:
     low = [[-10, -3], [10, -3], [10, -2.5], [-10, -2.5]]
     free = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 0, 0], [0, 4, 0], [low])
-    assert free.found
+    assert free.holds
     blade = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 0, 0], [0, 4, 0], [low], pusher_depth=2.0)
-    assert blade.status is PlanStatus.START_IN_COLLISION
+    assert blade.status is Status.START_IN_COLLISION
 
 
 def test_certificate_rejects_a_tampered_path() -> None:
@@ -375,7 +377,7 @@ def test_plot_push_plan_draws_obstacles_outlines_and_pusher() -> None:
     import matplotlib.pyplot as plt
     from matplotlib.patches import Polygon
 
-    from mechmanip.convex.plots import plot_push_plan
+    from mechmanip.planning.push_plots import plot_push_plan
 
     plan = _wall_plan()
     ax = plot_push_plan(plan, [WALL], goal=[0, 14, 0], per_step=2)
@@ -398,3 +400,36 @@ def test_plot_push_plan_draws_obstacles_outlines_and_pusher() -> None:
     with pytest.raises(ValidationError):
         plot_push_plan(plan, per_step=0)
     plt.close("all")
+
+
+# --- deprecated names (kept for one release) -------------------------------------------
+
+
+def test_deprecated_push_plan_accessors_and_keywords_warn() -> None:
+    plan = plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 0, 0], [0, 2, 0], dt=1.0)
+    assert plan.holds and plan.status is Status.FOUND and plan.stats.solver == "nhp"
+    with pytest.warns(DeprecationWarning, match="holds"):
+        assert plan.found is True
+    with pytest.warns(DeprecationWarning, match="stats.iterations"):
+        assert plan.expanded == plan.stats.iterations
+    with pytest.warns(DeprecationWarning, match="goal_atol"):
+        old = plan_stable_pushes(
+            RECT, 0, 0.5, RECT, [0, 0, 0], [0, 2, 0], dt=1.0, goal_tolerance=0.2
+        )
+    assert np.array_equal(
+        old.path,
+        plan_stable_pushes(RECT, 0, 0.5, RECT, [0, 0, 0], [0, 2, 0], dt=1.0, goal_atol=0.2).path,
+    )
+    with pytest.warns(DeprecationWarning, match="max_iterations"):
+        capped = plan_stable_pushes(
+            RECT, 0, 0.5, RECT, [0, 0, 0], [0, 40, 0], [WALL], max_expansions=3
+        )
+    assert capped.status is Status.LIMIT and not capped.holds and not capped.decided
+
+
+def test_plot_push_plan_moved_to_planning_with_a_deprecated_alias() -> None:
+    import mechmanip.convex.plots as old
+    from mechmanip.planning.push_plots import plot_push_plan
+
+    with pytest.warns(DeprecationWarning, match="push_plots"):
+        assert old.plot_push_plan is plot_push_plan

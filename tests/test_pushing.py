@@ -725,7 +725,7 @@ def test_stable_region_samples_is_deprecated_and_degenerate_end() -> None:
 
 def test_stable_region_rechecks_the_no_roll_witness(monkeypatch: pytest.MonkeyPatch) -> None:
     """The per-piece certificate is live: a witness that fails is an error."""
-    import mechmanip.convex.pushing as pushing
+    import mechmanip.convex.stable_pushing as pushing
 
     seg, normal = np.array([[-2.0, -1.0], [2.0, -1.0]]), np.array([0.0, 1.0])
     reg = stable_pushing_region(seg, normal, 0.5, RECT)
@@ -735,3 +735,63 @@ def test_stable_region_rechecks_the_no_roll_witness(monkeypatch: pytest.MonkeyPa
     monkeypatch.setattr(pushing, "_roll_witness", lambda *args, **kwargs: None)
     with pytest.raises(CertificateError, match="no-roll"):
         stable_pushing_region(seg, normal, 0.5, RECT)
+
+
+# --- the model's polygon, result protocol and deprecated names ------------------------
+
+
+def test_slider_is_the_models_polygon_or_body() -> None:
+    from mechmanip.body import RigidBody
+    from mechmanip.convex.pushing import as_slider_polygon
+    from mechmanip.geometry import Polygon
+
+    s = polygon_support(SQUARE, 1.0, 0.5, subdivisions=2)
+    path = [[0.5, -1.0 + 0.05 * k, 0.0] for k in range(6)]
+    ref = simulate_pushing(SQUARE, s, path, 0.3)
+    for slider in (Polygon(SQUARE), RigidBody.planar_box(2.0, 2.0, mass=3.0), SQUARE[::-1]):
+        traj = simulate_pushing(slider, s, path, 0.3)
+        assert np.allclose(traj.slider_poses, ref.slider_poses, atol=1e-12)
+        assert traj.modes == ref.modes
+    assert ref.stats.solver == "clarabel" and ref.stats.iterations >= len(path) - 1
+    with pytest.raises(ValidationError, match="convex"):
+        as_slider_polygon([[0, 0], [2, 0], [1, 0.5], [2, 2], [0, 2]])
+    with pytest.raises(ValidationError, match="polygon shape"):
+        as_slider_polygon(RigidBody.disc(1.0))
+    with pytest.raises(ShapeError):
+        as_slider_polygon(SQUARE[::-1], orient=False)
+
+
+def test_pushed_motion_is_a_decision_with_solver_stats() -> None:
+    s = point_supports(SQUARE, [1.0, 1.0, 1.0, 1.0], 0.5)
+    m = minimum_power_motion(s, [PusherContact([0.5, -1.0], [0, 1], [0, 1])], 0.3)
+    assert m.holds and m.decided and m.status.name == "HOLDS"
+    assert m.stats.solver == "clarabel" and m.stats.status in ("Solved", "AlmostSolved")
+    assert m.stats.iterations >= 1 and m.stats.seconds > 0.0
+    with pytest.warns(DeprecationWarning, match="stats.iterations"):
+        assert m.iterations == m.stats.iterations
+
+
+def test_deprecated_tolerance_keywords_warn_and_act() -> None:
+    s = point_supports(SQUARE, [1.0, 1.0, 1.0, 1.0], 0.5)
+    ct = [PusherContact([0.5, -1.0], [0, 1], [0, 1])]
+    new = minimum_power_motion(s, ct, 0.3, solver_rtol=1e-9)
+    with pytest.warns(DeprecationWarning, match="solver_rtol"):
+        old = minimum_power_motion(s, ct, 0.3, tol=1e-9)
+    assert np.array_equal(old.twist, new.twist)
+    sq = polygon_support(SQUARE, 1.0, 0.5, subdivisions=2)
+    path = [[0.0, -3.0, 0.0], [0.0, -2.9, 0.0]]  # 2 below the slider
+    with pytest.warns(DeprecationWarning, match="contact_atol"):
+        far = simulate_pushing(SQUARE, sq, path, 0.3, contact_tol=10.0)
+    assert far.contact_counts[0] == 1  # the old keyword still sets the gap
+    assert simulate_pushing(SQUARE, sq, path, 0.3, contact_atol=10.0).contact_counts[0] == 1
+    assert simulate_pushing(SQUARE, sq, path, 0.3).contact_counts[0] == 0
+
+
+def test_clipping_through_a_vertex_keeps_the_piece() -> None:
+    """The stable region clips the model's Polygon; a cut through a vertex (two strip
+    lines meeting at a support-region corner, as in the random-2 case) must not lose it."""
+    from mechmanip.geometry import Polygon
+
+    piece = Polygon([[0, 0], [1, 0], [1, 1], [0, 1]]).clip([1.0, 1.0], math.nextafter(1.0, 2.0))
+    assert piece is not None and piece.vertices.shape == (3, 2)
+    assert piece.area == pytest.approx(0.5, abs=1e-12)
