@@ -391,13 +391,13 @@ def test_spatial_soft_fingers_with_exact_cones(
 
 
 def test_trajectory_plot_draws_paths_walls_and_outlines() -> None:
-    from mechmanip.app.cli import _plot_trajectory
     from mechmanip.app.scene import load_scene
+    from mechmanip.app.trajectory_plot import plot_trajectory
 
     scene = load_scene(EXAMPLES / "allen_wrench_tray.toml")
     t = np.linspace(0, 1, 5)
     data = np.column_stack((t, 0.5 - 0.5 * t, 0 * t, 0 * t, np.zeros((5, 3)), t, 0 * t))
-    figure = _plot_trajectory(scene, data)
+    figure = plot_trajectory(scene, data)
     path_ax, time_ax = figure.axes
     # the path, the outline at start and end, and the two walls
     assert len(path_ax.lines) == 1 + 2 + 2

@@ -15,9 +15,11 @@ import numpy as np
 import pytest
 
 from mechmanip.app.scene import MAX_MAGNITUDE, Scene, SceneError, load_scene, parse_scene
+from mechmanip.body import RigidBody
 from mechmanip.contact import Contact
 from mechmanip.convex import examples as book
 from mechmanip.errors import ValidationError
+from mechmanip.geometry import Box, Disc, PointSet, Polygon, Sphere
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -84,7 +86,8 @@ def test_cube_file_is_spatial_with_seven_frictionless_fingers() -> None:
 def test_allen_wrench_scene() -> None:
     scene = load_scene(EXAMPLES / "allen_wrench_tray.toml")
     body = scene.bodies[0]
-    assert body.shape == "polygon" and len(body.points) == 6
+    assert isinstance(body, RigidBody) and body.name == "wrench"
+    assert isinstance(body.shape, Polygon) and len(body.points) == 6
     # independent: the L is a 3 x 0.2 bar plus a 0.2 x 0.8 leg (unit density)
     parts = [(0.6, (1.5, 0.1), (3.0, 0.2)), (0.16, (0.1, 0.6), (0.2, 0.8))]
     mass = sum(m for m, _, _ in parts)
@@ -94,7 +97,7 @@ def test_allen_wrench_scene() -> None:
         for m, c, (w, h) in parts
     )
     assert body.mass == pytest.approx(mass)
-    np.testing.assert_allclose(body.centroid, centre, atol=1e-12)
+    np.testing.assert_allclose(body.com, centre, atol=1e-12)
     assert body.inertia[0][0] == pytest.approx(inertia, rel=1e-12)
     g = np.array(scene.simulation.gravity)
     assert np.linalg.norm(g) == pytest.approx(9.81, rel=1e-5)
@@ -132,7 +135,7 @@ def test_polygon_inertia_is_invariant_under_rigid_motion_and_winding() -> None:
         text = '[[bodies]]\nname = "l"\nshape = "polygon"\ndensity = 2.0\n'
         text += f"vertices = {vertices.tolist()}"
         b = parse_scene(text).bodies[0]
-        return b.mass, b.inertia[0][0], np.array(b.centroid)
+        return b.mass, b.moment, np.array(b.com)
 
     m0, i0, c0 = body(base)
     for _ in range(20):
@@ -147,9 +150,14 @@ def test_polygon_inertia_is_invariant_under_rigid_motion_and_winding() -> None:
         np.testing.assert_allclose(c, rot @ c0 + shift, atol=1e-10)
 
 
-def test_shapes_build_the_engine_bodies() -> None:
-    from mechmanip.lcp.dynamics import Body
+def _face_rows(body: RigidBody) -> np.ndarray:
+    """A body's faces as sorted rows (normal, offset, tangent, range): order-free comparison."""
+    f = body.faces()
+    rows = np.column_stack((f.normal, f.offset, f.tangent, f.lower, f.upper))
+    return rows[np.lexsort(rows.T[::-1])]
 
+
+def test_shapes_build_the_model_bodies_that_the_simulator_takes() -> None:
     scene = parse_scene(
         """
         [[bodies]]
@@ -167,18 +175,79 @@ def test_shapes_build_the_engine_bodies() -> None:
         gravity = [0.0, -9.81]
         """
     )
+    box, disc = scene.bodies
+    ref = RigidBody.planar_box(0.4, 0.2, mass=0.8, mu=0.3)
+    assert isinstance(box.shape, Polygon) and isinstance(disc.shape, Disc)
+    assert (box.name, box.mu, disc.name) == ("box", 0.3, "disc")
+    np.testing.assert_allclose(box.inertia, ref.inertia)
+    np.testing.assert_allclose(_face_rows(box), _face_rows(ref))
+    np.testing.assert_allclose(box.points, ref.points)
+    assert disc.moment == pytest.approx(RigidBody.disc(0.5, 2.0).moment)
     sim = scene.simulator()
-    ref = Body.planar_box(0.4, 0.2, mass=0.8, mu=0.3)
-    np.testing.assert_allclose(sim.bodies[0].inertia, ref.inertia)
-    np.testing.assert_allclose(sim.bodies[0].faces, ref.faces)
-    np.testing.assert_allclose(sim.bodies[0].points, ref.points)
-    assert sim.bodies[1].inertia[0, 0] == pytest.approx(Body.disc(0.5, 2.0).inertia[0, 0])
+    assert all(a is b for a, b in zip(sim.bodies, scene.bodies, strict=True))
     spatial = parse_scene(
         '[[bodies]]\nname = "b"\nshape = "box"\nsize = [1, 2, 3]\nmass = 6.0\n'
         '[[bodies]]\nname = "s"\nshape = "sphere"\nradius = 1.0\ndensity = 1.0\n'
-    ).simulator()
-    np.testing.assert_allclose(spatial.bodies[0].inertia, Body.box([1, 2, 3], 6.0).inertia)
-    assert spatial.bodies[1].mass == pytest.approx(4 / 3 * math.pi)
+    )
+    b, ball = spatial.bodies
+    assert isinstance(b.shape, Box) and isinstance(ball.shape, Sphere)
+    np.testing.assert_allclose(b.inertia, RigidBody.box([1, 2, 3], 6.0).inertia)
+    assert ball.mass == pytest.approx(4 / 3 * math.pi)
+    spatial.simulator()
+
+
+def test_point_bodies_keep_their_points_about_the_centre_of_mass() -> None:
+    scene = parse_scene(
+        '[[bodies]]\nname = "p"\nshape = "points"\npoints = [[1, 0], [3, 0]]\n'
+        "radius = 0.1\nmass = 2.0\ninertia = 0.5\n"
+    )
+    (p,) = scene.bodies
+    assert isinstance(p.shape, PointSet) and p.moment == 0.5 and p.radius == 0.1
+    np.testing.assert_allclose(p.com, [0.0, 0.0])  # not the mean of the points
+    np.testing.assert_allclose(p.points, [[1.0, 0.0], [3.0, 0.0]])
+
+
+def test_fixed_bodies_are_named_in_the_scene() -> None:
+    scene = parse_scene(
+        '[[bodies]]\nname = "table"\nshape = "box"\nsize = [2.0, 0.5]\nmass = 1.0\n'
+        "fixed = true\n"
+        '[[bodies]]\nname = "cup"\nshape = "disc"\nradius = 0.1\nmass = 1.0\n'
+    )
+    assert scene.fixed_bodies == ("table",)
+    assert scene.is_fixed("table") and not scene.is_fixed("cup")
+    with pytest.raises(SceneError, match="expected a body named 'plate'"):
+        scene.is_fixed("plate")
+
+
+def test_a_spatial_inertia_within_the_scene_symmetry_check_is_symmetrised() -> None:
+    text = (
+        '[[bodies]]\nname = "b"\nshape = "box"\nsize = [1, 1, 1]\nmass = 1.0\n'
+        "inertia = [[1.0, 1e-10, 0], [0, 1.0, 0], [0, 0, 1.0]]\n"
+    )
+    inertia = parse_scene(text).bodies[0].inertia
+    np.testing.assert_array_equal(inertia, inertia.T)
+    assert inertia[0, 1] == pytest.approx(5e-11)
+
+
+def test_body_spec_is_a_deprecated_alias_of_the_rigid_body() -> None:
+    import mechmanip.app.scene as module
+
+    with pytest.warns(DeprecationWarning, match="BodySpec is deprecated"):
+        alias = module.BodySpec
+    assert alias is RigidBody
+
+
+def test_penetration_tol_is_a_deprecated_keyword() -> None:
+    text = (
+        '[[bodies]]\nname = "box"\nshape = "box"\nsize = [2.0, 1.0]\nmass = 1.0\n'
+        "[[fixed]]\nnormal = [0.0, 1.0]\noffset = -0.5\n"
+    )
+    scene = parse_scene(text)
+    with pytest.warns(DeprecationWarning, match="penetration_rtol"):
+        sim = scene.simulator(penetration_tol=1e-6)
+    np.testing.assert_allclose(sim.gaps().min(), 0.0, atol=1e-12)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'tol'"):
+        scene.simulator(tol=1e-6)
 
 
 def test_initial_pose_is_of_the_file_frame_and_loads_apply() -> None:
