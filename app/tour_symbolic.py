@@ -14,6 +14,7 @@ import math
 import sympy as sp
 
 from mechmanip.app.tour import TourExample, TourResult
+from mechmanip.lcp.routh import routh_impact
 from mechmanip.symbolic.contact_dynamics import (
     sliding_rod,
     sliding_rod_consistency,
@@ -21,7 +22,7 @@ from mechmanip.symbolic.contact_dynamics import (
 )
 from mechmanip.symbolic.euler import SpinStatus, spin_stability
 from mechmanip.symbolic.examples import kinematic_car, unicycle, unsteered_cart
-from mechmanip.symbolic.impact import compression_line, routh_impact, sticking_line
+from mechmanip.symbolic.impact import compression_line_expr, sticking_line_expr
 from mechmanip.symbolic.inertia import cylinder
 from mechmanip.symbolic.nonholonomic import (
     accessibility_rank,
@@ -60,11 +61,11 @@ def unicycle_bracket() -> TourResult:
     ok = b == sp.Matrix([-sp.sin(t), sp.cos(t), 0])
     res = frobenius_test(s.fields, s.q)
     motion = bracket_motion(g1, g2, s.q, [0.0, 0.0, 0.0], 0.01)
-    ok = ok and not res.holonomic and motion.relative_error < 0.05
+    ok = ok and not res.holds and motion.relative_error < 0.05
     return TourResult(
         "unicycle: Lie bracket and holonomy",
         "section 2.5, eq. 2.14-2.20",
-        f"[g1, g2] = ({', '.join(str(e) for e in b)}); nonholonomic: {not res.holonomic}; "
+        f"[g1, g2] = ({', '.join(str(e) for e in b)}); nonholonomic: {not res.holds}; "
         f"f,g,-f,-g with eps = 0.01 moves {motion.displacement[1]:.3e} sideways",
         "[g1, g2] = (-sin(theta), cos(theta), 0), nonholonomic, eps^2 = 1e-4 sideways",
         bool(ok),
@@ -85,9 +86,9 @@ def cart_is_holonomic() -> TourResult:
     return TourResult(
         "unsteered cart: holonomic",
         "section 2.5, eq. 2.10-2.13",
-        f"{len(fields)} field(s) {[str(list(f)) for f in fields]}; holonomic: {res.holonomic}",
+        f"{len(fields)} field(s) {[str(list(f)) for f in fields]}; holonomic: {res.holds}",
         "one field (cos theta, sin theta, 0); holonomic (leaves are lines)",
-        res.holonomic and len(fields) == 1,
+        res.holds and len(fields) == 1,
     )
 
 
@@ -207,8 +208,8 @@ def impact_example_1() -> TourResult:
     True
     """
     It, In = sp.symbols("I_t I_n")
-    s = sticking_line(1, 1, (1, -2), (-1, -1))
-    c = compression_line(1, 1, (1, -2), (-1, -1))
+    s = sticking_line_expr(1, 1, (1, -2), (-1, -1))
+    c = compression_line_expr(1, 1, (1, -2), (-1, -1))
     r = routh_impact(1, 1, (1, -2), (-1, -1), 0.5, 0.3)
     ratio = float(r.impulse[1] / r.compression_impulse)
     ok = s == -1 + 5 * It + 2 * In and c == -1 + 2 * It + 2 * In and math.isclose(ratio, 1.5)
@@ -232,8 +233,8 @@ def impact_example_2() -> TourResult:
     """
     It, In = sp.symbols("I_t I_n")
     r, c0 = (-1, -4), (-1, 0)
-    s = sticking_line(1, 1, r, c0)
-    c = compression_line(1, 1, r, c0)
+    s = sticking_line_expr(1, 1, r, c0)
+    c = compression_line_expr(1, 1, r, c0)
     res = routh_impact(1, 1, r, c0, 0.5, math.tan(math.radians(75)))
     modes = [(st.mode, st.phase) for st in res.stages]
     expected = [("l", "compression"), ("f", "compression"), ("f", "restitution")]

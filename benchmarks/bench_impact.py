@@ -1,17 +1,17 @@
-"""Impact timings: the numeric Routh engine against the symbolic one and a SciPy integration.
+"""Impact timings: the one Routh engine against a fine-step NumPy integration.
 
 Run with ``python benchmarks/bench_impact.py [--cases N]``. For random planar
 bodies hitting a half-plane (mass, radius of gyration, contact point, contact
 velocity, restitution ``e`` and friction ``mu``) it times
 
-* ``mechmanip.lcp.routh.routh_impact`` (closed-form stages, re-checked);
-* ``mechmanip.symbolic.impact.routh_impact`` (the same method in SymPy);
+* ``mechmanip.lcp.routh.routh_impact`` (closed-form stages on the compiled exact
+  ``K`` of ``mechmanip.symbolic.impact.impulse_matrix_expr``, re-checked);
 * a fine-step integration of the impulse in NumPy (steps of the normal impulse
   of 1e-4 of the compression impulse scale, friction opposing the sliding
   velocity, sticking when the cone allows, stopped by Poisson's rule), the peer a
   user would write (an adaptive ODE solver chatters at the sticking switch);
 
-checks that the three agree on the final impulse and prints the time per
+checks that the two agree on the final impulse and prints the time per
 impact and the ratios. Not part of the unit suite.
 """
 
@@ -29,7 +29,6 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np
 
 from mechmanip.lcp.routh import contact_impulse_matrix, routh_impact
-from mechmanip.symbolic.impact import routh_impact as symbolic_routh_impact
 
 
 def integrated(k: np.ndarray, c0: np.ndarray, e: float, mu: float, step: float) -> np.ndarray:
@@ -83,22 +82,18 @@ def main() -> None:
         e, mu = float(rng.uniform(0.0, 1.0)), float(rng.uniform(0.05, 1.0))
         k = contact_impulse_matrix(1.0, rho, r)
         numeric = routh_impact(1.0, rho, r, c0, e, mu)
-        symbolic = symbolic_routh_impact(1.0, rho, r, c0, e, mu)
         step = 1e-4 * float(-c0[1] / k[1, 1])
         reference = integrated(k, c0, e, mu, step)
-        sym_impulse = np.array([float(x) for x in symbolic.impulse], dtype=np.float64)
-        assert np.allclose(numeric.impulse, sym_impulse, atol=1e-9), (numeric, symbolic)
         assert np.allclose(numeric.impulse, reference, rtol=1e-2, atol=1e-2), (numeric, reference)
         t_num = timed(partial(routh_impact, 1.0, rho, r, c0, e, mu), 200)
-        t_sym = timed(partial(symbolic_routh_impact, 1.0, rho, r, c0, e, mu), 3)
         t_ivp = timed(partial(integrated, k, c0, e, mu, step), 1)
-        rows.append((t_num, t_sym, t_ivp, numeric.modes))
+        rows.append((t_num, t_ivp, numeric.modes))
     print("Routh's method, one impact (best of 3):")
-    print(f"  {'modes':8s} {'mechmanip':>11s} {'symbolic':>11s} {'fine-step':>11s}   ratios")
-    for t_num, t_sym, t_ivp, modes in rows:
+    print(f"  {'modes':8s} {'mechmanip':>11s} {'fine-step':>11s}   ratio")
+    for t_num, t_ivp, modes in rows:
         print(
-            f"  {modes:8s} {t_num * 1e6:9.1f}us {t_sym * 1e6:9.0f}us {t_ivp * 1e6:9.0f}us"
-            f"   symbolic {t_sym / t_num:5.0f}x, fine-step {t_ivp / t_num:6.0f}x slower"
+            f"  {modes:8s} {t_num * 1e6:9.1f}us {t_ivp * 1e6:9.0f}us"
+            f"   fine-step {t_ivp / t_num:6.0f}x slower"
         )
 
 
