@@ -34,13 +34,15 @@ Examples
 >>> puck = Puck(radius=0.05, e=0.7, mu=0.2)
 >>> law = MirrorLaw.tuned(puck, height=0.5, x_target=0.6)
 >>> run = juggle(puck, law, (0.75, 0.9), (0.0, 0.0), impacts=40)
->>> run.status, bool(run.converged())
-('juggling', True)
+>>> run.status, run.holds, bool(run.converged())
+(<Status.HOLDS: 'holds'>, True, True)
 """
 
 from __future__ import annotations
 
 import math
+import time
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -50,7 +52,9 @@ from tqdm import tqdm
 
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ValidationError
-from mechmanip.lcp.routh import ImpactStatus, body_impact
+from mechmanip.lcp.routh import body_impact
+from mechmanip.results import Decision, SolverStats, Status
+from mechmanip.tolerances import JUGGLE_APEX_RTOL, JUGGLE_IMPACT_TIME_ATOL, JUGGLE_X_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_friction, as_positive, as_real, as_vector
 
@@ -224,15 +228,15 @@ class MirrorLaw:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class JuggleResult(ArrayValue):
+class JuggleResult(Decision, ArrayValue):
     """A simulated juggle: the state after each impact, and how it ended.
 
     Attributes
     ----------
-    status : str
-        ``"juggling"`` (all requested impacts happened) or ``"dropped"`` (the
-        puck left the bar: no impact within the search horizon, or beyond the
-        bar's length).
+    status : Status
+        ``HOLDS`` (:attr:`holds`: all requested impacts happened, the puck is
+        juggling) or ``FAILS`` (dropped: the puck left the bar, with no impact
+        within the search horizon or one beyond the bar's length).
     times : numpy.ndarray, shape (k,)
         Impact times.
     states : numpy.ndarray, shape (k + 1, 5)
@@ -248,6 +252,10 @@ class JuggleResult(ArrayValue):
         The puck's gravity and radius (for the flight arcs).
     law : MirrorLaw
         The controller.
+    stats : SolverStats
+        ``solver="mirror-law"``, its word for the outcome (``"juggling"`` or
+        ``"dropped"``), the impacts resolved (by Routh's method) as iterations,
+        and the seconds of the run.
 
     Examples
     --------
@@ -256,7 +264,7 @@ class JuggleResult(ArrayValue):
     ((6, 5), 5)
     """
 
-    status: str
+    status: Status
     times: FloatArray
     states: FloatArray
     bar_angles: FloatArray
@@ -265,6 +273,7 @@ class JuggleResult(ArrayValue):
     gravity: float
     radius: float
     law: MirrorLaw
+    stats: SolverStats
 
     def __post_init__(self) -> None:
         self._freeze_arrays()
@@ -282,8 +291,19 @@ class JuggleResult(ArrayValue):
         y, vy = self.states[:, 1], self.states[:, 3]
         return np.asarray(y - self.radius + np.maximum(vy, 0.0) ** 2 / (2.0 * self.gravity))
 
-    def converged(self, last: int = 5, *, rtol: float = 1e-2, xtol: float = 1e-2) -> bool:
+    def converged(
+        self,
+        last: int = 5,
+        *,
+        rtol: float = JUGGLE_APEX_RTOL,
+        x_atol: float = JUGGLE_X_ATOL,
+        xtol: float | None = None,
+    ) -> bool:
         """True when the last ``last`` apexes and impact positions are on target.
+
+        The apex heights within ``rtol`` of the target height, the impact
+        positions within ``x_atol`` of the target position (``xtol`` is the
+        deprecated spelling of ``x_atol``).
 
         Examples
         --------
@@ -291,14 +311,22 @@ class JuggleResult(ArrayValue):
         >>> run.converged()
         False
         """
-        if self.status != "juggling" or len(self.times) < last:
+        if xtol is not None:
+            warnings.warn(
+                "JuggleResult.converged(xtol=...) is deprecated; use x_atol= "
+                "(the old keyword goes in the next release)",
+                DeprecationWarning,
+                stacklevel=2,
+            )
+            x_atol = xtol
+        if not self.holds or len(self.times) < last:
             return False
         target = self.law.energy / self.gravity
         apex = self.apex_heights[-last:]
         xs = self.states[-last:, 0]
         return bool(
             np.all(np.abs(apex - target) <= rtol * target)
-            and np.all(np.abs(xs - self.law.x_target) <= xtol)
+            and np.all(np.abs(xs - self.law.x_target) <= x_atol)
         )
 
     def trajectory(self, samples: int = 40) -> tuple[FloatArray, FloatArray]:
@@ -391,6 +419,7 @@ def juggle(
     >>> round(float(run.apex_heights[-1]), 3)
     0.4
     """
+    clock = time.perf_counter()
     p = as_vector(position, 2, name="position")
     v = as_vector(velocity, 2, name="velocity")
     w0 = as_real(omega, name="omega")
@@ -429,7 +458,11 @@ def juggle(
             status = "dropped"
             break
         i = int(below[0])
-        tau = float(brentq(_gap, taus[i - 1], taus[i], args=(state, puck, law), xtol=1e-14))
+        tau = float(
+            brentq(
+                _gap, taus[i - 1], taus[i], args=(state, puck, law), xtol=JUGGLE_IMPACT_TIME_ATOL
+            )
+        )
         x, y, vx, vyc = _flight(state, tau, g)
         theta, theta_dot = law.angle(x, y, vx, vyc, puck)
         n = np.array([-math.sin(theta), math.cos(theta)])
@@ -450,7 +483,7 @@ def juggle(
             normal=n,
             surface_velocity=v_bar,
         )
-        if res.contact.status is not ImpactStatus.IMPACT:
+        if res.contact.status is not Status.IMPACT:
             status = "dropped"
             break
         t += tau
@@ -460,8 +493,9 @@ def juggle(
         angles.append(theta)
         modes.append(res.contact.modes)
         dE.append(res.energy_after - res.energy_before)
+    stats = SolverStats("mirror-law", status, len(times), time.perf_counter() - clock)
     return JuggleResult(
-        status,
+        Status.HOLDS if status == "juggling" else Status.FAILS,
         np.array(times),
         np.array(states),
         np.array(angles),
@@ -470,4 +504,5 @@ def juggle(
         g,
         puck.radius,
         law,
+        stats,
     )

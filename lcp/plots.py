@@ -22,18 +22,18 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from mechmanip.body import RigidBody
 from mechmanip.contact import Contact
 from mechmanip.errors import ValidationError
-from mechmanip.lcp.modes import (
+from mechmanip.lcp.mode_arrangement import (
     ContactModeArrangement,
-    ModeWrenchCone,
-    PlanarBody,
-    _rows,
     contact_mode_arrangement,
+    contact_wrench_rows,
     mode_of_twist,
-    solve_mode,
 )
-from mechmanip.lcp.tray import STARTS, AllenWrench, TiltModeMap, TiltSimulation
+from mechmanip.lcp.mode_cones import ModeWrenchCone
+from mechmanip.lcp.mode_dynamics import solve_mode
+from mechmanip.lcp.tray import STARTS, TiltModeMap, TiltSimulation, tray_body
 from mechmanip.plotting import axes_or_new
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_positive, as_vector
@@ -107,7 +107,8 @@ def plot_mode_arrangement(
     pts = np.array([c.point for c in arr.contacts])
     mid = pts.mean(axis=0)
     spread = float(np.abs(pts - mid).max()) if len(pts) > 1 else 1.0
-    half = 2.0 * max(spread, 1e-9) if extent is None else as_positive(extent, name="extent")
+    spread = spread if spread > 0.0 else 1.0  # coincident contacts: a unit square
+    half = 2.0 * spread if extent is None else as_positive(extent, name="extent")
     if center is not None:
         mid = as_vector(center, 2, name="center")
     for i, c in enumerate(arr.contacts):
@@ -131,7 +132,7 @@ def plot_mode_arrangement(
     gx, gy = np.meshgrid(xs, xs - mid[0] + mid[1])
     # the twist of centre (x, y) on the sheet: sheet * (y, -x, 1)
     tw = sheet * np.stack((gy.ravel(), -gx.ravel(), np.ones(gx.size)), axis=1)
-    jn, jr = _rows(arr.contacts, np.zeros(2))
+    jn, jr = contact_wrench_rows(arr.contacts)
     vn, vt = tw @ jn.T, tw @ jr.T
     letters = np.where(vn < 0, 4, np.where(vn > 0, 0, np.where(vt > 0, 2, 1)))
     codes = (letters * (5 ** np.arange(len(arr.contacts)))).sum(axis=1).reshape(res, res)
@@ -220,8 +221,8 @@ def plot_mode_wrench_cone(cone: ModeWrenchCone, ax: Axes | None = None) -> Axes:
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> from mechmanip.lcp.modes import mode_wrench_cone
-    >>> from mechmanip.lcp.tray import allen_wrench
-    >>> ax = plot_mode_wrench_cone(mode_wrench_cone(allen_wrench().planar_body(), "rsrs"))
+    >>> from mechmanip.lcp.tray import allen_wrench, tray_body
+    >>> ax = plot_mode_wrench_cone(mode_wrench_cone(tray_body(allen_wrench()), "rsrs"))
     >>> len(ax.patches)     # the triangle
     1
     """
@@ -310,9 +311,9 @@ def plot_sliding_rod_consistency(
         for p in phis:
             tr, mu = math.radians(t), math.tan(math.radians(p))
             end = [-half_length * math.cos(tr), -half_length * math.sin(tr)]
-            body = PlanarBody(mass, inertia, [Contact(end, [0.0, 1.0], mu=mu)])
+            body = RigidBody(mass, inertia, contacts=[Contact(end, [0.0, 1.0], mu=mu)])
             w, v = [0.0, -9.81 * mass, 0.0], [-1.0, 0.0, 0.0]
-            ok = any(solve_mode(body, m, w, velocity=v).consistent for m in ("s", "l"))
+            ok = any(solve_mode(body, m, w, velocity=v).holds for m in ("s", "l"))
             (good if ok else bad).append((t, p))
     if bad:
         b = np.array(bad)
@@ -373,14 +374,18 @@ def plot_tilt_map(mode_map: TiltModeMap, ax: Axes | None = None) -> Axes:
     return ax
 
 
-def _outline(wrench: AllenWrench, pose: FloatArray) -> FloatArray:
+def _outline(wrench: RigidBody, pose: FloatArray) -> FloatArray:
     c, s = math.cos(pose[2]), math.sin(pose[2])
     rot = np.array([[c, -s], [s, c]])
-    return np.asarray((wrench.polygon - wrench.com) @ rot.T + pose[:2])
+    return np.asarray((tray_body(wrench).shape.vertices - wrench.com) @ rot.T + pose[:2])
+
+
+def _extent(wrench: RigidBody) -> float:
+    return float(np.ptp(tray_body(wrench).shape.vertices, axis=0).max())
 
 
 def plot_allen_wrench(
-    wrench: AllenWrench,
+    wrench: RigidBody,
     start: str = "corner",
     ax: Axes | None = None,
     *,
@@ -390,7 +395,9 @@ def plot_allen_wrench(
 
     Parameters
     ----------
-    wrench : AllenWrench
+    wrench : RigidBody
+        A polygonal body resting in the corner (e.g.
+        :func:`~mechmanip.lcp.tray.allen_wrench`).
     start : {"corner", "wall"}
     ax : matplotlib.axes.Axes, optional
     offset : float
@@ -414,10 +421,11 @@ def plot_allen_wrench(
         raise ValidationError(f"Expected start in {STARTS}, got {start!r}")
     ax = axes_or_new(ax)
     dx = 0.0 if start == "corner" else offset
-    ax.add_patch(Polygon(wrench.polygon + np.array([dx, 0.0]), closed=True, color="0.6"))
-    size = wrench.long + dx
+    placed = tray_body(wrench, start, dx)
+    ax.add_patch(Polygon(placed.shape.vertices, closed=True, color="0.6"))
+    size = _extent(wrench) + dx
     ax.plot([0, 0, 1.2 * size], [1.2 * size, 0, 0], "k-", lw=2)
-    contacts = wrench.contacts(start, dx)
+    contacts = placed.contacts
     first = 1 if start == "corner" else 3
     for i, c in enumerate(contacts):
         ax.plot(*c.point, "ko", ms=4)
@@ -432,13 +440,13 @@ def plot_allen_wrench(
 
 
 def plot_tilt_simulation(
-    wrench: AllenWrench, run: TiltSimulation, ax: Axes | None = None, *, frames: int = 6
+    wrench: RigidBody, run: TiltSimulation, ax: Axes | None = None, *, frames: int = 6
 ) -> Axes:
     """Draw a simulated tilt: the centre-of-mass path and outlines at ``frames`` times.
 
     Parameters
     ----------
-    wrench : AllenWrench
+    wrench : RigidBody
     run : TiltSimulation
     ax : matplotlib.axes.Axes, optional
     frames : int
@@ -465,7 +473,7 @@ def plot_tilt_simulation(
     for k, i in enumerate(np.linspace(0, poses.shape[0] - 1, max(frames, 1)).astype(int)):
         alpha = 0.15 + 0.6 * k / max(frames - 1, 1)
         ax.add_patch(Polygon(_outline(wrench, poses[i]), closed=True, alpha=alpha, color="C1"))
-    size = float(np.abs(poses[:, :2]).max()) + wrench.long
+    size = float(np.abs(poses[:, :2]).max()) + _extent(wrench)
     ax.plot([0, 0, size], [0.5 * size, 0, 0], "k-", lw=2)
     ax.set_aspect("equal")
     ax.set_xlim(-0.05 * size, size)

@@ -13,7 +13,9 @@ directions whose gravity wrench lies in the mode's cone of applied wrenches
 with the plane of forces through the centre of mass (the book's moment
 labelling with the centre-of-mass point added, figure 10.2).
 
-The allen wrench (:func:`allen_wrench`) is an L of uniform thickness: a long
+The allen wrench (:func:`allen_wrench`, a :class:`mechmanip.RigidBody` whose
+shape is the :class:`~mechmanip.geometry.Polygon` of its outline,
+:func:`allen_wrench_outline`) is an L of uniform thickness: a long
 leg lying along the bottom wall and a short leg standing up at its left end,
 so that sliding left brings the short leg flush against the left wall (the
 "short end aligned with the wall" of figure 10.1). Its outer elbow is
@@ -27,7 +29,10 @@ in figure 8.8:
 4. the tip of the long leg on the bottom wall, ``(long, 0)``.
 
 Against the bottom wall alone it touches at contacts 3 and 4 (mode strings
-of two letters in that order). Letters follow :mod:`mechmanip.lcp.modes`:
+of two letters in that order). The contacts of a start are the outline's
+vertices on the walls (:func:`tray_contacts`), so any polygonal body placed in
+the corner works the same way; :func:`tray_body` is the body at a start with
+those contacts, for :mod:`mechmanip.lcp.modes`. Letters follow :mod:`mechmanip.lcp.modes`:
 on the left wall ``l`` is up and ``r`` down; on the bottom wall ``l`` is
 toward the corner and ``r`` away.
 
@@ -42,37 +47,38 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from mechmanip._values import ArrayValue
+from mechmanip.body import RigidBody
 from mechmanip.contact import Contact
 from mechmanip.errors import ValidationError
-from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator, Trajectory
-from mechmanip.lcp.modes import (
-    MODE_ATOL,
-    PlanarBody,
-    contact_mode_arrangement,
-    mode_wrench_cone,
-)
+from mechmanip.geometry import Polygon
+from mechmanip.lcp.dynamics import HalfSpace, Simulator, Trajectory
+from mechmanip.lcp.mode_arrangement import contact_mode_arrangement
+from mechmanip.lcp.mode_cones import mode_wrench_cone
+from mechmanip.results import Decision, SolverStats, Status
+from mechmanip.tolerances import GEOMETRY_ATOL, MODE_ATOL, TILT_CORNER_ATOL
 from mechmanip.typing import FloatArray
-from mechmanip.validation import as_friction, as_positive, as_real, frozen_copy
+from mechmanip.validation import as_positive, as_real, frozen_copy
 
 __all__ = [
     "STARTS",
-    "AllenWrench",
     "TiltModeMap",
     "TiltPlan",
     "TiltSimulation",
     "allen_wrench",
+    "allen_wrench_outline",
     "simulate_tilt",
     "tilt_mode_map",
     "tilt_plan",
+    "tray_body",
+    "tray_contacts",
 ]
-
-#: Arcs of tilt directions whose ends meet within this many radians are merged.
-_ARC_ATOL = 1e-12
 
 #: The two starting configurations of figure 10.4.
 STARTS: tuple[str, ...] = ("corner", "wall")
@@ -81,133 +87,47 @@ STARTS: tuple[str, ...] = ("corner", "wall")
 G = 9.81
 
 
-def _polygon_inertia(poly: FloatArray, mass: float) -> tuple[FloatArray, float]:
-    """Centroid and polar moment about it of a uniform simple polygon of the given mass."""
-    x, y = poly[:, 0], poly[:, 1]
-    xn, yn = np.roll(x, -1), np.roll(y, -1)
-    cross = x * yn - xn * y
-    area = 0.5 * float(cross.sum())
-    cx = float(((x + xn) * cross).sum()) / (6 * area)
-    cy = float(((y + yn) * cross).sum()) / (6 * area)
-    ixx = float(((y * y + y * yn + yn * yn) * cross).sum()) / 12  # about the origin, per density
-    iyy = float(((x * x + x * xn + xn * xn) * cross).sum()) / 12
-    polar = (ixx + iyy) - area * (cx * cx + cy * cy)
-    return np.array([cx, cy]), mass * polar / area
+def allen_wrench_outline(
+    long: float = 0.09, short: float = 0.03, thickness: float = 0.006, chamfer: float = 0.002
+) -> Polygon:
+    """The outline of the L-shaped allen wrench in the corner of the tray (7 vertices).
 
+    The long leg lies along the bottom wall (``y = 0``), the short leg stands
+    against the left wall (``x = 0``), and the outer elbow is cut by a chamfer
+    (counter-clockwise from the elbow on the bottom wall).
 
-@dataclass(frozen=True, slots=True, eq=False, init=False)
-class AllenWrench(ArrayValue):
-    """An L-shaped allen wrench in the tray's frame (corner of the tray at the origin).
-
-    Attributes
+    Parameters
     ----------
-    long, short, thickness, chamfer : float
-        Leg lengths (outer edges), bar thickness and the elbow's chamfer.
-    mass, mu : float
-        Mass and wall friction coefficient.
-    polygon : numpy.ndarray, shape (7, 2)
-        Outline (counter-clockwise) in the corner position.
-    com : numpy.ndarray, shape (2,)
-        Centre of mass in the corner position.
-    inertia : float
-        Moment of inertia about the centre of mass (uniform density).
+    long, short : float
+        Outer lengths of the legs, ``short <= long``.
+    thickness : float
+        Bar thickness, ``thickness < short``.
+    chamfer : float
+        The elbow's chamfer, ``chamfer < thickness``.
+
+    Returns
+    -------
+    mechmanip.geometry.Polygon
+
+    Raises
+    ------
+    ValidationError
+        Unless ``0 < chamfer < thickness < short <= long``.
 
     Examples
     --------
-    >>> w = allen_wrench()
-    >>> w.polygon.shape, bool(w.com[0] > w.com[1] > 0)
-    ((7, 2), True)
+    >>> allen_wrench_outline(3.0, 2.0, 1.0, 0.5).vertices.tolist()[:3]
+    [[0.5, 0.0], [3.0, 0.0], [3.0, 1.0]]
     """
-
-    long: float
-    short: float
-    thickness: float
-    chamfer: float
-    mass: float
-    mu: float
-    polygon: FloatArray
-    com: FloatArray
-    inertia: float
-
-    def __init__(
-        self,
-        long: float,
-        short: float,
-        thickness: float,
-        chamfer: float,
-        mass: float = 1.0,
-        mu: float = 0.25,
-    ) -> None:
-        a = as_positive(long, name="long")
-        b = as_positive(short, name="short")
-        t = as_positive(thickness, name="thickness")
-        c = as_positive(chamfer, name="chamfer")
-        if not (c < t < b <= a):
-            raise ValidationError(
-                f"Expected chamfer < thickness < short <= long, got {c:g}, {t:g}, {b:g}, {a:g}"
-            )
-        poly = np.array([[c, 0.0], [a, 0.0], [a, t], [t, t], [t, b], [0.0, b], [0.0, c]])
-        m = as_positive(mass, name="mass")
-        com, inertia = _polygon_inertia(poly, m)
-        for name, value in (("long", a), ("short", b), ("thickness", t), ("chamfer", c)):
-            object.__setattr__(self, name, value)
-        object.__setattr__(self, "mass", m)
-        object.__setattr__(self, "mu", as_friction(mu))
-        object.__setattr__(self, "polygon", frozen_copy(poly))
-        object.__setattr__(self, "com", frozen_copy(com))
-        object.__setattr__(self, "inertia", inertia)
-
-    def contacts(self, start: str = "corner", offset: float = 0.0) -> tuple[Contact, ...]:
-        """The wall contacts of a start: ``"corner"`` (four) or ``"wall"`` (two, shifted
-        ``offset`` to the right of the corner position).
-
-        Examples
-        --------
-        >>> [c.point.round(6).tolist() for c in allen_wrench().contacts("wall", 0.1)]
-        [[0.102, 0.0], [0.19, 0.0]]
-        """
-        if start not in STARTS:
-            raise ValidationError(f"Expected start in {STARTS}, got {start!r}")
-        dx = as_real(offset, name="offset")
-        if start == "corner" and dx != 0.0:
-            raise ValidationError("Expected offset = 0 in the corner")
-        left, up = np.array([1.0, 0.0]), np.array([0.0, 1.0])
-        bottom = (
-            Contact([self.chamfer + dx, 0.0], up, mu=self.mu),
-            Contact([self.long + dx, 0.0], up, mu=self.mu),
+    a = as_positive(long, name="long")
+    b = as_positive(short, name="short")
+    t = as_positive(thickness, name="thickness")
+    c = as_positive(chamfer, name="chamfer")
+    if not (c < t < b <= a):
+        raise ValidationError(
+            f"Expected chamfer < thickness < short <= long, got {c:g}, {t:g}, {b:g}, {a:g}"
         )
-        if start == "wall":
-            return bottom
-        return (
-            Contact([0.0, self.short], left, mu=self.mu),
-            Contact([0.0, self.chamfer], left, mu=self.mu),
-            *bottom,
-        )
-
-    def planar_body(self, start: str = "corner", offset: float = 0.0) -> PlanarBody:
-        """The wrench with the contacts of ``start``, for :mod:`mechmanip.lcp.modes`.
-
-        Examples
-        --------
-        >>> len(allen_wrench().planar_body("corner").contacts)
-        4
-        """
-        return PlanarBody(
-            self.mass,
-            self.inertia,
-            self.contacts(start, offset),
-            self.com + np.array([offset, 0.0]),
-        )
-
-    def body(self) -> Body:
-        """The wrench as a :class:`mechmanip.lcp.dynamics.Body` (outline corners as points).
-
-        Examples
-        --------
-        >>> allen_wrench().body().points.shape
-        (7, 2)
-        """
-        return Body(self.mass, [[self.inertia]], self.polygon - self.com, mu=self.mu)
+    return Polygon([[c, 0.0], [a, 0.0], [a, t], [t, t], [t, b], [0.0, b], [0.0, c]])
 
 
 def allen_wrench(
@@ -218,20 +138,138 @@ def allen_wrench(
     *,
     mass: float = 1.0,
     mu: float = 0.25,
-) -> AllenWrench:
+) -> RigidBody:
     """The allen wrench of figures 8.8-8.9 and 10.1-10.4 (dimensions in metres).
 
-    Defaults: a 90 mm long leg, 30 mm short leg, 6 mm bar and a 2 mm chamfer at
-    the elbow; friction 0.25 against the walls (the book's exercise 8.13 uses
-    the same coefficient); mass 1 (quasidynamic answers do not depend on it).
+    A uniform :class:`mechmanip.RigidBody` whose shape is
+    :func:`allen_wrench_outline` in the corner position, centre of mass its
+    centroid and inertia ``Polygon.inertia(mass)``. Defaults: a 90 mm long
+    leg, 30 mm short leg, 6 mm bar and a 2 mm chamfer at the elbow; friction
+    0.25 against the walls (the book's exercise 8.13 uses the same
+    coefficient); mass 1 (quasidynamic answers do not depend on it).
 
     Examples
     --------
     >>> w = allen_wrench()
-    >>> round(w.long / w.short, 1), w.mu
-    (3.0, 0.25)
+    >>> w.shape.vertices.shape, w.mu, bool(w.com[0] > w.com[1] > 0)
+    ((7, 2), 0.25, True)
     """
-    return AllenWrench(long, short, thickness, chamfer, mass, mu)
+    outline = allen_wrench_outline(long, short, thickness, chamfer)
+    return RigidBody.from_shape(outline, mass=mass, mu=mu, name="allen wrench")
+
+
+def AllenWrench(  # the deprecated class name, kept callable for one release
+    long: float,
+    short: float,
+    thickness: float,
+    chamfer: float,
+    mass: float = 1.0,
+    mu: float = 0.25,
+) -> RigidBody:
+    """Deprecated: :func:`allen_wrench` (a :class:`mechmanip.RigidBody`).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", DeprecationWarning)
+    ...     w = AllenWrench(0.09, 0.03, 0.006, 0.002)
+    >>> w.name
+    'allen wrench'
+    """
+    warnings.warn(
+        "mechmanip.lcp.tray.AllenWrench is deprecated; use allen_wrench(...), a "
+        "mechmanip.RigidBody (the old name goes in the next release)",
+        DeprecationWarning,
+        stacklevel=2,
+    )
+    return allen_wrench(long, short, thickness, chamfer, mass=mass, mu=mu)
+
+
+def _outline(body: RigidBody) -> Polygon:
+    if not isinstance(body, RigidBody) or not isinstance(body.shape, Polygon):
+        raise ValidationError(
+            f"Expected a planar RigidBody with a Polygon shape, got {type(body).__name__}"
+        )
+    return body.shape
+
+
+def tray_contacts(
+    body: RigidBody, start: str = "corner", offset: float = 0.0
+) -> tuple[Contact, ...]:
+    """The wall contacts of a polygonal body in the tray at a start (the outline's wall vertices).
+
+    The body's outline must rest in the corner (its smallest ``x`` and ``y``
+    are 0). ``"corner"``: the vertices on the left wall (top to bottom, normal
+    ``+x``), then those on the bottom wall (left to right, normal ``+y``);
+    ``"wall"``: the outline shifted ``offset`` to the right, touching the
+    bottom wall only. Friction is the body's ``mu``.
+
+    Parameters
+    ----------
+    body : RigidBody
+        Planar, with a :class:`~mechmanip.geometry.Polygon` shape in the corner.
+    start : {"corner", "wall"}
+    offset : float
+        Shift to the right (0 in the corner).
+
+    Returns
+    -------
+    tuple of Contact
+
+    Raises
+    ------
+    ValidationError
+        For an unknown start, an offset in the corner, or a body that does not
+        rest in the corner.
+
+    Examples
+    --------
+    >>> [c.point.round(6).tolist() for c in tray_contacts(allen_wrench(), "wall", 0.1)]
+    [[0.102, 0.0], [0.19, 0.0]]
+    """
+    if start not in STARTS:
+        raise ValidationError(f"Expected start in {STARTS}, got {start!r}")
+    dx = as_real(offset, name="offset")
+    if start == "corner" and dx != 0.0:
+        raise ValidationError("Expected offset = 0 in the corner")
+    v = _outline(body).vertices
+    tol = GEOMETRY_ATOL * float(np.ptp(v, axis=0).max())
+    if abs(float(v[:, 0].min())) > tol or abs(float(v[:, 1].min())) > tol:
+        raise ValidationError(
+            "Expected the body's outline to rest in the corner (min x = min y = 0)"
+        )
+    left, up = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    on_bottom = v[np.abs(v[:, 1]) <= tol]
+    bottom = tuple(
+        Contact([p[0] + dx, 0.0], up, mu=body.mu) for p in on_bottom[np.argsort(on_bottom[:, 0])]
+    )
+    if start == "wall":
+        return bottom
+    on_left = v[np.abs(v[:, 0]) <= tol]
+    return (
+        *(Contact([0.0, p[1]], left, mu=body.mu) for p in on_left[np.argsort(-on_left[:, 1])]),
+        *bottom,
+    )
+
+
+def tray_body(body: RigidBody, start: str = "corner", offset: float = 0.0) -> RigidBody:
+    """The body at a start, with its wall contacts, for :mod:`mechmanip.lcp.modes`.
+
+    The shape and centre of mass are shifted by ``offset`` along the bottom
+    wall (wall start); the contacts are :func:`tray_contacts`.
+
+    Examples
+    --------
+    >>> len(tray_body(allen_wrench(), "corner").contacts)
+    4
+    """
+    contacts = tray_contacts(body, start, offset)
+    shift = np.array([float(offset), 0.0])
+    return RigidBody(
+        body.mass, body.inertia, _outline(body).transformed(0.0, shift), com=body.com + shift,
+        mu=body.mu, contacts=contacts, name=body.name,
+    )  # fmt: skip
 
 
 def _cone_arc(vectors: FloatArray, atol: float) -> tuple[float, float] | None:
@@ -296,7 +334,7 @@ class TiltModeMap:
 
 
 def tilt_mode_map(
-    wrench: AllenWrench, start: str = "corner", *, atol: float = MODE_ATOL
+    wrench: RigidBody, start: str = "corner", *, atol: float = MODE_ATOL
 ) -> TiltModeMap:
     """Map tilt directions to contact modes for the wrench at rest in a start (10.1).
 
@@ -308,7 +346,8 @@ def tilt_mode_map(
 
     Parameters
     ----------
-    wrench : AllenWrench
+    wrench : RigidBody
+        A polygonal body resting in the corner (e.g. :func:`allen_wrench`).
     start : {"corner", "wall"}
     atol : float
 
@@ -325,7 +364,7 @@ def tilt_mode_map(
     >>> tilt_mode_map(allen_wrench(), "wall").modes
     ('ff', 'll', 'rr', 'ss')
     """
-    body = wrench.planar_body(start)
+    body = tray_body(wrench, start)
     c = body.com
     ell = np.array([c[1], -c[0], 1.0])  # moment about the centre of mass
     arr = contact_mode_arrangement(body.contacts, atol=atol)
@@ -348,28 +387,38 @@ def tilt_mode_map(
 
 
 @dataclass(frozen=True, slots=True)
-class TiltPlan:
+class TiltPlan(Decision):
     """A range of tilt directions that brings the wrench into the corner from either start.
 
     Attributes
     ----------
+    status : Status
+        ``FOUND`` (alias of ``HOLDS``: :attr:`holds`) or ``NO_PATH`` (alias of
+        ``FAILS``: no tilt direction works from both starts).
     start, width : float
         The open arc of tilt directions (radians, counter-clockwise from ``start``)
         in which the wrench against the bottom wall slides toward the corner
-        (mode ``"ll"`` only) and the wrench in the corner stays (``"ffff"`` only).
+        (mode ``"ll"`` only) and the wrench in the corner stays (``"ffff"`` only);
+        ``nan`` and 0 when there is none.
     maps : tuple of TiltModeMap
-        The corner and wall maps it was built from.
+        The corner and wall maps it was built from (the proof: every direction
+        of the arc has exactly those modes in both).
+    stats : SolverStats
+        ``solver="cone-cut"`` (closed form: no iterative solver runs), its
+        answer, and the seconds of the whole plan.
 
     Examples
     --------
     >>> plan = tilt_plan(allen_wrench())
-    >>> bool(3.14159 < plan.direction < 3 * 3.14159 / 2)
-    True
+    >>> plan.status, bool(3.14159 < plan.direction < 3 * 3.14159 / 2)
+    (<Status.HOLDS: 'holds'>, True)
     """
 
+    status: Status
     start: float
     width: float
     maps: tuple[TiltModeMap, TiltModeMap]
+    stats: SolverStats
 
     @property
     def direction(self) -> float:
@@ -384,10 +433,12 @@ class TiltPlan:
         >>> tilt_plan(allen_wrench()).contains(0.0)
         False
         """
+        if not self.holds:
+            return False
         return 0.0 < (float(phi) - self.start) % (2 * math.pi) < self.width
 
 
-def tilt_plan(wrench: AllenWrench) -> TiltPlan:
+def tilt_plan(wrench: RigidBody) -> TiltPlan:
     """The widest arc of tilt directions that moves the wrench into the corner from both starts.
 
     Combines the corner and wall maps (figure 10.4's combined map): a direction
@@ -398,16 +449,15 @@ def tilt_plan(wrench: AllenWrench) -> TiltPlan:
 
     Parameters
     ----------
-    wrench : AllenWrench
+    wrench : RigidBody
+        A polygonal body resting in the corner with four wall contacts there
+        and two against the bottom wall (e.g. :func:`allen_wrench`).
 
     Returns
     -------
     TiltPlan
-
-    Raises
-    ------
-    ValidationError
-        If no tilt direction works (e.g. a wrench too tall to slide without tipping).
+        ``NO_PATH`` (a ``FAILS`` status) when no tilt direction works, e.g. a
+        wrench too tall to slide without tipping.
 
     Examples
     --------
@@ -415,6 +465,7 @@ def tilt_plan(wrench: AllenWrench) -> TiltPlan:
     >>> bool(plan.width > 0.5), plan.contains(plan.direction)
     (True, True)
     """
+    clock = time.perf_counter()
     corner, wall = tilt_mode_map(wrench, "corner"), tilt_mode_map(wrench, "wall")
     ends = sorted(
         {0.0}
@@ -428,18 +479,20 @@ def tilt_plan(wrench: AllenWrench) -> TiltPlan:
             continue
         mid = 0.5 * (a + b)
         if corner.modes_at(mid) == ("ffff",) and wall.modes_at(mid) == ("ll",):
-            if good and abs(good[-1][0] + good[-1][1] - a) < _ARC_ATOL:
+            if good and abs(good[-1][0] + good[-1][1] - a) < GEOMETRY_ATOL:
                 good[-1] = (good[-1][0], good[-1][1] + b - a)
             else:
                 good.append((a, b - a))
     if not good:
-        raise ValidationError("Expected some tilt direction to reach the corner from both starts")
-    wraps = abs(good[-1][0] + good[-1][1] - 2 * math.pi) < _ARC_ATOL
+        stats = SolverStats("cone-cut", "no common arc", 0, time.perf_counter() - clock)
+        return TiltPlan(Status.NO_PATH, math.nan, 0.0, (corner, wall), stats)
+    wraps = abs(good[-1][0] + good[-1][1] - 2 * math.pi) < GEOMETRY_ATOL
     if len(good) > 1 and good[0][0] == 0.0 and wraps:
         first = good.pop(0)
         good[-1] = (good[-1][0], good[-1][1] + first[1])
     best = max(good, key=lambda s: s[1])
-    return TiltPlan(best[0], best[1], (corner, wall))
+    stats = SolverStats("cone-cut", "common arc", 0, time.perf_counter() - clock)
+    return TiltPlan(Status.FOUND, best[0], best[1], (corner, wall), stats)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -456,8 +509,9 @@ class TiltSimulation(ArrayValue):
     corner_pose : numpy.ndarray, shape (3,)
         The pose of the wrench in the corner.
     in_corner : bool
-        Final pose within ``tolerance`` of the corner pose (positions; angle
-        within ``tolerance / long``) and speed below ``tolerance`` per second.
+        Final pose within ``atol`` of the corner pose (positions; angle within
+        ``atol / extent``, the outline's extent) and speed below ``atol`` per
+        second.
     trajectory : Trajectory
 
     Examples
@@ -476,7 +530,7 @@ class TiltSimulation(ArrayValue):
 
 
 def simulate_tilt(
-    wrench: AllenWrench,
+    wrench: RigidBody,
     start: str,
     direction: float,
     *,
@@ -484,7 +538,8 @@ def simulate_tilt(
     offset: float = 0.05,
     duration: float = 0.6,
     h: float = 2e-3,
-    tolerance: float = 1e-3,
+    atol: float = TILT_CORNER_ATOL,
+    tolerance: float | None = None,
 ) -> TiltSimulation:
     """Simulate the tilted tray with :class:`mechmanip.lcp.Simulator` (Stewart-Trinkle).
 
@@ -496,7 +551,8 @@ def simulate_tilt(
 
     Parameters
     ----------
-    wrench : AllenWrench
+    wrench : RigidBody
+        A polygonal body resting in the corner (e.g. :func:`allen_wrench`).
     start : {"corner", "wall"}
     direction : float
         Tilt direction ``phi`` (radians).
@@ -506,8 +562,10 @@ def simulate_tilt(
         Distance from the corner of the wall start (m).
     duration, h : float
         Simulated time and time step (s).
-    tolerance : float
+    atol : float
         Distance (m) within which the final pose counts as in the corner.
+    tolerance : float, optional
+        Deprecated spelling of ``atol``.
 
     Returns
     -------
@@ -523,8 +581,17 @@ def simulate_tilt(
         raise ValidationError(f"Expected start in {STARTS}, got {start!r}")
     phi = as_real(direction, name="direction")
     g = G * math.sin(as_real(tilt, name="tilt"))
+    if tolerance is not None:
+        warnings.warn(
+            "simulate_tilt(tolerance=...) is deprecated; use atol= "
+            "(the old keyword goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        atol = tolerance
+    extent = float(np.ptp(_outline(wrench).vertices, axis=0).max())
     walls = [HalfSpace([1.0, 0.0], 0.0, mu=wrench.mu), HalfSpace([0.0, 1.0], 0.0, mu=wrench.mu)]
-    sim = Simulator([wrench.body()], walls, h=h, gravity=[g * math.cos(phi), g * math.sin(phi)])
+    sim = Simulator([wrench], walls, h=h, gravity=[g * math.cos(phi), g * math.sin(phi)])
     corner = np.array([wrench.com[0], wrench.com[1], 0.0])
     dx = 0.0 if start == "corner" else as_positive(offset, name="offset")
     sim.place(0, corner + np.array([dx, 0.0, 0.0]))
@@ -532,6 +599,6 @@ def simulate_tilt(
     final = np.array(run.poses[-1, 0])
     speed = float(np.linalg.norm(run.velocities[-1, 0, :2]))
     err = np.abs(final - corner)
-    tol = as_positive(tolerance, name="tolerance")
-    ok = bool(err[0] <= tol and err[1] <= tol and err[2] * wrench.long <= tol and speed <= tol)
+    tol = as_positive(atol, name="atol")
+    ok = bool(err[0] <= tol and err[1] <= tol and err[2] * extent <= tol and speed <= tol)
     return TiltSimulation(start, phi, frozen_copy(final), frozen_copy(corner), ok, run)

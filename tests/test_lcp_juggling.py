@@ -9,6 +9,7 @@ import pytest
 
 from mechmanip.errors import FrictionError, ValidationError
 from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
+from mechmanip.results import Status
 
 
 def _energy_map(eta: float, law: MirrorLaw, e: float) -> float:
@@ -22,7 +23,9 @@ def test_vertical_juggle_follows_the_energy_return_map() -> None:
     puck = Puck(radius=0.05, e=0.6, mu=0.0, gravity=10.0)
     law = MirrorLaw(energy=4.0, x_target=0.5, kappa0=0.25, kappa1=-0.02)
     run = juggle(puck, law, (0.5, 1.05), (0.0, 0.0), impacts=12)
-    assert run.status == "juggling"
+    assert run.status is Status.HOLDS and run.holds
+    assert run.stats.solver == "mirror-law" and run.stats.status == "juggling"
+    assert run.stats.iterations == 12 and run.stats.seconds > 0.0
     eta = puck.gravity * run.apex_heights
     for k in range(len(eta) - 1):
         assert eta[k + 1] == pytest.approx(_energy_map(float(eta[k]), law, puck.e), rel=1e-9)
@@ -48,8 +51,8 @@ def test_converges_to_a_periodic_juggle_from_perturbed_starts(mu: float) -> None
         x0, y0 = rng.uniform(0.45, 0.8), rng.uniform(0.4, 1.0)
         vx0, w0 = rng.uniform(-0.3, 0.3), rng.uniform(-5, 5)
         run = juggle(puck, law, (x0, y0), (vx0, 0.0), omega=w0, impacts=60)
-        assert run.status == "juggling"
-        assert run.converged(5, rtol=1e-3, xtol=1e-3)
+        assert run.holds
+        assert run.converged(5, rtol=1e-3, x_atol=1e-3)
         # periodic: the last two post-impact states agree (spin too, once rolling)
         np.testing.assert_allclose(run.states[-1, :4], run.states[-2, :4], atol=1e-3)
         assert run.energy_changes.max() <= 1e-12  # Poisson impacts never gain energy
@@ -83,9 +86,10 @@ def test_drops_are_results() -> None:
     puck = Puck(e=0.7, mu=0.2)
     bad = MirrorLaw(energy=4.9, x_target=0.6, kappa0=1.5, kappa1=0.5)  # pumps energy up
     run = juggle(puck, bad, (0.6, 0.6), (0.0, 0.0), impacts=30)
-    assert run.status == "dropped" and not run.converged()
+    assert run.status is Status.FAILS and not run.holds and not run.converged()
+    assert run.stats.status == "dropped" and run.stats.iterations == len(run.times)
     short = juggle(puck, MirrorLaw.tuned(puck, 0.5, 0.6), (1.5, 0.8), (0, 0), bar_length=1.0)
-    assert short.status == "dropped" and len(short.times) == 0
+    assert short.status is Status.FAILS and len(short.times) == 0
     assert short.trajectory()[1].shape == (0, 2)
 
 
@@ -110,3 +114,13 @@ def test_progress_bar_and_bad_input(capsys: pytest.CaptureFixture[str]) -> None:
         MirrorLaw(4.9, -0.1, 0.2, -0.01)
     with pytest.raises(ValidationError, match="samples"):
         juggle(puck, law, (0.6, 0.8), (0, 0), impacts=1).trajectory(1)
+
+
+def test_deprecated_tolerance_keyword_warns() -> None:
+    puck = Puck(e=0.6, mu=0.0)
+    run = juggle(puck, MirrorLaw.tuned(puck, 0.4, 0.5), (0.55, 0.7), (0.0, 0.0), impacts=25)
+    assert run.converged(5, rtol=1.0, x_atol=0.1)
+    with pytest.warns(DeprecationWarning, match="xtol"):
+        assert run.converged(5, rtol=1.0, xtol=0.1)
+    with pytest.warns(DeprecationWarning, match="xtol"):  # xtol is used: off target by > 0
+        assert not run.converged(5, rtol=1.0, xtol=0.0)

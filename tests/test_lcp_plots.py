@@ -22,7 +22,7 @@ from mechmanip.lcp.plots import (
     plot_tilt_map,
     plot_tilt_simulation,
 )
-from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map
+from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tray_body, tray_contacts
 
 WRENCH = allen_wrench()
 
@@ -32,21 +32,21 @@ def render(ax: Axes) -> None:
 
 
 def test_arrangement_labels_the_modes_of_figure_8_8() -> None:
-    ax = plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.07)
+    ax = plot_mode_arrangement(tray_contacts(WRENCH, "corner"), extent=0.07)
     render(ax)
     labels = {t.get_text() for t in ax.texts}
     assert {"ssss", "lsss", "rsrs", "fsss"} <= labels  # regions, segments and points (+ sheet)
-    ax = plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.07, sheet=-1)
+    ax = plot_mode_arrangement(tray_contacts(WRENCH, "corner"), extent=0.07, sheet=-1)
     assert {"sssf", "sssr"} <= {t.get_text() for t in ax.texts}  # clockwise about contact 4
     with pytest.raises(ValidationError):
-        plot_mode_arrangement(WRENCH.contacts("corner"), sheet=0)
+        plot_mode_arrangement(tray_contacts(WRENCH, "corner"), sheet=0)
     with pytest.raises(ValidationError):
-        plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.0)
+        plot_mode_arrangement(tray_contacts(WRENCH, "corner"), extent=0.0)
 
 
 def test_arrangement_zoom_separates_the_points_near_contact_1() -> None:
     # fsss (centre at contact 1) and rsrs (crossing of normals 1 and 3) are 2 mm apart
-    ax = plot_mode_arrangement(WRENCH.contacts("corner"), extent=0.004, center=(0.001, 0.03))
+    ax = plot_mode_arrangement(tray_contacts(WRENCH, "corner"), extent=0.004, center=(0.001, 0.03))
     render(ax)
     assert ax.get_xlim() == pytest.approx((-0.003, 0.005))
     where = {t.get_text(): t.xy for t in ax.texts if hasattr(t, "xy")}
@@ -59,7 +59,7 @@ def test_arrangement_zoom_separates_the_points_near_contact_1() -> None:
 
 
 def test_wrench_cone_triangle_has_the_force_duals_as_corners() -> None:
-    cone = mode_wrench_cone(WRENCH.planar_body(), "rsrs")
+    cone = mode_wrench_cone(tray_body(WRENCH), "rsrs")
     ax = plot_mode_wrench_cone(cone)
     render(ax)
     (tri,) = ax.patches
@@ -68,7 +68,7 @@ def test_wrench_cone_triangle_has_the_force_duals_as_corners() -> None:
     assert sorted(map(tuple, corners.round(9))) == sorted(map(tuple, expected.round(9)))
     # figure 8.9's names: the acceleration centre and the negated forces of contacts 1 and 3
     assert [t.get_text() for t in ax.texts] == ["a", "\N{MINUS SIGN}c1", "\N{MINUS SIGN}c3"]
-    fixed = plot_mode_wrench_cone(mode_wrench_cone(WRENCH.planar_body(), "fsss"))
+    fixed = plot_mode_wrench_cone(mode_wrench_cone(tray_body(WRENCH), "fsss"))
     assert [t.get_text() for t in fixed.texts][-2:] == [
         "\N{MINUS SIGN}c1\u2032",
         "\N{MINUS SIGN}c1\u2033",

@@ -7,23 +7,30 @@ import math
 import numpy as np
 import pytest
 
+from mechmanip.body import RigidBody
 from mechmanip.errors import ValidationError
+from mechmanip.geometry import Polygon
 from mechmanip.lcp.modes import mode_dynamics
 from mechmanip.lcp.tray import (
-    AllenWrench,
     TiltModeMap,
     allen_wrench,
+    allen_wrench_outline,
     simulate_tilt,
     tilt_mode_map,
     tilt_plan,
+    tray_body,
+    tray_contacts,
 )
+from mechmanip.results import Status
 
+#: The default dimensions of the allen wrench (m): long and short legs, bar, chamfer.
+LONG, SHORT, THICKNESS, CHAMFER = 0.09, 0.03, 0.006, 0.002
 WRENCH = allen_wrench()
 FRICTION_ANGLE = math.atan(WRENCH.mu)
 
 
-def _gravity(wrench: AllenWrench, start: str, phi: float) -> tuple[object, np.ndarray]:
-    body = wrench.planar_body(start)
+def _gravity(wrench: RigidBody, start: str, phi: float) -> tuple[RigidBody, np.ndarray]:
+    body = tray_body(wrench, start)
     f = np.array([math.cos(phi), math.sin(phi)]) * wrench.mass
     c = body.com
     return body, np.array([f[0], f[1], c[0] * f[1] - c[1] * f[0]])
@@ -65,7 +72,7 @@ def test_maps_agree_with_the_mode_dynamics_at_sampled_directions(start: str) -> 
         if min(abs(math.remainder(phi - e, 2 * math.pi)) for e in ends) < 1e-3:
             continue
         body, w = _gravity(WRENCH, start, phi)
-        assert m.modes_at(phi) == tuple(sorted(mode_dynamics(body, w).modes))  # type: ignore[arg-type]
+        assert m.modes_at(phi) == tuple(sorted(mode_dynamics(body, w).modes))
 
 
 def test_rsrs_cannot_be_produced_by_tilting() -> None:
@@ -75,6 +82,7 @@ def test_rsrs_cannot_be_produced_by_tilting() -> None:
 
 def test_tilt_plan_is_the_combined_map() -> None:
     plan = tilt_plan(WRENCH)
+    assert plan.status is Status.FOUND and plan.holds and plan.stats.solver == "cone-cut"
     assert plan.start == pytest.approx(math.pi)
     assert plan.width == pytest.approx(math.pi / 2 - FRICTION_ANGLE)
     corner, wall = plan.maps
@@ -107,21 +115,37 @@ def test_directions_outside_the_plan_fail_in_simulation() -> None:
 def test_geometry_and_bad_input() -> None:
     w = WRENCH
     # a uniform L: the centre of mass from the two legs' rectangles, less the chamfer
-    legs = [(w.long * w.thickness, w.long / 2, w.thickness / 2)]
-    legs.append(
-        ((w.short - w.thickness) * w.thickness, w.thickness / 2, (w.short + w.thickness) / 2)
-    )
-    legs.append((-(w.chamfer**2) / 2, w.chamfer / 3, w.chamfer / 3))
+    legs = [(LONG * THICKNESS, LONG / 2, THICKNESS / 2)]
+    legs.append(((SHORT - THICKNESS) * THICKNESS, THICKNESS / 2, (SHORT + THICKNESS) / 2))
+    legs.append((-(CHAMFER**2) / 2, CHAMFER / 3, CHAMFER / 3))
     area = sum(a for a, _, _ in legs)
     np.testing.assert_allclose(
         w.com, [sum(a * x for a, x, _ in legs) / area, sum(a * y for a, _, y in legs) / area]
     )
+    # the model's body: the outline polygon, its centroid and its inertia
+    assert isinstance(w, RigidBody) and isinstance(w.shape, Polygon)
+    assert w.shape.area == pytest.approx(area)
+    np.testing.assert_allclose(w.com, w.shape.centroid)
+    assert w.moment == pytest.approx(w.shape.inertia(w.mass))
+    # contacts of figure 8.8, counter-clockwise: left wall top, bottom; bottom wall elbow, tip
+    points = [c.point.tolist() for c in tray_contacts(w, "corner")]
+    assert points == [[0.0, SHORT], [0.0, CHAMFER], [CHAMFER, 0.0], [LONG, 0.0]]
+    assert [c.normal.tolist() for c in tray_contacts(w)] == [[1.0, 0.0]] * 2 + [[0.0, 1.0]] * 2
+    shifted = tray_body(w, "wall", 0.01)
+    np.testing.assert_allclose(shifted.com, w.com + np.array([0.01, 0.0]))
+    np.testing.assert_allclose(shifted.shape.vertices, w.shape.vertices + np.array([0.01, 0.0]))
     with pytest.raises(ValidationError):
         allen_wrench(long=0.01, short=0.03)
     with pytest.raises(ValidationError):
+        allen_wrench_outline(chamfer=0.01)
+    with pytest.raises(ValidationError):
         tilt_mode_map(w, "middle")
     with pytest.raises(ValidationError):
-        w.contacts("corner", 0.1)
+        tray_contacts(w, "corner", 0.1)
+    with pytest.raises(ValidationError):  # not resting in the corner
+        tray_contacts(RigidBody.polygon([[1, 1], [2, 1], [1, 2]]))
+    with pytest.raises(ValidationError):  # no outline
+        tray_contacts(RigidBody.disc(0.1))
     with pytest.raises(ValidationError):
         simulate_tilt(w, "nowhere", 0.0)
 
@@ -130,20 +154,45 @@ def test_plan_reaches_the_corner_in_a_simulator_set_up_here() -> None:
     """Judged check, not through simulate_tilt: the Stewart-Trinkle simulator with the
     outline, walls and in-plane gravity built here, random directions inside the plan,
     tilts and offsets; both starts end at rest in the corner pose."""
-    from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+    from mechmanip.geometry import PointSet
+    from mechmanip.lcp.dynamics import HalfSpace, Simulator
 
     w, plan = WRENCH, tilt_plan(WRENCH)
-    a, b, t, c = w.long, w.short, w.thickness, w.chamfer
+    a, b, t, c = LONG, SHORT, THICKNESS, CHAMFER
     outline = np.array([[c, 0], [a, 0], [a, t], [t, t], [t, b], [0, b], [0, c]], dtype=float)
+    np.testing.assert_allclose(w.shape.vertices, outline)
     rng = np.random.default_rng(10)
     for _ in range(3):
         phi = plan.start + rng.uniform(0.05, 0.95) * plan.width
         g = 9.81 * math.sin(rng.uniform(0.1, 0.4))
         for offset in (0.0, rng.uniform(0.01, 0.06)):  # the corner start, then the wall start
             walls = [HalfSpace([1.0, 0.0], 0.0, mu=w.mu), HalfSpace([0.0, 1.0], 0.0, mu=w.mu)]
-            body = Body(w.mass, [[w.inertia]], outline - w.com, mu=w.mu)
+            body = RigidBody(w.mass, w.moment, PointSet(outline - w.com), com=[0, 0], mu=w.mu)
             sim = Simulator([body], walls, h=2e-3, gravity=[g * math.cos(phi), g * math.sin(phi)])
             sim.place(0, [w.com[0] + offset, w.com[1], 0.0])
             final = sim.run(0.8).poses[-1, 0]
             np.testing.assert_allclose(final[:2], w.com, atol=1e-3)
             assert abs(final[2]) * a < 1e-3
+
+
+def test_a_plan_that_does_not_exist_is_a_result() -> None:
+    """A tall thin block in the corner tips before it slides (its centre of mass is high
+    over a narrow base, tan = 0.1 < mu = 0.25): no direction works, reported as NO_PATH."""
+    tall = RigidBody.polygon([[0, 0], [0.01, 0], [0.01, 0.1], [0, 0.1]], mass=1.0, mu=0.25)
+    assert len(tray_contacts(tall)) == 4  # the corner vertex touches both walls
+    plan = tilt_plan(tall)
+    assert plan.status is Status.NO_PATH and not plan.holds and plan.decided
+    assert plan.width == 0.0 and not plan.contains(1.2 * math.pi)
+    wall = plan.maps[1]
+    assert "ll" not in wall.modes and {"fs", "ls"} <= set(wall.modes)  # it tips
+
+
+def test_deprecated_names_warn() -> None:
+    from mechmanip.lcp.tray import AllenWrench
+
+    with pytest.warns(DeprecationWarning, match="AllenWrench"):
+        old = AllenWrench(LONG, SHORT, THICKNESS, CHAMFER)
+    assert isinstance(old, RigidBody) and old == WRENCH
+    with pytest.warns(DeprecationWarning, match="tolerance"):
+        run = simulate_tilt(WRENCH, "corner", 5 * math.pi / 4, duration=0.05, tolerance=1e-3)
+    assert run.in_corner
