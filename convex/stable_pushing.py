@@ -279,9 +279,9 @@ def stable_pushing_region(
                 continue
             poly: Polygon | None = base_poly
             for k, (d, lo, hi) in enumerate(strips):
-                poly = poly.clip(d, lo) if mask >> k & 1 else poly.clip(-d, -hi)
                 if poly is None:
                     break
+                poly = poly.clip(d, lo) if mask >> k & 1 else poly.clip(-d, -hi)
             if poly is None or poly.area <= min_area:
                 continue
             probe = poly.centroid
