@@ -4,8 +4,9 @@ Every command module (:mod:`mechmanip.app.statics_commands`,
 :mod:`mechmanip.app.simulate_command`, :mod:`mechmanip.app.derive_command`)
 prints through these helpers, so that text and ``--json`` output round
 numbers the same way and read results through one protocol
-(:mod:`mechmanip.results`: ``holds``, ``status``, ``stats``, the canonical
-certificate names).
+(:mod:`mechmanip.results`: ``holds``, ``status``, ``stats``, and the
+certificates under their one name each: ``multipliers``, ``escape_twist``,
+``contact_forces``).
 
 Examples
 --------
@@ -36,7 +37,6 @@ __all__ = [
     "EXIT_SOLVER",
     "EXIT_TERMINATED",
     "EXIT_USAGE",
-    "certificate",
     "emit_json",
     "floats",
     "per_contact",
@@ -146,8 +146,8 @@ def solver_fields(result: Any) -> dict[str, Any]:
     """``{"solver": ..., "solver_status": ...}`` of a result, from its ``stats``.
 
     ``solver_status`` is the status as the solver said it
-    (:attr:`mechmanip.results.SolverStats.status`); results that do not
-    carry statistics yet report their ``solver`` and no status.
+    (:attr:`mechmanip.results.SolverStats.status`), not the mapped
+    :class:`mechmanip.results.Status`.
 
     Examples
     --------
@@ -156,24 +156,5 @@ def solver_fields(result: Any) -> dict[str, Any]:
     >>> solver_fields(SimpleNamespace(stats=SolverStats("clarabel", "Solved", 9, 0.01)))
     {'solver': 'clarabel', 'solver_status': 'Solved'}
     """
-    stats = getattr(result, "stats", None)
-    if stats is not None:
-        return {"solver": stats.solver, "solver_status": stats.status}
-    return {"solver": getattr(result, "solver", None), "solver_status": None}
-
-
-def certificate(result: Any, name: str, old: str | None = None) -> Any:
-    """The certificate ``name`` of a result (its canonical name), or under ``old`` if older.
-
-    Reads the canonical name (:data:`mechmanip.results.CERTIFICATE_NAMES`)
-    when the result's class has it, so a deprecated alias is never touched.
-
-    Examples
-    --------
-    >>> from types import SimpleNamespace
-    >>> certificate(SimpleNamespace(twist=(0.0, 1.0)), "escape_twist", "twist")
-    (0.0, 1.0)
-    """
-    if hasattr(type(result), name) or old is None or name in getattr(result, "__dict__", {}):
-        return getattr(result, name)
-    return getattr(result, old)
+    stats = result.stats
+    return {"solver": stats.solver, "solver_status": stats.status}

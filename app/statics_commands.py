@@ -37,7 +37,6 @@ from mechmanip.app.cli_common import (
     EXIT_CHECK_FAILED,
     EXIT_OK,
     EXIT_SOLVER,
-    certificate,
     emit_json,
     floats,
     per_contact,
@@ -70,8 +69,7 @@ def closure_json(result: Any, n: int) -> dict[str, Any]:
     >>> d["holds"], d["escape_twist"] is not None, d["multipliers"]
     (False, True, None)
     """
-    multipliers = certificate(result, "multipliers")
-    twist = certificate(result, "escape_twist")
+    multipliers, twist = result.multipliers, result.escape_twist
     return {
         "holds": result.holds,
         "margin": float(result.margin),
@@ -164,8 +162,7 @@ def closure_command(args: argparse.Namespace) -> int:
                 "worst_direction": floats(quality.worst_direction),
                 "gap": float(quality.gap),
             }
-            if getattr(quality, "stats", None) is not None:
-                payload["quality"].update(solver_fields(quality))
+            payload["quality"].update(solver_fields(quality))
         elif quality_failure is not None:
             payload["quality"] = {"measure": "ferrari-canny", "error": quality_failure}
         emit_json(payload)
@@ -177,11 +174,11 @@ def closure_command(args: argparse.Namespace) -> int:
             word = "yes" if r.holds else "no"
             print(f"  {label}: {word} (margin {r.margin:.6g}, rank {r.rank})")
             if r.holds:
-                k = per_contact(certificate(r, "multipliers"), r.owner, n)
+                k = per_contact(r.multipliers, r.owner, n)
                 print(f"    certificate: k > 0 with W k = 0, per contact {vector_text(k)}")
             else:
-                t = certificate(r, "escape_twist")
-                print(f"    certificate: escape twist {twist_names} = {vector_text(t)}")
+                t = vector_text(r.escape_twist)
+                print(f"    certificate: escape twist {twist_names} = {t}")
         if quality is not None:
             print(
                 f"  quality: Ferrari-Canny epsilon ({quality.norm}{pyramid}) = "
@@ -225,8 +222,7 @@ def equilibrium_command(args: argparse.Namespace) -> int:
     a = scene.analysis
     r = equilibrium(contacts, load, friction=a.friction, edges=a.edges)
     twist_names = "(vx, vy, omega)" if scene.dim == 2 else "(omega, v0)"
-    twist = certificate(r, "escape_twist", "twist")
-    forces = certificate(r, "contact_forces")
+    twist, forces = r.escape_twist, r.contact_forces
     power = None
     if twist is not None:
         from mechmanip.screws import power_covector

@@ -235,6 +235,30 @@ def test_equilibrium_examples(capsys: pytest.CaptureFixture[str], name: str, hol
     assert code == (EXIT_OK if holds else EXIT_CHECK_FAILED)
 
 
+def test_json_reports_the_solver_and_its_own_status(capsys: pytest.CaptureFixture[str]) -> None:
+    """Every decision in --json carries stats.solver and stats.status (the solver's words)."""
+    from mechmanip.convex.static_equilibrium import equilibrium
+
+    scene = load_scene(EXAMPLES / "square_fingers.toml")
+    closure = run_json(capsys, "closure", EXAMPLES / "square_fingers.toml")
+    direct = force_closure(scene.engine_contacts(), friction=scene.analysis.friction,
+                           edges=scene.analysis.edges)  # fmt: skip
+    for part in (closure["form_closure"], closure["force_closure"], closure["quality"]):
+        assert isinstance(part["solver"], str) and part["solver"]
+        assert isinstance(part["solver_status"], str) and part["solver_status"]
+    assert closure["force_closure"]["solver"] == direct.stats.solver
+    assert closure["force_closure"]["solver_status"] == direct.stats.status
+    path = EXAMPLES / "block_on_incline_slides.toml"
+    data = run_json(capsys, "equilibrium", path)
+    slides = load_scene(path)
+    r = equilibrium(slides.engine_contacts(), slides.load_wrench(),
+                    friction=slides.analysis.friction, edges=slides.analysis.edges)  # fmt: skip
+    assert (data["solver"], data["solver_status"]) == (r.stats.solver, r.stats.status)
+    # the twist certificate under its one name, and under the old key as before
+    assert not data["holds"] and data["escape_twist"] == data["twist"]
+    np.testing.assert_allclose(data["escape_twist"], r.escape_twist, atol=1e-12)
+
+
 def test_spatial_equilibrium_of_a_table_on_three_legs(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
