@@ -303,7 +303,7 @@ def _contains_lp(g: FloatArray, target: FloatArray, tol: float, start: float) ->
         raise SolverError(f"cone membership: HiGHS failed on the fitting LP ({fit.stats.status})")
     x = np.asarray(fit.x[:k], dtype=np.float64)
     res = float(np.linalg.norm(g.T @ x - target))
-    if res > 10.0 * tol:
+    if res > 10.0 * tol or float(x.min(initial=0.0)) < -tol:
         raise CertificateError(f"cone membership: the LP multipliers leave a residual {res:.3g}")
     stats = _lp_stats(fit, start, ("nnls", "highs"))
     return ConeMembership(Status.HOLDS, frozen_copy(x), None, res, stats)

@@ -163,8 +163,10 @@ def _equilibrium_lp(
     k = np.asarray(balance.x[:m], dtype=np.float64)
     r = w @ k + load
     res = math.sqrt(float(r @ r))
-    if res > 10.0 * tol:
-        raise CertificateError(f"equilibrium: the LP forces leave a residual of {res:.3g}")
+    if res > 10.0 * tol or float(k.min(initial=0.0)) < -tol:
+        raise CertificateError(
+            f"equilibrium: the LP forces leave a residual of {res:.3g} or are negative"
+        )
     forces, wrenches = per_contact_wrenches(w, owner, k, len(items), items[0].dim)
     return EquilibriumResult(
         Status.HOLDS, frozen_copy(load), frozen_copy(k), frozen_copy(forces),

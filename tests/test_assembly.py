@@ -386,3 +386,18 @@ def test_and_or_graph_against_brute_force_enumeration_of_binary_trees() -> None:
         assert set(trees) == brute
         total += len(brute)
     assert total > 500
+
+
+def test_peg_results_follow_the_protocol_and_old_names_warn() -> None:
+    import mechmanip.convex as convex
+    import mechmanip.convex.assembly as module
+
+    shallow, deep = peg_in_hole(1.0, 1.02, 0.25, mu=0.3), peg_in_hole(1.0, 1.3, 1.2, mu=0.3)
+    wedged, free = analyse_peg(shallow, [0.0, -1.0, 0.0]), analyse_peg(deep, [0.0, -1.0, 0.0])
+    assert wedged.status is Status.WEDGED and wedged.holds
+    assert free.status is Status.FREE and not free.holds and free.decided
+    assert free.stats.solver in ("nnls", "highs") and free.stats.seconds >= 0.0
+    with pytest.warns(DeprecationWarning, match="PegStatus"):
+        assert module.PegStatus.JAMMED is Status.JAMMED
+    with pytest.warns(DeprecationWarning, match="PegStatus"):
+        assert convex.PegStatus is Status

@@ -10,6 +10,7 @@ from scipy.spatial import ConvexHull, QhullError
 from mechmanip import Contact, ValidationError, wrench_matrix
 from mechmanip.convex.closure import force_closure, force_closure_planar_batch, form_closure
 from mechmanip.convex.cones import cone_contains, cone_is_full_space
+from mechmanip.errors import CertificateError
 from mechmanip.screws import power_covector
 
 
@@ -316,3 +317,102 @@ def test_membership_in_a_thin_cone_gives_a_checked_answer() -> None:
     assert not outside.holds
     y = outside.separating_vector
     assert float((g @ y).min()) >= -1e-8 and float(y @ -v) < 0.0
+
+
+# -- the one result protocol, and the deprecated names ---------------------------------
+
+
+def test_closure_results_follow_the_protocol() -> None:
+    from mechmanip.convex.examples import pinwheel_fingers, square_fingers
+    from mechmanip.results import CERTIFICATE_NAMES, SolverStats, Status
+
+    yes, no = form_closure(square_fingers()), form_closure(pinwheel_fingers())
+    assert yes.status is Status.CLOSURE is Status.HOLDS and yes.holds and yes.decided
+    assert no.status is Status.NOT_CLOSURE and not no.holds and no.decided
+    for r in (yes, no):
+        assert isinstance(r.stats, SolverStats) and r.stats.solver in ("nnls", "closed-form")
+        assert r.stats.seconds >= 0.0 and not r.stats.inaccurate
+    assert "escape_twist" in CERTIFICATE_NAMES and no.escape_twist is not None
+    spatial = [
+        Contact(p, -p / np.linalg.norm(p), mu=0.5)
+        for p in np.array([[1, 1, 1], [-1, -1, 1], [1, -1, -1], [-1, 1, -1]], dtype=float)
+    ]
+    exact = force_closure(spatial, friction="cone")
+    assert exact.holds and exact.stats.solver == "clarabel"
+    assert exact.stats.status in ("Solved", "AlmostSolved")
+    assert exact.stats.inaccurate == (exact.stats.status == "AlmostSolved")
+
+
+def test_cone_results_follow_the_protocol() -> None:
+    from mechmanip.results import Status
+
+    inside = cone_contains([[1.0, 0.0], [0.0, 1.0]], [1.0, 1.0])
+    outside = cone_contains([[1.0, 0.0], [0.0, 1.0]], [-1.0, 0.5])
+    assert inside.status is Status.HOLDS and outside.status is Status.FAILS
+    y = outside.separating_vector  # CERTIFICATE_NAMES: y . g >= 0, y . x < 0
+    assert y is not None and np.all(np.array([[1.0, 0.0], [0.0, 1.0]]) @ y >= 0.0)
+    assert float(y @ [-1.0, 0.5]) < 0.0 and inside.stats.solver == "nnls"
+    full = cone_is_full_space(np.eye(3))
+    assert full.status is Status.FAILS and full.stats.solver == "closed-form"
+
+
+def test_deprecated_closure_names_warn() -> None:
+    import mechmanip.convex.closure as closure_module
+    from mechmanip.results import Status
+
+    with pytest.warns(DeprecationWarning, match="ClosureStatus"):
+        old = closure_module.ClosureStatus
+    assert old is Status and old.CLOSURE is Status.HOLDS
+    r = form_closure([Contact.frictionless([0, 0], [0, 1])])
+    with pytest.warns(DeprecationWarning, match="solver"):
+        assert r.solver == r.stats.solver
+    with pytest.warns(DeprecationWarning, match="seconds"):
+        assert r.seconds == r.stats.seconds
+
+
+def test_deprecated_cone_names_warn() -> None:
+    m = cone_contains([[1.0, 0.0]], [-1.0, 0.0])
+    with pytest.warns(DeprecationWarning, match="separating"):
+        old = m.separating
+    assert old is not None and m.separating_vector is not None
+    np.testing.assert_array_equal(old, -m.separating_vector)  # the old sign: G s <= 0
+    t = cone_is_full_space(np.eye(2))
+    with pytest.warns(DeprecationWarning, match="escape"):
+        assert t.escape is t.separating_vector
+    with pytest.warns(DeprecationWarning, match="seconds"):
+        assert t.seconds == t.stats.seconds
+
+
+def test_deprecated_socp_names_warn() -> None:
+    from mechmanip.convex.socp import project_onto_cone_sum
+
+    with pytest.warns(DeprecationWarning, match="atol"):
+        proj = project_onto_cone_sum([np.eye(2)], np.array([-1.0, 0.0]), tol=1e-9)
+    with pytest.warns(DeprecationWarning, match="status"):
+        assert proj.status == proj.stats.status == "Solved"
+
+
+def test_the_lp_fallback_records_highs_and_its_certificate_is_rechecked(monkeypatch) -> None:
+    import mechmanip.convex.cones as cones
+    from mechmanip.errors import SolverError
+    from mechmanip.solvers import LPSolution
+
+    g = np.array([[1.0, 0.0], [0.0, 1.0]])
+
+    def no_nnls(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        raise SolverError("forced")
+
+    monkeypatch.setattr(cones, "nnls_checked", no_nnls)
+    outside = cone_contains(g, [-1.0, 0.5])
+    assert not outside.holds and outside.stats.solver == "highs"
+    assert outside.stats.attempts == ("nnls", "highs")
+    honest = cones.solve_lp
+
+    def lying(c: object, **kw: object) -> LPSolution:  # a flagged, wrong separation
+        sol = honest(c, **kw)  # type: ignore[arg-type]
+        assert sol.x is not None
+        return LPSolution(sol.status, -sol.x, -sol.objective, None, None, sol.stats)
+
+    monkeypatch.setattr(cones, "solve_lp", lying)
+    with pytest.raises(CertificateError):
+        cone_contains(g, [-1.0, 0.5])

@@ -732,3 +732,60 @@ def test_twist_cone_faces_describe_the_cone(rng: np.random.Generator) -> None:
                 for u in cone.face_wrenches[: cone.facet_count]:
                     assert any(np.linalg.norm(u - w) < 1e-8 for w in _unit(cone.wrenches))
             assert cone.dimension + cone.face_wrenches[cone.facet_count :].shape[0] // 2 == d
+
+
+# -- one polyhedral-cone value for cones and duality ------------------------------------
+
+
+def test_polyhedral_cone_value_is_validated_frozen_and_its_supplement_swaps() -> None:
+    from mechmanip.convex.polyhedral import PolyhedralCone
+
+    g = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 1.0]])
+    cone = PolyhedralCone.from_generators(g)
+    assert cone.ambient == 3 and cone.normals is None and not cone.generators.flags.writeable
+    supp = cone.supplementary()
+    assert supp.generators is None and np.array_equal(supp.normals, g)
+    assert supp.supplementary() == cone
+    with pytest.raises(ValidationError):
+        PolyhedralCone(None, None)
+    with pytest.raises(ShapeError):
+        PolyhedralCone(np.eye(2), np.eye(3))
+    with pytest.raises(NonFiniteError):
+        PolyhedralCone.from_normals([[np.nan, 0.0]])
+
+
+def test_cone_functions_take_the_value_and_agree_with_arrays() -> None:
+    from mechmanip.convex.polyhedral import PolyhedralCone
+
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        g = rng.normal(size=(int(rng.integers(2, 7)), 3))
+        cone = PolyhedralCone.from_generators(g)
+        faces = cone_faces(cone, atol=ATOL)
+        assert np.array_equal(faces.normals, cone_faces(g, atol=ATOL).normals)
+        v = rng.normal(size=3)
+        assert cone_contains(cone, v).holds == cone_contains(g, v).holds
+        assert cone_is_full_space(cone).holds == cone_is_full_space(g).holds
+        # the faces' value describes the same cone: its edges span pos(G)
+        by_faces = faces.cone
+        assert by_faces.generators is None
+        edges = cone_edges(by_faces, atol=ATOL)
+        assert _same_cone(edges.edges, g)
+        assert _same_cone(cone_edges(cone, atol=ATOL).edges, g)  # edges of a generated cone
+        # supp(V) from the value (descriptions exchanged) = supp(V) from the rows
+        assert _same_cone(
+            supplementary_cone(cone, atol=ATOL).edges, supplementary_cone(g, atol=ATOL).edges
+        )
+        assert _same_cone(supplementary_cone(by_faces, atol=ATOL).edges, faces.normals)
+        both = cone_edges(faces.normals, atol=ATOL).cone
+        assert _same_cone(cone_faces(both, atol=ATOL).normals, faces.normals)
+    with pytest.raises(ValidationError):
+        cone_contains(PolyhedralCone.from_normals(np.eye(2)), [1.0, 1.0])
+
+
+def test_twist_cone_value_is_the_feasible_twists() -> None:
+    block = [Contact.frictionless([-1, 0], [0, 1]), Contact.frictionless([1, 0], [0, 1])]
+    t = twist_cone(block, atol=ATOL)
+    cone = t.cone
+    assert cone.ambient == 3 and np.array_equal(cone.generators, t.generators)
+    assert np.all(cone.normals @ cone.generators.T >= -1e-12)

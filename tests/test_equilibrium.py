@@ -181,3 +181,49 @@ def test_decisions_at_the_boundary_never_raise_and_certificates_check() -> None:
     for mu in np.linspace(0.1083335 - 1e-6, 0.1083335 + 1e-6, 41):
         result = force_closure(_triangle_grasp(float(mu)))
         assert result.holds or result.escape_twist is not None
+
+
+def test_equilibrium_results_follow_the_protocol_and_old_names_warn() -> None:
+    import mechmanip.convex.static_equilibrium as module
+    from mechmanip.results import Status
+
+    feet = [Contact([-1, 0], [0, 1], mu=0.3), Contact([1, 0], [0, 1], mu=0.3)]
+    stays, falls = equilibrium(feet, [0.0, -2.0, 0.0]), equilibrium(feet, [0.0, 2.0, 0.0])
+    assert stays.status is Status.EQUILIBRIUM is Status.HOLDS and stays.holds
+    assert falls.status is Status.NO_EQUILIBRIUM and falls.escape_twist is not None
+    assert stays.stats.solver == "nnls" and stays.stats.seconds >= 0.0
+    with pytest.warns(DeprecationWarning, match="EquilibriumStatus"):
+        assert module.EquilibriumStatus is Status
+    with pytest.warns(DeprecationWarning, match="escape_twist"):
+        assert falls.twist is falls.escape_twist
+    with pytest.warns(DeprecationWarning, match="solver"):
+        assert falls.solver == "nnls"
+    with pytest.warns(DeprecationWarning, match="seconds"):
+        assert falls.seconds == falls.stats.seconds
+
+
+def test_the_balance_lp_is_rechecked(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A solver answer that fails its certificate is a solver failure, never an answer."""
+    import mechmanip.convex.static_equilibrium as module
+    from mechmanip.errors import CertificateError, SolverError
+    from mechmanip.solvers import LPSolution
+
+    feet = [Contact([-1, 0], [0, 1], mu=0.3), Contact([1, 0], [0, 1], mu=0.3)]
+
+    def no_nnls(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        raise SolverError("forced")
+
+    monkeypatch.setattr(module, "nnls_checked", no_nnls)
+    r = equilibrium(feet, [0.0, -2.0, 0.0])
+    assert r.holds and r.stats.solver == "highs" and r.stats.attempts == ("nnls", "highs")
+    honest = module.solve_lp
+
+    def lying(c: object, **kw: object) -> LPSolution:
+        sol = honest(c, **kw)  # type: ignore[arg-type]
+        assert sol.x is not None
+        x = sol.x * 2.0 if "a_eq" in kw else sol.x  # balance forces off by a factor
+        return LPSolution(sol.status, x, sol.objective, None, None, sol.stats)
+
+    monkeypatch.setattr(module, "solve_lp", lying)
+    with pytest.raises(CertificateError):
+        equilibrium(feet, [0.0, -2.0, 0.0])

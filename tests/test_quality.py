@@ -369,3 +369,18 @@ def test_invalid_arguments_raise_validation_errors() -> None:
         ferrari_canny([])
     with pytest.raises(ValidationError, match="edges"):
         ferrari_canny(_spatial_grasp(np.random.default_rng(1), 3), edges=2)
+
+
+def test_quality_results_follow_the_protocol_and_old_names_warn() -> None:
+    import mechmanip.convex.quality as module
+
+    r = ferrari_canny(SQUARE, norm="Linf")
+    assert r.status is Status.CLOSURE is Status.HOLDS and r.holds
+    assert r.stats.solver == "support-expansion" and r.stats.iterations >= 0
+    assert ferrari_canny(SQUARE).stats.solver == "qhull"
+    with pytest.warns(DeprecationWarning, match="QualityStatus"):
+        assert module.QualityStatus is Status
+    with pytest.warns(DeprecationWarning, match="iterations"):
+        assert r.iterations == r.stats.iterations
+    with pytest.warns(DeprecationWarning, match="seconds"):
+        assert r.seconds == r.stats.seconds

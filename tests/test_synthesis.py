@@ -317,3 +317,24 @@ def test_existence_validation() -> None:
         closure_exists_on_polygon(SQUARE, min_inset=0.0)
     with pytest.raises(ValidationError, match="counter-clockwise"):
         closure_exists_on_polygon(SQUARE[::-1])
+
+
+def test_synthesis_results_follow_the_protocol_and_old_names_warn() -> None:
+    import mechmanip.convex.synthesis as module
+
+    square = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+    g = grasp_synthesis(polygon_boundary_contacts(square, per_edge=2))
+    assert g.status is Status.CLOSURE is Status.HOLDS and g.stats.solver == "grasp"
+    assert g.stats.iterations == g.closure_tests
+    e = closure_exists_on_polygon(square)
+    assert e.status is Status.EXISTS and e.holds
+    with pytest.warns(DeprecationWarning, match="SynthesisStatus"):
+        assert module.SynthesisStatus is Status
+    with pytest.warns(DeprecationWarning, match="ExistenceStatus"):
+        assert module.ExistenceStatus.NONE is Status.FAILS
+    with pytest.warns(DeprecationWarning, match="exists"):
+        assert e.exists
+    with pytest.warns(DeprecationWarning, match="seconds"):
+        assert e.seconds == e.stats.seconds
+    with pytest.warns(DeprecationWarning, match="seconds"):
+        assert g.seconds == g.stats.seconds
