@@ -16,13 +16,13 @@ import numpy as np
 from mechmanip.app.tour import TourExample, TourResult
 from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
 from mechmanip.lcp.routh import (
-    ImpactStatus,
     body_impact,
     contact_impulse_matrix,
     particle_impact,
     particle_impact_naive_coulomb,
     routh_impact,
 )
+from mechmanip.results import Status
 from mechmanip.tolerances import TOUR_EXACT_ATOL
 
 __all__ = [
@@ -169,9 +169,9 @@ def exercise_9_1_spinning_rectangle() -> TourResult:
     hi = routh_impact(1, 1, (1, -2), (1.0, 0.0), 0.5, 1.5)
     ok = (
         np.allclose(c0, [1.0, 0.0])
-        and b.contact.status is ImpactStatus.GRAZING
-        and routh_impact(1, 1, (1, -2), (1.0, 0.0), 0.5, 0.999).status is ImpactStatus.GRAZING
-        and hi.status is ImpactStatus.IMPACT
+        and b.contact.status is Status.GRAZING
+        and routh_impact(1, 1, (1, -2), (1.0, 0.0), 0.5, 0.999).status is Status.GRAZING
+        and hi.status is Status.IMPACT
         and hi.modes == "rf"
     )
     return TourResult(
@@ -289,7 +289,7 @@ def mirror_law_juggle() -> TourResult:
     law = MirrorLaw.tuned(puck, height=0.5, x_target=0.6)
     run = juggle(puck, law, (0.75, 0.9), (0.0, 0.0), impacts=40)
     apex, x = run.apex_heights[-1], run.states[-1, 0]
-    ok = run.status == "juggling" and run.converged(5, rtol=1e-3, xtol=1e-3)
+    ok = run.holds and run.converged(5, rtol=1e-3, x_atol=1e-3)
     return TourResult(
         "puck batted by a mirror-law bar (e = 0.7, mu = 0.2), target apex 0.5 at x = 0.6",
         "section 10.2 (Buhler and Koditschek's mirror law)",

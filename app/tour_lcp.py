@@ -186,12 +186,12 @@ def standing_rod_indeterminacy() -> TourResult:
     fn = G * 16.0 * math.sin(t) * math.cos(t) / (1.0 + 16.0)  # g m^2 l^2 sin cos / (I + m l^2)
     fixed = [s for s in r.solutions if s.mode == "f"]
     ok = r.status is Status.INDETERMINATE and r.modes == ("f", "l") and bool(fixed)
-    ok = ok and abs(float(fixed[0].forces[0, 1]) - fn) < TOUR_ATOL * fn
+    ok = ok and abs(float(fixed[0].contact_forces[0, 1]) - fn) < TOUR_ATOL * fn
     return TourResult(
         "standing rod: frictional indeterminacy",
         "section 8.8, figure 8.7, eq. 8.128-8.134 (same rod, gravity along -x)",
         f"{r.status.value}: modes {list(r.modes)}; fixed-mode normal force "
-        f"{float(fixed[0].forces[0, 1]) if fixed else float('nan'):.6f}",
+        f"{float(fixed[0].contact_forces[0, 1]) if fixed else float('nan'):.6f}",
         f"left sliding with no force, or fixed with fn = {fn:.6f}",
         ok,
     )
