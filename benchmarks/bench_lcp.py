@@ -92,7 +92,7 @@ def main() -> None:
         m = a @ a.T / n + np.eye(n)
         q = rng.normal(size=n)
         r = lemke(m, q)
-        print(f"\nn = {n}: {r.iterations} pivots, residual {r.residual:.1e}")
+        print(f"\nn = {n}: {r.stats.iterations} pivots, residual {r.residual:.1e}")
         repeat = max(3, int(2000 / n))
         times: dict[str, float] = {}
         for name, fn in peers(m, q).items():
@@ -108,18 +108,27 @@ def main() -> None:
     box_steps()
 
 
-def box_steps(seconds: float = 1.0) -> None:
-    """Steps per second of a box resting on a plane (4 contacts, 4-edge pyramids)."""
-    from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
+def box_steps(repeat: int = 300) -> None:
+    """Steps per second of a box sliding on a plane (4 contacts), 4-edge and default pyramids."""
+    from mechmanip import RigidBody
+    from mechmanip.lcp.dynamics import HalfSpace, Simulator
+    from mechmanip.tolerances import PYRAMID_EDGES
 
-    print("\nbox on a plane, 4 contacts, 4-edge pyramids, one step:")
+    print("\nbox sliding on a plane, 4 contacts, one step:")
     for method in ("stewart-trinkle", "anitescu-qp", "anitescu-socp"):
-        box = Body.box([0.2, 0.2, 0.1], mass=1.0)
-        floor = HalfSpace([0.0, 0.0, 1.0], 0.0, mu=0.5)
-        sim = Simulator([box], [floor], h=1e-3, gravity=[0, 0, -9.81], edges=4, method=method)
-        sim.place(0, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0], [0.5, 0.0, 0.0, 0.0, 0.0, 0.0])
-        per = timed(sim.step, 300)
-        print(f"  {method:16s} {1.0 / per:10,.0f} steps/s   ({per * 1e6:.0f} us)")
+        rates = []
+        for edges in (4, PYRAMID_EDGES):
+            box = RigidBody.box([0.2, 0.2, 0.1], mass=1.0)
+            floor = HalfSpace([0.0, 0.0, 1.0], 0.0, mu=0.5)
+            sim = Simulator(
+                [box], [floor], h=1e-3, gravity=[0, 0, -9.81], edges=edges, method=method
+            )
+            sim.place(0, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0], [0.5, 0.0, 0.0, 0.0, 0.0, 0.0])
+            rates.append(1.0 / timed(sim.step, repeat))
+        print(
+            f"  {method:16s} {rates[0]:10,.0f} steps/s (4 edges)   {rates[1]:10,.0f} steps/s "
+            f"({PYRAMID_EDGES} edges, the default)   ratio {rates[1] / rates[0]:.2f}"
+        )
 
 
 if __name__ == "__main__":
