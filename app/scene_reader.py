@@ -12,11 +12,15 @@ The format is documented in :mod:`mechmanip.app.scene`.
 
 Examples
 --------
->>> try:
-...     parse_scene('[[contacts]]\\npoint = [1.0, 0.0]\\nnormal = [0, 0]', source="bad.toml")
-... except SceneError as exc:
-...     print(exc)
-bad.toml: contacts[0].normal: expected a non-zero vector, got [0, 0]
+>>> scene = parse_scene('[[bodies]]\\nname = "b"\\nshape = "polygon"\\ndensity = 2.0\\n'
+...                     'vertices = [[0, 0], [1, 0], [1, 1], [0, 1]]')
+>>> scene.bodies[0].mass, scene.bodies[0].com.tolist()
+(2.0, [0.5, 0.5])
+>>> parse_scene('[[bodies]]\\nname = "bow"\\nshape = "polygon"\\nmass = 1.0\\n'
+...             'vertices = [[0, 0], [1, 1], [1, 0], [0, 1]]', source="bow.toml")
+Traceback (most recent call last):
+...
+mechmanip.app.scene_model.SceneError: bow.toml: bodies[0].vertices: expected a simple polygon ...
 """
 
 from __future__ import annotations
