@@ -235,7 +235,8 @@ class SolverStats:
             )
         if isinstance(self.iterations, bool) or not isinstance(self.iterations, int):
             raise TypeError(f"SolverStats: iterations must be an int, got {self.iterations!r}")
-        object.__setattr__(self, "attempts", tuple(str(a) for a in self.attempts))
+        if self.attempts and type(self.attempts) is not tuple:
+            object.__setattr__(self, "attempts", tuple(str(a) for a in self.attempts))
 
 
 class Decision:
