@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import enum
 import math
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -86,6 +87,19 @@ __getattr__ = module_getattr(
         "PlanarWrench": ("mechmanip.planar_twists", "PlanarWrench"),
     },
 )
+
+
+def _renamed_atol(function: str, rtol: float, atol: float | None) -> float:
+    """``rtol``, or the deprecated keyword ``atol`` (a relative tolerance) with a warning."""
+    if atol is None:
+        return rtol
+    warnings.warn(
+        f"{function}(..., atol=) is deprecated; use rtol= (the tolerance is relative to the "
+        "screws' size; the old keyword goes in the next release)",
+        DeprecationWarning,
+        stacklevel=3,
+    )
+    return atol
 
 
 def _as_screw(value: ArrayLike | Line | Twist | Wrench, name: str) -> FloatArray:
@@ -478,22 +492,26 @@ def classify_reciprocity(
     a: ArrayLike | Line | Twist | Wrench,
     b: ArrayLike | Line | Twist | Wrench,
     *,
-    atol: float = RECIPROCAL_RTOL,
+    rtol: float = RECIPROCAL_RTOL,
+    atol: float | None = None,
 ) -> Reciprocity:
     """Whether two screws are reciprocal, repelling or contrary (def. 3.3).
 
-    ``atol`` is relative to the product of the norms of both screws' coordinates
-    taken about a point of ``a``'s axis, so the answer does not depend on the origin.
+    ``rtol`` is relative to the product of the norms of both screws' coordinates
+    taken about a point of ``a``'s axis, so the answer does not depend on the origin
+    (default :data:`~mechmanip.tolerances.RECIPROCAL_RTOL`). The old keyword
+    ``atol`` (the same relative tolerance) is deprecated.
 
     Examples
     --------
     >>> classify_reciprocity(contact_screw([0, 0, 0], [0, 0, 1]), Twist([0, 0, 0], [0, 0, 1]))
     <Reciprocity.REPELLING: 1>
     """
+    rtol = _renamed_atol("classify_reciprocity", rtol, atol)
     x = _as_screw(a, "a")
     y = _as_screw(b, "b")
     value = reciprocal_product(x, y)
-    if abs(value) <= atol * _product_scale(x, y):
+    if abs(value) <= rtol * _product_scale(x, y):
         return Reciprocity.RECIPROCAL
     return Reciprocity.REPELLING if value > 0 else Reciprocity.CONTRARY
 
@@ -563,12 +581,15 @@ def twist_is_feasible(
     screws: ArrayLike | list[Line],
     *,
     unilateral: bool = True,
-    atol: float = RECIPROCAL_RTOL,
+    rtol: float = RECIPROCAL_RTOL,
+    atol: float | None = None,
 ) -> bool:
     """First-order feasibility of a twist against contact screws (section 3.3).
 
     A bilateral constraint requires the twist to be reciprocal to the contact
-    screw; a unilateral one requires reciprocal or repelling (def. 3.3).
+    screw; a unilateral one requires reciprocal or repelling (def. 3.3), each
+    decided as in :func:`classify_reciprocity` with the relative tolerance
+    ``rtol`` (the old keyword ``atol`` is deprecated).
 
     Examples
     --------
@@ -578,11 +599,12 @@ def twist_is_feasible(
     >>> twist_is_feasible(Twist([0, 0, 0], [0, 0, -1]), floor)
     False
     """
+    rtol = _renamed_atol("twist_is_feasible", rtol, atol)
     t = _as_screw(twist, "twist")
     a = _constraint_matrix(screws)
     # rows of a are (c0, c); the screws themselves are (c, c0)
     products = a @ t
-    scale = atol * np.array([_product_scale(np.concatenate((row[3:], row[:3])), t) for row in a])
+    scale = rtol * np.array([_product_scale(np.concatenate((row[3:], row[:3])), t) for row in a])
     if unilateral:
         return bool(np.all(products >= -scale))
     return bool(np.all(np.abs(products) <= scale))

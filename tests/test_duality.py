@@ -656,10 +656,10 @@ def test_spatial_twist_cone_agrees_with_twist_is_feasible(rng: np.random.Generat
                 assert _in_cone(cone.generators, t) == twist_is_feasible(t, screws)
             # twists inside the cone are feasible; every generator is feasible
             for t in cone.generators:
-                assert twist_is_feasible(t, screws, atol=1e-8)
+                assert twist_is_feasible(t, screws, rtol=1e-8)
             if cone.generators.size:
                 inside = rng.exponential(size=(10, cone.generators.shape[0])) @ cone.generators
-                assert all(twist_is_feasible(t, screws, atol=1e-8) for t in inside)
+                assert all(twist_is_feasible(t, screws, rtol=1e-8) for t in inside)
             if n <= 6:
                 assert not cone.immobilized  # theorem 5.6: 7 contacts are needed in space
 

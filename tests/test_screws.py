@@ -767,8 +767,8 @@ def test_classify_reciprocity() -> None:
     meets = line_through([1, 0, 0], [1, 1, 1])
     assert classify_reciprocity(L1, meets) is Reciprocity.RECIPROCAL
     # relative tolerance
-    assert classify_reciprocity(c, [0, 0, 0, 0, 0, 1e-12], atol=1e-9) is Reciprocity.REPELLING
-    assert classify_reciprocity(c, [1, 0, 0, 0, 0, 1e-12], atol=1e-9) is Reciprocity.RECIPROCAL
+    assert classify_reciprocity(c, [0, 0, 0, 0, 0, 1e-12], rtol=1e-9) is Reciprocity.REPELLING
+    assert classify_reciprocity(c, [1, 0, 0, 0, 0, 1e-12], rtol=1e-9) is Reciprocity.RECIPROCAL
     assert Reciprocity.CONTRARY.value == -1 and Reciprocity.REPELLING.value == 1
 
 
@@ -938,3 +938,17 @@ def test_feasibility_and_reciprocity_are_invariant_under_rigid_motion() -> None:
     assert not twist_is_feasible(twist, far, unilateral=False)
     assert classify_reciprocity(near[0], twist) is Reciprocity.REPELLING
     assert classify_reciprocity(far[0], twist) is Reciprocity.REPELLING
+
+
+def test_relative_tolerance_keyword_is_rtol_and_old_atol_warns() -> None:
+    """Issue 15: one spelling per kind; these tolerances are relative (``rtol``)."""
+    c = contact_screw([0, 0, 0], [0, 0, 1])
+    with pytest.warns(
+        DeprecationWarning, match="classify_reciprocity\\(..., atol=\\) is deprecated"
+    ):
+        old = classify_reciprocity(c, [0, 0, 0, 0, 0, 1e-12], atol=1e-15)
+    assert old is classify_reciprocity(c, [0, 0, 0, 0, 0, 1e-12], rtol=1e-15)
+    assert old is Reciprocity.REPELLING
+    with pytest.warns(DeprecationWarning, match="twist_is_feasible\\(..., atol=\\) is deprecated"):
+        assert not twist_is_feasible(Twist([0, 0, 0], [1, 0, -1e-12]), [c], atol=1e-15)
+    assert twist_is_feasible(Twist([0, 0, 0], [1, 0, -1e-12]), [c], rtol=1e-9)
