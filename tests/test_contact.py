@@ -584,3 +584,15 @@ def test_wrench_matrix_validation() -> None:
         wrench_matrix([spatial], edges=2)
     w, _ = wrench_matrix(iter([planar, planar]))  # any iterable
     assert w.shape == (3, 2)
+
+
+def test_pyramid_edges_default_is_the_one_package_default() -> None:
+    """Issue 15: one default number of pyramid edges (tolerances.PYRAMID_EDGES) everywhere."""
+    from mechmanip.tolerances import PYRAMID_EDGES
+
+    c = Contact([0.0, 0.0, 0.0], [0.0, 0.0, 1.0], mu=0.5)
+    assert PYRAMID_EDGES == 8
+    assert c.wrench_generators().shape == (PYRAMID_EDGES, 6)
+    w, owner = wrench_matrix([c, Contact([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], mu=0.5)])
+    assert w.shape == (6, 2 * PYRAMID_EDGES) and owner.tolist() == [0] * 8 + [1] * 8
+    np.testing.assert_array_equal(c.wrench_generators(), c.wrench_generators(edges=8))

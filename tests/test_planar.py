@@ -797,3 +797,21 @@ def test_planar_twists_live_in_planar_and_old_homes_warn() -> None:
             with pytest.warns(DeprecationWarning, match=f"{module.__name__}.{name} is deprecated"):
                 assert getattr(module, name) is getattr(planar, name)
             assert name not in module.__all__
+
+
+def test_row_wise_conversions_agree_with_the_one_point_maps() -> None:
+    """duals_of_wrenches / twists_from_centers / wrenches_from_duals, row by row."""
+    from mechmanip.planar import duals_of_wrenches, twists_from_centers, wrenches_from_duals
+
+    rng = np.random.default_rng(7)
+    rows = rng.normal(size=(50, 3))
+    duals = duals_of_wrenches(rows)
+    for w, d in zip(rows, duals, strict=True):
+        assert same_point(force_dual(w), d)
+        assert same_point(instantaneous_center(w), d)  # the same rotation of coordinates
+    np.testing.assert_allclose(wrenches_from_duals(duals), rows, atol=ATOL)
+    np.testing.assert_allclose(twists_from_centers(duals), rows, atol=ATOL)
+    assert twists_from_centers(duals[0]).shape == (3,)
+    assert duals_of_wrenches(np.zeros((0, 3))).shape == (0, 3)
+    with pytest.raises(ShapeError):
+        twists_from_centers([[1.0, 2.0]])
