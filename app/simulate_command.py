@@ -7,7 +7,9 @@ of mass, energy, penetration). The trajectory is written to ``--output``
 (``.csv`` or ``.json``) through a temporary file in the same folder renamed
 into place only when complete, so an interrupted or failed run leaves no
 partial file; ``--plot`` saves :func:`mechmanip.app.trajectory_plot.plot_trajectory`
-the same way.
+the same way. The summary (``--json``) counts the steps answered by each
+contact solver (``"solvers"``, from each step's ``stats.solver``) and those
+whose solver flagged reduced accuracy (``"inaccurate_steps"``).
 
 Examples
 --------
@@ -174,6 +176,8 @@ def simulate_command(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     rows = [state()]
     modes = [""]  # per step, the contact modes of its active contacts (s, f, l, r)
+    solvers: dict[str, int] = {}  # steps answered by each contact solver (stats.solver)
+    inaccurate = 0  # steps whose solver flagged its answer as reduced-accuracy
     bar = tqdm(
         total=steps,
         unit="step",
@@ -186,7 +190,10 @@ def simulate_command(args: argparse.Namespace) -> int:
     )
     with bar:
         for _ in range(steps):
-            modes.append(sim.step().modes)
+            step = sim.step()
+            modes.append(step.modes)
+            solvers[step.stats.solver] = solvers.get(step.stats.solver, 0) + 1
+            inaccurate += bool(step.stats.inaccurate)
             rows.append(state())
             bar.update(1)
     seconds = time.perf_counter() - start
@@ -222,6 +229,8 @@ def simulate_command(args: argparse.Namespace) -> int:
         "final": bodies,
         "energy": {"initial": float(data[0, -2]), "final": float(data[-1, -2])},
         "max_penetration": float(data[:, -1].max()),
+        "solvers": dict(sorted(solvers.items())),
+        "inaccurate_steps": inaccurate,
         "output": None if output is None else str(output),
         "plot": None if plot is None else str(plot),
     }

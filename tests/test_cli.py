@@ -366,7 +366,12 @@ def test_box_on_incline_slides_iff_tan_above_mu(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     path = EXAMPLES / "box_slides_down_incline.toml"
-    final = run_json(capsys, "simulate", path)["final"]["box"]
+    summary = run_json(capsys, "simulate", path)
+    # every step's contact solver is counted from its stats; none flagged inaccurate
+    assert sum(summary["solvers"].values()) == summary["steps"] == 100
+    assert any(name.startswith("lemke") for name in summary["solvers"])
+    assert summary["inaccurate_steps"] == 0
+    final = summary["final"]["box"]
     speed = math.hypot(*final["velocity"][:2])
     assert speed == pytest.approx(9.81 * (math.sin(0.5) - 0.3 * math.cos(0.5)) * 0.5, rel=1e-6)
     assert final["pose"][2] == pytest.approx(0.5, abs=1e-9) and final["velocity"][2] == 0.0
