@@ -29,21 +29,9 @@ The moment of a wrench about the point ``p`` is ``dual(w) . (px, py, 1)``, so
   are **duals** (figures 5.15-5.16): the lines through a point ``P`` have duals
   on the line ``P*``.
 
-The three methods are then (table of section 5.9):
-
-* **Reuleaux** (sections 2.5, 5.6): the centres of the first-order feasible
-  twists ``T = {t : w_i . t >= 0}`` of unilateral contacts with normal
-  wrenches ``w_i``; in triples ``{h : d_i . h >= 0}``, ``d_i = dual(w_i)``.
-* **Moment labeling** (section 5.7): the same construction for any wrenches
-  (contact normals or friction-cone edges): the projection of the cone
-  supplementary to the wrench cone ``W = pos({w_i})``. A wrench is in ``W``
-  exactly when its moment is non-negative about every ``+`` point and
-  non-positive about every ``-`` point of the labeling, that is when its line
-  of action has the ``+`` region on its left and the ``-`` region on its
-  right (figure 5.14).
-* **Force dual** (section 5.8): the projection of ``W`` itself through the
-  dual map, the hull of the duals of the generators; it covers the oriented
-  plane exactly when ``W`` is all of wrench space (force closure).
+The three methods of the table of section 5.9 (Reuleaux's twist cone,
+moment labeling of the supplementary cone, the force dual of the wrench cone)
+are described in :mod:`mechmanip.wrench_regions`.
 
 Moment labeling and force dual of the same wrenches are supplementary cones:
 :func:`supplementary_region` converts between them (each vertex of one is an
