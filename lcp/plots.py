@@ -33,7 +33,7 @@ from mechmanip.lcp.mode_arrangement import (
 )
 from mechmanip.lcp.mode_cones import ModeWrenchCone
 from mechmanip.lcp.mode_dynamics import solve_mode
-from mechmanip.lcp.tray import STARTS, TiltModeMap, TiltSimulation, tray_body
+from mechmanip.lcp.tray import STARTS, TiltModeMap, TiltSimulation, tray_body, tray_outline
 from mechmanip.plotting import axes_or_new
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_positive, as_vector
@@ -377,11 +377,11 @@ def plot_tilt_map(mode_map: TiltModeMap, ax: Axes | None = None) -> Axes:
 def _outline(wrench: RigidBody, pose: FloatArray) -> FloatArray:
     c, s = math.cos(pose[2]), math.sin(pose[2])
     rot = np.array([[c, -s], [s, c]])
-    return np.asarray((tray_body(wrench).shape.vertices - wrench.com) @ rot.T + pose[:2])
+    return np.asarray((tray_outline(wrench).vertices - wrench.com) @ rot.T + pose[:2])
 
 
 def _extent(wrench: RigidBody) -> float:
-    return float(np.ptp(tray_body(wrench).shape.vertices, axis=0).max())
+    return float(np.ptp(tray_outline(wrench).vertices, axis=0).max())
 
 
 def plot_allen_wrench(
@@ -422,7 +422,7 @@ def plot_allen_wrench(
     ax = axes_or_new(ax)
     dx = 0.0 if start == "corner" else offset
     placed = tray_body(wrench, start, dx)
-    ax.add_patch(Polygon(placed.shape.vertices, closed=True, color="0.6"))
+    ax.add_patch(Polygon(tray_outline(placed).vertices, closed=True, color="0.6"))
     size = _extent(wrench) + dx
     ax.plot([0, 0, 1.2 * size], [1.2 * size, 0, 0], "k-", lw=2)
     contacts = placed.contacts

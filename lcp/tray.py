@@ -78,6 +78,7 @@ __all__ = [
     "tilt_plan",
     "tray_body",
     "tray_contacts",
+    "tray_outline",
 ]
 
 #: The two starting configurations of figure 10.4.
@@ -186,7 +187,19 @@ def AllenWrench(  # the deprecated class name, kept callable for one release
     return allen_wrench(long, short, thickness, chamfer, mass=mass, mu=mu)
 
 
-def _outline(body: RigidBody) -> Polygon:
+def tray_outline(body: RigidBody) -> Polygon:
+    """The polygonal outline of a body for the tray (its shape), checked.
+
+    Raises
+    ------
+    ValidationError
+        For anything but a planar :class:`mechmanip.RigidBody` with a Polygon shape.
+
+    Examples
+    --------
+    >>> tray_outline(allen_wrench()).vertices.shape
+    (7, 2)
+    """
     if not isinstance(body, RigidBody) or not isinstance(body.shape, Polygon):
         raise ValidationError(
             f"Expected a planar RigidBody with a Polygon shape, got {type(body).__name__}"
@@ -233,7 +246,7 @@ def tray_contacts(
     dx = as_real(offset, name="offset")
     if start == "corner" and dx != 0.0:
         raise ValidationError("Expected offset = 0 in the corner")
-    v = _outline(body).vertices
+    v = tray_outline(body).vertices
     tol = GEOMETRY_ATOL * float(np.ptp(v, axis=0).max())
     if abs(float(v[:, 0].min())) > tol or abs(float(v[:, 1].min())) > tol:
         raise ValidationError(
@@ -267,7 +280,7 @@ def tray_body(body: RigidBody, start: str = "corner", offset: float = 0.0) -> Ri
     contacts = tray_contacts(body, start, offset)
     shift = np.array([float(offset), 0.0])
     return RigidBody(
-        body.mass, body.inertia, _outline(body).transformed(0.0, shift), com=body.com + shift,
+        body.mass, body.inertia, tray_outline(body).transformed(0.0, shift), com=body.com + shift,
         mu=body.mu, contacts=contacts, name=body.name,
     )  # fmt: skip
 
@@ -589,7 +602,7 @@ def simulate_tilt(
             stacklevel=2,
         )
         atol = tolerance
-    extent = float(np.ptp(_outline(wrench).vertices, axis=0).max())
+    extent = float(np.ptp(tray_outline(wrench).vertices, axis=0).max())
     walls = [HalfSpace([1.0, 0.0], 0.0, mu=wrench.mu), HalfSpace([0.0, 1.0], 0.0, mu=wrench.mu)]
     sim = Simulator([wrench], walls, h=h, gravity=[g * math.cos(phi), g * math.sin(phi)])
     corner = np.array([wrench.com[0], wrench.com[1], 0.0])
