@@ -30,7 +30,12 @@ CODE_ITERATION_LIMIT = 2
 
 
 def _lemke_python(
-    m: np.ndarray, q: np.ndarray, d: np.ndarray, max_iter: int, pivot_tol: float, tie_tol: float
+    m: np.ndarray,
+    q: np.ndarray,
+    d: np.ndarray,
+    max_iterations: int,
+    pivot_atol: float,
+    tie_atol: float,
 ) -> tuple[np.ndarray, np.ndarray, int, int]:
     n = q.shape[0]
     width = 2 * n + 2
@@ -49,21 +54,21 @@ def _lemke_python(
     best = 0.0
     for i in range(n):
         val = -q[i] / d[i]
-        if r < 0 or val > best + tie_tol:
+        if r < 0 or val > best + tie_atol:
             r, best = i, val
-        elif abs(val - best) <= tie_tol:
+        elif abs(val - best) <= tie_atol:
             # lexicographic: larger -(row of B^-1)/d wins, i.e. compare -t[i, j] / d_i
             for j in range(n):
                 a = -t[i, j] / d[i]
                 b = -t[r, j] / d[r]
-                if a > b + tie_tol:
+                if a > b + tie_atol:
                     r = i
                     break
-                if b > a + tie_tol:
+                if b > a + tie_atol:
                     break
     entering = z0
     pivots = 0
-    while pivots < max_iter:
+    while pivots < max_iterations:
         # pivot on (r, entering)
         piv = t[r, entering]
         for j in range(width):
@@ -85,11 +90,11 @@ def _lemke_python(
         best = 0.0
         for i in range(n):
             a = t[i, entering]
-            if a > pivot_tol:
+            if a > pivot_atol:
                 ratio = t[i, rhs] / a
-                if r < 0 or ratio < best - tie_tol:
+                if r < 0 or ratio < best - tie_atol:
                     r, best = i, ratio
-                elif abs(ratio - best) <= tie_tol:
+                elif abs(ratio - best) <= tie_atol:
                     # prefer z0 leaving, then lexicographically smaller B^-1 rows
                     if basis[i] == z0:
                         r, best = i, ratio
@@ -98,10 +103,10 @@ def _lemke_python(
                         for j in range(n):
                             u = t[i, j] / a
                             v = t[r, j] / ar
-                            if u < v - tie_tol:
+                            if u < v - tie_atol:
                                 r, best = i, ratio
                                 break
-                            if v < u - tie_tol:
+                            if v < u - tie_atol:
                                 break
         if r < 0:
             return basis, t[:, rhs].copy(), pivots, CODE_RAY
@@ -122,9 +127,9 @@ def lemke_kernel(
     m: np.ndarray,
     q: np.ndarray,
     d: np.ndarray,
-    max_iter: int,
-    pivot_tol: float,
-    tie_tol: float,
+    max_iterations: int,
+    pivot_atol: float,
+    tie_atol: float,
     *,
     compiled: bool = True,
 ) -> tuple[np.ndarray, np.ndarray, int, int]:
@@ -141,8 +146,8 @@ def lemke_kernel(
         np.ascontiguousarray(m, dtype=np.float64),
         np.ascontiguousarray(q, dtype=np.float64),
         np.ascontiguousarray(d, dtype=np.float64),
-        int(max_iter),
-        float(pivot_tol),
-        float(tie_tol),
+        int(max_iterations),
+        float(pivot_atol),
+        float(tie_atol),
     )
     return np.asarray(basis), np.asarray(rhs), int(pivots), int(code)
