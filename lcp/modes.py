@@ -28,17 +28,14 @@ of curved bodies, whose contact point moves over the body, is not modelled.
 
 Examples
 --------
-A unit disc resting on a floor, pushed sideways harder than friction allows,
-slides right; pushed gently, it stays fixed:
+The old import path keeps every name; a rod end on a floor, pushed up, separates:
 
 >>> from mechmanip.body import RigidBody
 >>> from mechmanip.contact import Contact
->>> from mechmanip.lcp.modes import mode_dynamics
->>> body = RigidBody(1.0, 0.5, contacts=[Contact([0.0, -1.0], [0.0, 1.0], mu=0.5)])
->>> mode_dynamics(body, [2.0, -1.0, 0.0]).modes
-('r',)
->>> mode_dynamics(body, [0.1, -1.0, 0.0]).modes
-('f',)
+>>> from mechmanip.lcp import modes
+>>> rod = RigidBody(1.0, 1.0, contacts=[Contact([0.0, -1.0], [0.0, 1.0])])
+>>> modes.mode_dynamics(rod, [0.0, 1.0, 0.0]).modes, modes.solve_mode is solve_mode
+(('s',), True)
 """
 
 from __future__ import annotations
