@@ -288,7 +288,7 @@ TOUR_EXACT_ATOL: float = 1e-12
 TOUR_ZERO_ATOL: float = 1e-15
 #: Tour: results of geometric or iterative code agree with the book.
 TOUR_ATOL: float = 1e-9
-#: Tour: bisected (simulated) orientations agree with each other.
+#: Tour: sampled extrema and bisected (simulated) orientations agree with the book.
 TOUR_SPREAD_ATOL: float = 1e-8
 #: Tour: answers of an interior-point solver or a time-stepping simulation agree with the book.
 TOUR_SOLVER_ATOL: float = 1e-6
