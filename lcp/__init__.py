@@ -2,15 +2,17 @@
 
 * :func:`lemke`, :func:`solve_lcp`, :func:`all_lcp_solutions`
   (:mod:`mechmanip.lcp.complementarity`);
-* :class:`Simulator`, :class:`Body`, :class:`HalfSpace` (:mod:`mechmanip.lcp.dynamics`);
-* contact modes (:mod:`mechmanip.lcp.modes`): :func:`contact_mode_arrangement`,
-  :class:`PlanarBody`, :func:`solve_mode`, :func:`mode_dynamics`,
-  :func:`mode_wrench_cone`;
+* :class:`Simulator` of :class:`mechmanip.RigidBody` values against :class:`HalfSpace`
+  geometry (:mod:`mechmanip.lcp.dynamics`; ``Body`` is a deprecated callable);
+* contact modes (:mod:`mechmanip.lcp.modes`, for a planar
+  :class:`mechmanip.RigidBody` with contacts): :func:`contact_mode_arrangement`,
+  :func:`solve_mode`, :func:`mode_dynamics`, :func:`mode_wrench_cone`;
 * tray tilting (:mod:`mechmanip.lcp.tray`): :func:`allen_wrench`,
   :func:`tilt_mode_map`, :func:`tilt_plan`, :func:`simulate_tilt`;
 * impact by Routh's method (:mod:`mechmanip.lcp.routh`): :func:`routh_impact`,
   :func:`body_impact`, :func:`particle_impact`, :class:`RouthImpact`,
-  :class:`ImpactStatus`; plots in :mod:`mechmanip.lcp.impact_plots`;
+  :class:`BodyImpact` (results in :mod:`mechmanip.lcp.impact_results`); plots in
+  :mod:`mechmanip.lcp.impact_plots`;
 * the mirror-law juggler (:mod:`mechmanip.lcp.juggling`): :func:`juggle`,
   :class:`MirrorLaw`, :class:`Puck`.
 
@@ -23,12 +25,11 @@ array([2.])
 
 from __future__ import annotations
 
-from mechmanip._deprecation import install_moved_modules
+from mechmanip._deprecation import install_moved_modules, module_getattr
 from mechmanip.lcp.complementarity import all_lcp_solutions, lemke, solve_lcp
 from mechmanip.lcp.dynamics import Body, HalfSpace, Simulator
 from mechmanip.lcp.juggling import MirrorLaw, Puck, juggle
 from mechmanip.lcp.modes import (
-    DynamicsStatus,
     PlanarBody,
     contact_mode_arrangement,
     mode_dynamics,
@@ -37,7 +38,7 @@ from mechmanip.lcp.modes import (
     solve_mode,
 )
 from mechmanip.lcp.routh import (
-    ImpactStatus,
+    BodyImpact,
     RouthImpact,
     body_impact,
     particle_impact,
@@ -47,9 +48,8 @@ from mechmanip.lcp.tray import allen_wrench, simulate_tilt, tilt_mode_map, tilt_
 
 __all__ = [
     "Body",
-    "DynamicsStatus",
+    "BodyImpact",
     "HalfSpace",
-    "ImpactStatus",
     "MirrorLaw",
     "PlanarBody",
     "Puck",
@@ -77,3 +77,12 @@ __all__ = [
 # package attribute ``lemke`` is the function; the old module path stays for
 # one release as a deprecated alias.
 install_moved_modules("mechmanip.lcp")
+
+# Deprecated status enums (one release): DynamicsStatus and ImpactStatus are Status.
+__getattr__ = module_getattr(
+    "mechmanip.lcp",
+    {
+        "DynamicsStatus": ("mechmanip.results", "Status"),
+        "ImpactStatus": ("mechmanip.results", "Status"),
+    },
+)

@@ -244,7 +244,7 @@ def plot_juggle(
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x")
     ax.set_ylabel("y (up the plane)")
-    ax.set_title(f"mirror-law juggle: {len(result.times)} impacts, {result.status}")
+    ax.set_title(f"mirror-law juggle: {len(result.times)} impacts, {result.stats.status}")
     ax.legend(fontsize=8, loc="upper right")
     return ax
 
