@@ -86,6 +86,9 @@ class ActiveContacts(ArrayValue):
     mu: FloatArray
     target: FloatArray
 
+    def __post_init__(self) -> None:
+        self._freeze_arrays()
+
     @property
     def count(self) -> int:
         """Number of contacts ``c``."""

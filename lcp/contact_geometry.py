@@ -123,6 +123,9 @@ class ContactFrame(ArrayValue):
     pyramid: FloatArray
     stacked: FloatArray
 
+    def __post_init__(self) -> None:
+        self._freeze_arrays()
+
 
 def _tangents(n: FloatArray, edges: int) -> FloatArray:
     if n.shape[0] == 2:

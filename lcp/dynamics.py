@@ -142,6 +142,9 @@ class StepResult(Decision, ArrayValue):
     status: Status
     stats: SolverStats
 
+    def __post_init__(self) -> None:
+        self._freeze_arrays()
+
     @property
     def solver_status(self) -> str:
         """Deprecated: ``stats.solver`` (``"lemke"``, ``"clarabel"`` or ``"free"``)."""

@@ -94,6 +94,9 @@ class StepImpulses(ArrayValue):
     friction_impulses: FloatArray
     stats: SolverStats
 
+    def __post_init__(self) -> None:
+        self._freeze_arrays()
+
 
 def stewart_trinkle_step(
     minv: FloatArray, v_star: FloatArray, contacts: ActiveContacts
