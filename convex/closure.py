@@ -114,7 +114,7 @@ def _pyramid_closure(
         test.multipliers,
         escape,
         test.rank,
-        _elapsed(test.stats, start),
+        test.stats,  # timed from ``start``: the whole decision
     )
 
 
