@@ -19,7 +19,7 @@ With Newton's equations about the centre of mass, ``m a_c = F + sum f_i`` and
 acceleration including the centripetal ``-omega^2 r``), these are linear
 equalities, inequalities and strict inequalities in ``x = (a_c, alpha,
 forces)``: a :class:`ModeProgram`, built by :func:`mode_program` from a
-:class:`ModeState` (:func:`mode_state`). :func:`mechmanip.lcp.mode_dynamics.solve_mode`
+:class:`ModeState` (:func:`mode_state`). :func:`mechmanip.lcp.mode_consistency.solve_mode`
 decides them.
 
 Examples

@@ -9,7 +9,7 @@ names this module re-exports (``mechmanip.lcp.modes`` keeps working):
   :func:`contact_mode_arrangement`;
 * :mod:`mechmanip.lcp.mode_programs` (section 8.8): the linear conditions of
   one mode, Newton-Euler and Coulomb per contact (:func:`mode_program`);
-* :mod:`mechmanip.lcp.mode_dynamics` (section 8.8): consistency of one mode
+* :mod:`mechmanip.lcp.mode_consistency` (section 8.8): consistency of one mode
   (:func:`solve_mode`) and of all modes (:func:`mode_dynamics`: unique,
   indeterminate or inconsistent), decided by linear programmes through the
   solver seam and re-checked in NumPy;
@@ -57,7 +57,7 @@ from mechmanip.lcp.mode_arrangement import (
     mode_of_twist,
 )
 from mechmanip.lcp.mode_cones import ModeConeMembership, ModeWrenchCone, mode_wrench_cone
-from mechmanip.lcp.mode_dynamics import ModeDynamics, ModeSolution, mode_dynamics, solve_mode
+from mechmanip.lcp.mode_consistency import ModeDynamics, ModeSolution, mode_dynamics, solve_mode
 from mechmanip.lcp.mode_programs import ModeProgram, ModeState, mode_program, mode_state
 from mechmanip.tolerances import MODE_ATOL
 from mechmanip.typing import ArrayLike

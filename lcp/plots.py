@@ -32,7 +32,7 @@ from mechmanip.lcp.mode_arrangement import (
     mode_of_twist,
 )
 from mechmanip.lcp.mode_cones import ModeWrenchCone
-from mechmanip.lcp.mode_dynamics import solve_mode
+from mechmanip.lcp.mode_consistency import solve_mode
 from mechmanip.lcp.tray import STARTS, TiltModeMap, TiltSimulation, tray_body, tray_outline
 from mechmanip.plotting import axes_or_new
 from mechmanip.typing import ArrayLike, FloatArray
