@@ -53,7 +53,7 @@ import numpy as np
 
 from mechmanip._deprecation import module_getattr
 from mechmanip._values import ArrayValue
-from mechmanip.contact import Contact, validate_contacts, wrench_matrix
+from mechmanip.contact import Contact, planar_cross, validate_contacts, wrench_matrix
 from mechmanip.convex.closure import force_closure
 from mechmanip.convex.cones import ConeMembership, cone_contains
 from mechmanip.convex.statics_results import ClosureResult
@@ -75,10 +75,6 @@ __all__ = [
     "rcc_axis_interval",
     "simunovic_point",
 ]
-
-
-def _cross(a: FloatArray, b: FloatArray) -> float:
-    return float(a[0] * b[1] - a[1] * b[0])
 
 
 def _rot(psi: float) -> FloatArray:
@@ -373,7 +369,7 @@ class JammingStrip(ArrayValue):
     def contains_line(self, point: ArrayLike) -> bool:
         """Whether the line through ``point`` along :attr:`direction` jams."""
         p = as_vector(point, 2, name="point")
-        m = _cross(p, self.direction)
+        m = planar_cross(p, self.direction)
         return bool(self.moment_low <= m <= self.moment_high)
 
     def jams(self, points: ArrayLike) -> BoolArray:
@@ -395,10 +391,10 @@ class JammingStrip(ArrayValue):
 
 
 def _line_intersection(p: FloatArray, u: FloatArray, q: FloatArray, v: FloatArray) -> FloatArray:
-    den = _cross(u, v)
+    den = planar_cross(u, v)
     if abs(den) <= GEOMETRY_ATOL * max(float(np.linalg.norm(u) * np.linalg.norm(v)), 1.0):
         return np.asarray(p, dtype=np.float64)  # parallel lines through one point (same contact)
-    t = _cross(q - p, v) / den
+    t = planar_cross(q - p, v) / den
     return np.asarray(p + t * u, dtype=np.float64)
 
 
@@ -534,7 +530,7 @@ def simunovic_point(peg: PegInHole, insertion: ArrayLike = (0.0, -1.0)) -> Float
         gens = c.wrench_generators()[:, :2]
         edges.append((c.point, gens[int(np.argmin(gens @ f / np.linalg.norm(gens, axis=1)))]))
     (p, u), (q, v) = edges
-    if abs(_cross(u, v)) <= GEOMETRY_ATOL * float(np.linalg.norm(u) * np.linalg.norm(v)):
+    if abs(planar_cross(u, v)) <= GEOMETRY_ATOL * float(np.linalg.norm(u) * np.linalg.norm(v)):
         raise ValidationError(
             "Expected non-parallel friction-cone edges: Simunovic's point is at infinity"
         )
@@ -611,8 +607,8 @@ def rcc_axis_interval(
     """
     strip = jamming_strip(peg, direction, atol=atol)
     f = strip.direction
-    m0 = _cross(peg.tip, f)
-    rate = _cross(peg.axis, f)
+    m0 = planar_cross(peg.tip, f)
+    rate = planar_cross(peg.axis, f)
     if strip.empty:
         return math.inf, -math.inf
     if abs(rate) <= atol:

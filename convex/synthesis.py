@@ -45,7 +45,8 @@ from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, ContactModel, validate_contacts
 from mechmanip.convex.closure import force_closure
 from mechmanip.convex.statics_results import ClosureResult, warn_renamed
-from mechmanip.errors import CertificateError, ShapeError, SolverError, ValidationError
+from mechmanip.errors import CertificateError, SolverError, ValidationError
+from mechmanip.geometry import Polygon
 from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.tolerances import (
     CERTIFICATE_ATOL,
@@ -55,7 +56,7 @@ from mechmanip.tolerances import (
     SYNTHESIS_MIN_INSET,
 )
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
-from mechmanip.validation import as_finite_array, as_friction, as_positive, frozen_copy
+from mechmanip.validation import as_friction, as_positive, frozen_copy
 
 __all__ = [
     "ClosureExistence",
@@ -301,58 +302,16 @@ def grasp_synthesis(
 
 
 def _polygon(vertices: ArrayLike, *, atol: float) -> FloatArray:
-    """Validate a simple, counter-clockwise polygon given as an (n, 2) vertex array."""
-    v = as_finite_array(vertices, name="vertices", shape=(None, 2))
-    n = v.shape[0]
-    if n < 3:
-        raise ShapeError(f"Expected at least 3 polygon vertices, got {n}")
-    size = max(float(np.max(np.abs(v - v.mean(axis=0)))), 1.0)
-    e = np.roll(v, -1, axis=0) - v
-    lengths = np.linalg.norm(e, axis=1)
-    if np.any(lengths <= atol * size):
-        i = int(np.argmin(lengths))
-        raise ValidationError(
-            f"Expected distinct consecutive vertices, got a zero-length edge {i} -> {(i + 1) % n}"
-        )
-    area = 0.5 * float(np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1]))
-    if area <= atol * size * size:
-        what = "clockwise" if area < 0 else "degenerate"
-        raise ValidationError(
-            "Expected the polygon vertices in counter-clockwise order (positive signed area), "
-            f"got a {what} polygon with signed area {area:.6g}"
-        )
-    _check_simple(v, e, atol * size * size)
-    return v
+    """Validate a simple, counter-clockwise polygon given as an (n, 2) vertex array.
 
-
-def _check_simple(v: FloatArray, e: FloatArray, tol: float) -> None:
-    """Reject polygons in which two non-adjacent edges meet."""
-    n = v.shape[0]
-    i, j = np.triu_indices(n, 2)
-    keep = (j - i) % n != n - 1  # the first and last edges are adjacent
-    i, j = i[keep], j[keep]
-    if i.size == 0:
-        return
-
-    def orient(a: FloatArray, b: FloatArray, c: FloatArray) -> FloatArray:
-        ab, ac = b - a, c - a
-        return np.asarray(ab[:, 0] * ac[:, 1] - ab[:, 1] * ac[:, 0], dtype=np.float64)
-
-    p1, p2, q1, q2 = v[i], v[i] + e[i], v[j], v[j] + e[j]
-    o1, o2 = orient(p1, p2, q1), orient(p1, p2, q2)
-    o3, o4 = orient(q1, q2, p1), orient(q1, q2, p2)
-    straddle = (o1 * o2 <= tol * tol) & (o3 * o4 <= tol * tol)
-    overlap = np.all(
-        (np.minimum(p1, p2) <= np.maximum(q1, q2)) & (np.minimum(q1, q2) <= np.maximum(p1, p2)),
-        axis=1,
-    )
-    bad = np.nonzero(straddle & overlap)[0]
-    if bad.size:
-        a, b = int(i[bad[0]]), int(j[bad[0]])
-        raise ValidationError(
-            f"Expected a simple polygon, got edges {a} and {b} that intersect; "
-            "non-adjacent edges must not meet"
-        )
+    The model's :class:`~mechmanip.geometry.Polygon` decides (at least three
+    distinct consecutive vertices, positive area, no crossing edges); a
+    clockwise list is refused rather than reversed, because the contacts'
+    inward normals depend on the order. ``atol`` is kept for the callers'
+    keyword and must be a valid tolerance.
+    """
+    as_positive(atol, name="geometry_atol")
+    return Polygon(vertices, orient=False).vertices
 
 
 def _edge_contacts(v: FloatArray, params: Sequence[tuple[int, float]], mu: float) -> list[Contact]:

@@ -211,7 +211,9 @@ class Polygon(ArrayValue):
         size = float(np.ptp(v, axis=0).max())  # the polygon's own scale, frame-free
         edges = np.roll(v, -1, axis=0) - v
         if size == 0.0 or np.any(np.linalg.norm(edges, axis=1) <= GEOMETRY_ATOL * size):
-            raise ShapeError("Expected distinct consecutive polygon vertices")
+            raise ShapeError(
+                "Expected distinct consecutive polygon vertices, got a zero-length edge"
+            )
         area = polygon_area(v)
         if abs(area) <= GEOMETRY_ATOL * size * size:
             raise ShapeError(f"Expected a polygon of non-zero area, got {area!r}")
