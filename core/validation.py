@@ -46,21 +46,59 @@ __all__ = [
     "as_positive",
     "as_real",
     "as_rotation_matrix",
+    "as_rotation_stack",
     "as_unit_vector",
+    "as_unit_vector_stack",
     "as_vector",
     "as_vector_of_size",
+    "as_vector_stack",
     "frozen_copy",
 ]
 
 
+_NON_REAL = (str, bytes, bool, np.bool_, complex, np.complexfloating)
+
+
+def _refuse_non_real(value: object, name: str) -> None:
+    """Refuse what ``numpy`` would silently coerce: strings, bytes, bools, None, complex."""
+    if value is None or isinstance(value, _NON_REAL):
+        raise ShapeError(f"Expected {name} as real numbers, got {type(value).__name__} {value!r}")
+
+
 def _to_float_array(value: ArrayLike, name: str) -> FloatArray:
+    if isinstance(value, np.ndarray):
+        kind = value.dtype.kind
+        if kind in "fiu":
+            return np.array(value, dtype=np.float64)
+        if kind != "O":
+            raise ShapeError(
+                f"Expected {name} as an array of real numbers, got an array of dtype {value.dtype}"
+            )
+    else:
+        _refuse_non_real(value, name)
     try:
-        array = np.array(value, dtype=np.float64)
+        raw = np.asarray(value)
+    except (TypeError, ValueError) as exc:
+        raise ShapeError(
+            f"Expected {name} as an array of real numbers, got {type(value).__name__}: {exc}"
+        ) from None
+    if raw.dtype.kind not in "fiu" and not (raw.dtype.kind == "O" and _all_real(raw)):
+        raise ShapeError(
+            f"Expected {name} as an array of real numbers, got {type(value).__name__} "
+            f"with entries of dtype {raw.dtype}"
+        )
+    try:
+        array = np.array(raw, dtype=np.float64)
     except (TypeError, ValueError) as exc:
         raise ShapeError(
             f"Expected {name} as an array of real numbers, got {type(value).__name__}: {exc}"
         ) from None
     return array
+
+
+def _all_real(raw: np.ndarray) -> bool:
+    """Whether an object array holds only real numbers (Fractions, Decimals, SymPy reals...)."""
+    return all(item is not None and not isinstance(item, _NON_REAL) for item in raw.flat)
 
 
 def _check_finite(array: FloatArray, name: str) -> None:
@@ -218,7 +256,7 @@ def as_unit_vector(
     if norm == 0.0:
         raise NormalError(f"Expected {name} to be a unit vector, got the zero vector")
     if abs(norm - 1.0) > atol:
-        raise NormalError(f"Expected {name} to be a unit vector, got norm {norm:.6g}")
+        raise NormalError(f"Expected {name} to be a unit vector, got norm {norm:.17g}")
     return array / norm
 
 
@@ -235,6 +273,7 @@ def as_friction(value: float, *, name: str = "mu") -> float:
     mechmanip.errors.FrictionError: Expected mu to be a finite friction coefficient >= 0, got -0.1
     """
     try:
+        _refuse_non_real(value, name)
         mu = float(value)
     except (TypeError, ValueError):
         raise FrictionError(
@@ -259,6 +298,12 @@ def as_real(value: float, *, name: str = "value") -> float:
     ...
     mechmanip.errors.NonFiniteError: Expected angle to be finite, got nan
     """
+    if value is None or isinstance(value, _NON_REAL):
+        raise ShapeError(f"Expected {name} to be a real number, got {value!r}")
+    if isinstance(value, np.ndarray) and value.ndim != 0:
+        raise ShapeError(
+            f"Expected {name} to be a real number, got an array of shape {value.shape}"
+        )
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -323,7 +368,7 @@ def as_rotation_matrix(
     if err > atol or abs(det - 1.0) > atol:
         raise ValidationError(
             f"Expected {name} to be a rotation matrix (R^T R = I, det R = 1), "
-            f"got max|R^T R - I| = {err:.3g} and det R = {det:.6g}"
+            f"got max|R^T R - I| = {err:.3g} and det R = {det:.12g}"
         )
     return r
 
@@ -361,3 +406,103 @@ def as_edge_count(edges: int, *, name: str = "edges") -> int:
     if not integral or edges < 3:
         raise ValidationError(f"Expected {name} to be an integer >= 3, got {edges!r}")
     return int(edges)
+
+
+def _pretty_stack(n: tuple[int, ...]) -> str:
+    return "(..., " + ", ".join(str(k) for k in n) + ")"
+
+
+def as_vector_stack(value: ArrayLike, n: int, *, name: str = "vector") -> FloatArray:
+    """Return ``value`` as a finite ``float64`` stack of ``n``-vectors, shape ``(..., n)``.
+
+    One vector ``(n,)`` is a stack with no leading axes; the check runs once
+    for the whole array.
+
+    Raises
+    ------
+    ShapeError, NonFiniteError
+
+    Examples
+    --------
+    >>> as_vector_stack([[1, 2, 3], [4, 5, 6]], 3).shape
+    (2, 3)
+    >>> as_vector_stack([1, 2], 3, name="p")
+    Traceback (most recent call last):
+    ...
+    mechmanip.errors.ShapeError: Expected p as an array of shape (..., 3), got an array ...
+    """
+    array = _to_float_array(value, name)
+    if array.ndim == 0 or array.shape[-1] != n:
+        raise ShapeError(
+            f"Expected {name} as an array of shape {_pretty_stack((n,))}, "
+            f"got an array of shape {array.shape}"
+        )
+    _check_finite(array, name)
+    return array
+
+
+def as_unit_vector_stack(
+    value: ArrayLike, n: int, *, name: str = "unit vector", atol: float = UNIT_ATOL
+) -> FloatArray:
+    """Return a stack of unit ``n``-vectors ``(..., n)``, each checked and rescaled to norm 1.
+
+    Raises
+    ------
+    ShapeError, NonFiniteError
+    NormalError
+        Naming the first item whose norm differs from 1 by more than ``atol``.
+
+    Examples
+    --------
+    >>> as_unit_vector_stack([[0, 0, 1], [0, 1, 0]], 3)[1]
+    array([0., 1., 0.])
+    """
+    array = as_vector_stack(value, n, name=name)
+    norm = np.sqrt(np.einsum("...i,...i->...", array, array))
+    bad = np.abs(norm - 1.0) > atol
+    if np.any(bad):
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f"{name}[{', '.join(map(str, index))}]" if index else name
+        got = float(norm[index])
+        detail = "the zero vector" if got == 0.0 else f"norm {got:.17g}"
+        raise NormalError(f"Expected {where} to be a unit vector, got {detail}")
+    out: FloatArray = array / norm[..., None]
+    return out
+
+
+def as_rotation_stack(
+    value: ArrayLike, *, name: str = "rotation", atol: float = ROTATION_ATOL
+) -> FloatArray:
+    """Return a stack of rotation matrices ``(..., 3, 3)``, each with ``R^T R = I``, ``det R = 1``.
+
+    Raises
+    ------
+    ShapeError, NonFiniteError
+    ValidationError
+        Naming the first matrix that is not a rotation within ``atol``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> as_rotation_stack(np.stack([np.eye(3)] * 4)).shape
+    (4, 3, 3)
+    """
+    r = _to_float_array(value, name)
+    if r.ndim < 2 or r.shape[-2:] != (3, 3):
+        raise ShapeError(
+            f"Expected {name} as an array of shape {_pretty_stack((3, 3))}, "
+            f"got an array of shape {r.shape}"
+        )
+    _check_finite(r, name)
+    gram = np.einsum("...ki,...kj->...ij", r, r) - np.eye(3)
+    err = np.max(np.abs(gram), axis=(-2, -1))
+    det = np.linalg.det(r)
+    bad = (err > atol) | (np.abs(det - 1.0) > atol)
+    if np.any(bad):
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f"{name}[{', '.join(map(str, index))}]" if index else name
+        raise ValidationError(
+            f"Expected {where} to be a rotation matrix (R^T R = I, det R = 1), "
+            f"got max|R^T R - I| = {float(err[index]):.3g} and det R = {float(det[index]):.12g}"
+        )
+    return r
