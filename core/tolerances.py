@@ -162,6 +162,9 @@ PUSH_ANGLE_ATOL: float = 1e-14
 #: Statics (closure, equilibrium, cones, quality, synthesis): tolerance of the decisions
 #: and certificate checks, relative to the scale of the data (the largest generator norm).
 CERTIFICATE_ATOL: float = 1e-9
+#: Statics, exact friction cones: the projection distance (relative to the normalised,
+#: unit-scale wrenches) below which closure or equilibrium holds (``cone_atol``).
+STATICS_CONE_ATOL: float = 1e-9
 #: Statics: primal and dual feasibility tolerance handed to HiGHS (its smallest accepted
 #: value; its default, 1e-7, is coarser than the certificate checks).
 HIGHS_FEASIBILITY_ATOL: float = 1e-10
@@ -183,6 +186,9 @@ SOCP_ATOL: float = 1e-10
 #: Synthesis: the smallest fraction of an edge by which a finger is moved off a vertex
 #: before closure_exists_on_polygon gives up.
 SYNTHESIS_MIN_INSET: float = 1e-6
+#: Quality: Wolfe's nearest-point iteration stops when no generator lies nearer the origin
+#: than the current point's supporting plane by more than this fraction of ``max|g|^2``.
+QUALITY_NEAREST_RTOL: float = 1e-15
 
 # --- lcp engine ------------------------------------------------------------------
 #: LCPs (lcp.complementarity): complementarity re-check of a solution, relative to
@@ -213,6 +219,18 @@ STEP_SEPARATION_ATOL: float = 1e-9
 #: Time stepping, contact modes: tangential speed (m/s) at or below which a contact is
 #: fixed ("f"), above it sliding ("l"/"r").
 STEP_SLIP_ATOL: float = 1e-6
+#: Time stepping (lcp.time_stepping): scale-free complementarity residual a step's LCP
+#: answer must meet (each row block against its own ``|M| |z| + |q|``); a regularised
+#: answer within its square root is kept and flagged inaccurate.
+STEP_LCP_RTOL: float = 1e-9
+#: Time stepping: the regularised fallback solves ``M + eps I`` with ``eps`` this
+#: fraction of the equilibrated ``M``'s largest entry.
+STEP_REGULARISATION_RTOL: float = 1e-10
+#: Time stepping, contacts between bodies (lcp.contact_detection): two candidate faces
+#: whose separations differ by at most this fraction of the pair's size are a tie (the
+#: previous step's face is kept); also the margin, as a fraction of a face's extent, by
+#: which a point may lie beyond the face's edge and still be on it.
+STEP_FACE_TIE_RTOL: float = 1e-9
 #: Routh's method (lcp.impact_routh): relative accuracy of the certificate re-checks of
 #: an impulse path (friction cone, consistent sliding modes, end of compression,
 #: restitution, no energy gain under Poisson's law), scaled by the impulse and velocity.

@@ -72,10 +72,15 @@ import numpy as np
 
 from mechmanip._values import ArrayValue
 from mechmanip.body import RigidBody
-from mechmanip.errors import ValidationError
-from mechmanip.lcp.contact_detection import face_contacts, halfspace_contacts
+from mechmanip.errors import SolverError, ValidationError
+from mechmanip.lcp.contact_detection import ActiveContacts, face_contacts, halfspace_contacts
 from mechmanip.lcp.contact_geometry import Body, HalfSpace, contact_frame, cross3
-from mechmanip.lcp.time_stepping import Method, anitescu_step, stewart_trinkle_step
+from mechmanip.lcp.time_stepping import (
+    Method,
+    StepImpulses,
+    anitescu_step,
+    stewart_trinkle_step,
+)
 from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.rotation import rotation_from_axis_angle
 from mechmanip.tolerances import (
@@ -189,6 +194,17 @@ class Trajectory(ArrayValue):
     steps: list[StepResult] = field(default_factory=list)
 
 
+def _with_attempts(answer: StepImpulses, failed: str, label: str) -> StepImpulses:
+    """``answer`` with the failed first formulation(s) in front of its attempts."""
+    s = answer.stats
+    name = f"{s.solver} ({label})"
+    attempts = (
+        (*failed.split("; "), *s.attempts[:-1], name) if s.attempts else (*failed.split("; "), name)
+    )
+    stats = SolverStats(name, s.status, s.iterations, s.seconds, attempts, s.inaccurate)
+    return StepImpulses(answer.velocity, answer.normal_impulses, answer.friction_impulses, stats)
+
+
 def _as_rigid_body(body: object) -> RigidBody:
     if not isinstance(body, RigidBody):
         raise ValidationError(f"Expected a mechmanip.RigidBody, got {type(body).__name__}")
@@ -281,6 +297,7 @@ class Simulator:
         self.rotation = np.tile(np.eye(3), (nb, 1, 1))  # spatial
         self.velocity = np.zeros((nb, self.dof))
         self.time = 0.0
+        self._steps = 0
         self.fixed = np.zeros(nb, dtype=bool)
         self.applied = np.zeros((nb, self.dof))
 
@@ -395,7 +412,7 @@ class Simulator:
             if self.dim == 3:  # gyroscopic torque -omega x (I omega) in the world frame
                 r = self.rotation[i]
                 w = self.velocity[i, 3:]
-                f[i * self.dof + 3 : i * self.dof + 6] = -cross3(w, r @ b.inertia @ r.T @ w)
+                f[i * self.dof + 3 : i * self.dof + 6] -= cross3(w, r @ b.inertia @ r.T @ w)
         return f
 
     def gaps(self) -> FloatArray:
@@ -457,14 +474,7 @@ class Simulator:
                 np.zeros((0, 3), dtype=np.int64), np.zeros(0), empty, "", Status.SOLVED,
                 SolverStats("free", "no contacts"),
             )  # fmt: skip
-        if self.method is Method.STEWART_TRINKLE:
-            answer = stewart_trinkle_step(minv, v_star, contacts)
-        else:
-            held = np.nonzero(np.repeat(self.fixed, self.dof))[0]
-            answer = anitescu_step(
-                mass, v_star, contacts, held=held,
-                exact_cones=self.method is Method.ANITESCU_SOCP,
-            )  # fmt: skip
+        answer = self._solve(mass, minv, v_star, contacts)
         new_v, cn = answer.velocity, answer.normal_impulses
         un = contacts.jn @ new_v
         ut = np.einsum("cmn,n->cm", contacts.jt, new_v)
@@ -483,6 +493,35 @@ class Simulator:
             frozen_copy(answer.friction_impulses), modes, Status.SOLVED, answer.stats,
         )  # fmt: skip
 
+    def _solve(
+        self, mass: FloatArray, minv: FloatArray, v_star: FloatArray, contacts: ActiveContacts
+    ) -> StepImpulses:
+        """The step's contact problem by the chosen method, then the others if it fails."""
+        held = np.nonzero(np.repeat(self.fixed, self.dof))[0]
+        try:
+            if self.method is Method.STEWART_TRINKLE:
+                return stewart_trinkle_step(minv, v_star, contacts, mass=mass, held=held)
+            exact = self.method is Method.ANITESCU_SOCP
+            try:
+                return anitescu_step(mass, v_star, contacts, held=held, exact_cones=exact)
+            except SolverError as error:
+                first = f"clarabel ({self.method.value}): {error}"
+            if exact:  # the pyramid relaxation next, then the LCP
+                try:
+                    answer = anitescu_step(mass, v_star, contacts, held=held)
+                except SolverError as error:
+                    first += f"; clarabel (anitescu-qp): {error}"
+                else:
+                    return _with_attempts(answer, first, "anitescu-qp")
+            answer = stewart_trinkle_step(minv, v_star, contacts)
+            return _with_attempts(answer, first, "stewart-trinkle")
+        except SolverError as error:
+            keys = contacts.keys.astype(np.int64).tolist()
+            raise SolverError(
+                f"step {self._steps + 1} at t = {self.time:.6g} s (h = {self.h:g}): "
+                f"contacts (body, point, surface) {keys}: {error}"
+            ) from error
+
     def _integrate(self, new_v: FloatArray) -> None:
         h = self.h
         self.velocity = new_v.reshape(len(self.bodies), self.dof).copy()
@@ -499,6 +538,7 @@ class Simulator:
                         rotation_from_axis_angle(w / np.linalg.norm(w), angle) @ self.rotation[i]
                     )
         self.time += h
+        self._steps += 1
 
     def energy(self) -> float:
         """Kinetic plus gravitational potential energy (zero potential at the origin).

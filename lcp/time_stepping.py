@@ -44,19 +44,30 @@ takes the impulse ``m g h``.
 from __future__ import annotations
 
 import enum
+import math
+import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.errors import SolverError
+from mechmanip.errors import SolverError, ValidationError
 from mechmanip.lcp.complementarity import lemke
 from mechmanip.lcp.contact_detection import ActiveContacts
 from mechmanip.results import SolverStats, Status
 from mechmanip.solvers import solve_conic
+from mechmanip.tolerances import STEP_LCP_RTOL, STEP_REGULARISATION_RTOL
 from mechmanip.typing import FloatArray
 
-__all__ = ["Method", "StepImpulses", "anitescu_step", "stewart_trinkle_step"]
+__all__ = [
+    "Method",
+    "StepImpulses",
+    "anitescu_step",
+    "step_lcp_residual",
+    "stewart_trinkle_lcp",
+    "stewart_trinkle_step",
+]
 
 
 class Method(enum.Enum):
@@ -98,10 +109,166 @@ class StepImpulses(ArrayValue):
         self._freeze_arrays()
 
 
-def stewart_trinkle_step(
+def stewart_trinkle_lcp(
     minv: FloatArray, v_star: FloatArray, contacts: ActiveContacts
+) -> tuple[FloatArray, FloatArray]:
+    """The Stewart-Trinkle LCP ``(M, q)`` of one step, in ``z = (c_n, beta, lambda)``.
+
+    Parameters
+    ----------
+    minv : numpy.ndarray, shape (N, N)
+        Inverse generalised mass matrix (zero blocks for fixed bodies).
+    v_star : numpy.ndarray, shape (N,)
+    contacts : ActiveContacts
+        At least one contact.
+
+    Returns
+    -------
+    m : numpy.ndarray, shape (n, n)
+        ``n = c (k + 2)`` for ``c`` contacts with ``k`` pyramid edges each.
+    q : numpy.ndarray, shape (n,)
+
+    Examples
+    --------
+    >>> from mechmanip.lcp.contact_detection import halfspace_contacts
+    >>> from mechmanip.lcp.contact_geometry import HalfSpace, contact_frame
+    >>> floor = HalfSpace([0.0, 1.0], 0.0, mu=0.5)
+    >>> c = halfspace_contacts([np.zeros((1, 2))], np.zeros((1, 1, 1)), [0.0], [floor],
+    ...     [contact_frame(floor.normal, 2)], np.zeros(3), np.zeros(3), h=0.01,
+    ...     activation=1e-3, impact_speed=1e-3)
+    >>> m, q = stewart_trinkle_lcp(np.eye(3), np.array([0.0, -0.1, 0.0]), c)
+    >>> m.shape, q.tolist()
+    ((4, 4), [-0.1, 0.0, 0.0, 0.0])
+    """
+    nc = contacts.count
+    k = contacts.jd.shape[1]
+    jn = contacts.jn
+    jd = contacts.jd.reshape(nc * k, -1)
+    a = np.vstack((jn, jd))
+    size = nc + nc * k + nc
+    m = np.zeros((size, size))
+    m[: nc + nc * k, : nc + nc * k] = a @ minv @ a.T
+    e = np.repeat(np.eye(nc), k, axis=0)  # (nc k, nc): contact of each pyramid edge
+    m[nc : nc + nc * k, nc + nc * k :] = e
+    m[nc + nc * k :, :nc] = np.diag(contacts.mu)
+    m[nc + nc * k :, nc : nc + nc * k] = -e.T
+    q = np.concatenate((jn @ v_star + contacts.target, jd @ v_star, np.zeros(nc)))
+    return m, q
+
+
+def step_lcp_residual(
+    m: FloatArray, q: FloatArray, z: FloatArray, blocks: Sequence[int] | None = None
+) -> float:
+    """Scale-free complementarity residual of an LCP answer, block by block.
+
+    Each row ``i`` is measured in the units of ``w_i``: the violation
+    ``max(-w_i, -z_i, |min(a_i z_i, w_i)|)`` (``a_i`` the row's largest
+    ``|M_ij|``, which turns ``z_i`` into ``w`` units) over its block's scale
+    ``max_i ((|M| |z|)_i + |q_i|)``. The Stewart-Trinkle LCP has three blocks
+    of rows in different units (normal speeds, pyramid speeds, impulses), so
+    each is measured against its own scale.
+
+    Parameters
+    ----------
+    m, q, z : numpy.ndarray
+        The LCP and a candidate ``z``.
+    blocks : sequence of int, optional
+        Sizes of consecutive row blocks (default: one block); for
+        :func:`stewart_trinkle_lcp` ``(c, c k, c)``.
+
+    Returns
+    -------
+    float
+        0 for an exact answer; ``inf`` when a block of zero scale is violated.
+
+    Examples
+    --------
+    >>> m, q = np.array([[2.0, 1.0], [1.0, 2.0]]), np.array([-5.0, -6.0])
+    >>> step_lcp_residual(m, q, np.array([4.0, 7.0]) / 3.0) < 1e-15
+    True
+    >>> bool(step_lcp_residual(1e12 * m, 1e12 * q, np.array([1.3, 2.3])) > 1e-3)
+    True
+    """
+    zz = np.asarray(z, dtype=np.float64)
+    w = m @ zz + q
+    a = np.abs(m).max(axis=1)
+    a = np.where(a > 0.0, a, 1.0)
+    violation = np.maximum(
+        np.maximum(-w, -zz), np.abs(np.minimum(a * np.maximum(zz, 0.0), np.maximum(w, 0.0)))
+    )
+    scale = np.abs(m) @ np.abs(zz) + np.abs(q)
+    sizes = [q.shape[0]] if blocks is None else [int(b) for b in blocks]
+    if sum(sizes) != q.shape[0]:
+        raise ValidationError(f"Expected block sizes summing to {q.shape[0]}, got {sizes}")
+    worst, lo = 0.0, 0
+    for size in sizes:
+        hi = lo + size
+        if hi > lo:
+            v, s = float(violation[lo:hi].max()), float(scale[lo:hi].max())
+            if v > 0.0:
+                worst = max(worst, v / s if s > 0.0 else math.inf)
+        lo = hi
+    return worst
+
+
+def _reason(error: BaseException) -> str:
+    return f"{type(error).__name__}: {error}"
+
+
+def _lemke_attempt(
+    m: FloatArray, q: FloatArray
+) -> tuple[FloatArray | None, SolverStats | None, str]:
+    """One Lemke solve: (z, stats, "") or (None, stats or None, why it gave no answer)."""
+    try:
+        sol = lemke(m, q)
+    except SolverError as error:  # a failed re-check (CertificateError) or a kernel failure
+        return None, None, _reason(error)
+    if sol.status is not Status.SOLVED:
+        return None, sol.stats, f"{sol.status.value} ({sol.stats.status})"
+    return np.asarray(sol.z, dtype=np.float64), sol.stats, ""
+
+
+def _equilibration(m: FloatArray, q: FloatArray) -> tuple[FloatArray, float]:
+    """Diagonal ``D`` (``z = D z'``) and a ``q`` scale ``t`` so that ``D M D`` has rows of
+    largest entry near 1 and ``D q / t`` has largest entry 1."""
+    a = np.abs(m).max(axis=1)
+    positive = a[a > 0.0]
+    fill = float(np.exp(np.log(positive).mean())) if positive.size else 1.0
+    d = 1.0 / np.sqrt(np.where(a > 0.0, a, fill))
+    t = float(np.abs(d * q).max())
+    return d, (t if t > 0.0 else 1.0)
+
+
+def stewart_trinkle_step(
+    minv: FloatArray,
+    v_star: FloatArray,
+    contacts: ActiveContacts,
+    *,
+    mass: FloatArray | None = None,
+    held: np.ndarray | None = None,
+    rtol: float = STEP_LCP_RTOL,
+    regularisation_rtol: float = STEP_REGULARISATION_RTOL,
 ) -> StepImpulses:
-    """The Stewart-Trinkle LCP in ``(c_n, beta, lambda)``, solved by Lemke's method.
+    """The Stewart-Trinkle LCP in ``(c_n, beta, lambda)``, solved by Lemke's method,
+    with fallbacks so that a solvable step is never abandoned.
+
+    The formulations are tried in order until one gives an answer that passes
+    the scale-free re-check (:func:`step_lcp_residual` at most ``rtol``):
+
+    1. Lemke on the LCP as posed (``stats.solver`` is Lemke's, e.g. ``"lemke/numba"``);
+    2. Lemke on the equilibrated LCP ``(D M D, D q / t)``
+       (``"lemke/numba (rescaled)"``);
+    3. Lemke on the regularised equilibrated LCP ``D M D + eps I``, ``eps`` =
+       ``regularisation_rtol`` times its largest entry (``"... (regularised)"``;
+       ``stats.inaccurate`` when its answer misses ``rtol`` on the original
+       LCP but is within ``sqrt(rtol)``);
+    4. when ``mass`` is given, Anitescu's convex QP relaxation of the same step
+       (:func:`anitescu_step`, ``"clarabel (anitescu-qp)"``), which is always
+       solvable; it is a different model (it lifts sliding contacts off by
+       ``h mu |u_t|``), and ``stats.attempts`` says that it answered.
+
+    ``stats.attempts`` lists every formulation tried with the reason each
+    earlier one gave no answer (empty when the first answered).
 
     Parameters
     ----------
@@ -110,6 +277,16 @@ def stewart_trinkle_step(
     v_star : numpy.ndarray, shape (N,)
         Free-flight velocity at the end of the step.
     contacts : ActiveContacts
+    mass : numpy.ndarray, shape (N, N), optional
+        Generalised mass matrix, for the QP fallback.
+    held : numpy.ndarray of int, optional
+        Velocity entries of fixed bodies (for the QP fallback).
+    rtol : float
+        Scale-free residual an answer must meet
+        (:data:`~mechmanip.tolerances.STEP_LCP_RTOL`).
+    regularisation_rtol : float
+        Relative size of the regularisation ``eps``
+        (:data:`~mechmanip.tolerances.STEP_REGULARISATION_RTOL`).
 
     Returns
     -------
@@ -118,7 +295,7 @@ def stewart_trinkle_step(
     Raises
     ------
     SolverError
-        When Lemke's method ends without a solution (a ray or the pivot limit).
+        When no formulation gives an answer; the message lists each one and why.
 
     Examples
     --------
@@ -133,29 +310,74 @@ def stewart_trinkle_step(
     if nc == 0:
         empty = np.zeros((0, contacts.basis.shape[1]))
         return StepImpulses(v_star.copy(), np.zeros(0), empty, SolverStats("none", "no contacts"))
-    k = contacts.jd.shape[1]
-    jn = contacts.jn
-    jd = contacts.jd.reshape(nc * k, -1)
-    a = np.vstack((jn, jd))
-    w = a @ minv @ a.T
-    size = nc + nc * k + nc
-    m = np.zeros((size, size))
-    m[: nc + nc * k, : nc + nc * k] = w
-    e = np.repeat(np.eye(nc), k, axis=0)  # (nc k, nc): contact of each pyramid edge
-    m[nc : nc + nc * k, nc + nc * k :] = e
-    m[nc + nc * k :, :nc] = np.diag(contacts.mu)
-    m[nc + nc * k :, nc : nc + nc * k] = -e.T
-    q = np.concatenate((jn @ v_star + contacts.target, jd @ v_star, np.zeros(nc)))
-    sol = lemke(m, q)
-    if sol.status is not Status.SOLVED:
-        raise SolverError(
-            f"Stewart-Trinkle step: Lemke ended with {sol.status.value} ({sol.stats.status})"
-        )
-    cn = np.array(sol.z[:nc])
-    beta = np.array(sol.z[nc : nc + nc * k]).reshape(nc, k)
-    new_v = v_star + minv @ (jn.T @ cn + jd.T @ beta.reshape(-1))
-    ft = np.einsum("cmd,ckd,ck->cm", contacts.basis, contacts.dirs, beta)
-    return StepImpulses(new_v, cn, ft, sol.stats)
+    start = time.perf_counter()
+    m, q = stewart_trinkle_lcp(minv, v_star, contacts)
+    blocks = (nc, nc * contacts.jd.shape[1], nc)
+    tried: list[str] = []
+
+    def finish(z: FloatArray, stats: SolverStats, label: str, inaccurate: bool) -> StepImpulses:
+        k = contacts.jd.shape[1]
+        cn = np.array(z[:nc])
+        beta = np.array(z[nc : nc + nc * k]).reshape(nc, k)
+        jd = contacts.jd.reshape(nc * k, -1)
+        new_v = v_star + minv @ (contacts.jn.T @ cn + jd.T @ beta.reshape(-1))
+        ft = np.einsum("cmd,ckd,ck->cm", contacts.basis, contacts.dirs, beta)
+        attempts = (*tried, label) if tried else ()
+        out = SolverStats(
+            label, stats.status, stats.iterations, time.perf_counter() - start, attempts,
+            inaccurate or stats.inaccurate,
+        )  # fmt: skip
+        return StepImpulses(new_v, cn, ft, out)
+
+    z, stats, why = _lemke_attempt(m, q)
+    if z is not None and stats is not None:
+        residual = step_lcp_residual(m, q, z, blocks=blocks)
+        if residual <= rtol:
+            return finish(z, stats, stats.solver, False)
+        why = f"residual {residual:.3g} > {rtol:g}"
+    name = "lemke" if stats is None else stats.solver
+    tried.append(f"{name}: {why}")
+
+    d, t = _equilibration(m, q)
+    ms, qs = d[:, None] * m * d[None, :], d * q / t
+    z, stats, why = _lemke_attempt(ms, qs)
+    if z is not None and stats is not None:
+        z = d * z * t
+        residual = step_lcp_residual(m, q, z, blocks=blocks)
+        if residual <= rtol:
+            return finish(z, stats, f"{stats.solver} (rescaled)", False)
+        why = f"residual {residual:.3g} > {rtol:g}"
+    tried.append(f"{name} (rescaled): {why}")
+
+    eps = regularisation_rtol * float(np.abs(ms).max())
+    z, stats, why = _lemke_attempt(ms + eps * np.eye(ms.shape[0]), qs)
+    if z is not None and stats is not None:
+        z = d * z * t
+        residual = step_lcp_residual(m, q, z, blocks=blocks)
+        if residual <= math.sqrt(rtol):
+            return finish(z, stats, f"{stats.solver} (regularised)", residual > rtol)
+        why = f"residual {residual:.3g} > {math.sqrt(rtol):g}"
+    tried.append(f"{name} (regularised): {why}")
+
+    if mass is not None:
+        try:
+            answer = anitescu_step(mass, v_star, contacts, held=held)
+        except SolverError as error:
+            tried.append(f"clarabel (anitescu-qp): {_reason(error)}")
+        else:
+            s = answer.stats
+            label = f"{s.solver} (anitescu-qp)"
+            out = SolverStats(
+                label, s.status, s.iterations, time.perf_counter() - start, (*tried, label),
+                s.inaccurate,
+            )  # fmt: skip
+            return StepImpulses(
+                answer.velocity, answer.normal_impulses, answer.friction_impulses, out
+            )
+    raise SolverError(
+        f"Stewart-Trinkle step on {nc} contacts (LCP n = {q.shape[0]}, min q = "
+        f"{float(q.min()):.3g}): no formulation gave an answer: " + "; ".join(tried)
+    )
 
 
 def anitescu_step(
