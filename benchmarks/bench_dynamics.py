@@ -27,7 +27,10 @@ the final centre heights against the resting heights, the largest penetration
 A check that fails (an engine raising; a box sinking, drifting or tilting by
 more than 5 % of its height, or penetrating by more than 2 %; a slide missing
 the closed form by more than 5 %; Siconos and mechmanip disagreeing on
-``w = Mz + q``) is printed and makes the run exit with status 1, after every table has been printed.
+``w = Mz + q``) is printed and makes the run exit with status 1, after every
+table has been printed. ``--edges 4`` gives mechmanip the four-sided friction
+pyramid of MuJoCo's ``cone="pyramidal"`` (condim 3); the default is mechmanip's
+own default, :data:`mechmanip.tolerances.PYRAMID_EDGES`.
 
 The LCP part times ``mechmanip.lcp.lemke`` and Siconos's ``SICONOS_LCP_LEMKE``
 on n = 10 problems: random positive definite ``M = A A^T / n + I`` with
@@ -179,24 +182,25 @@ def tilt(r0: np.ndarray, r: np.ndarray) -> float:
 
 
 # -- engines --------------------------------------------------------------------------
-def mechmanip_simulator(scene: Scene) -> Simulator:
+def mechmanip_simulator(scene: Scene, edges: int | None = None) -> Simulator:
     bodies = [RigidBody.box(list(s), mass=MASS, mu=MU) for s in scene.sizes]
     floor = HalfSpace([0.0, 0.0, 1.0], 0.0, mu=MU)
-    sim = Simulator(bodies, [floor], h=scene.h, gravity=[0.0, 0.0, -GRAVITY])
+    extra = {} if edges is None else {"edges": edges}
+    sim = Simulator(bodies, [floor], h=scene.h, gravity=[0.0, 0.0, -GRAVITY], **extra)
     for i, z in enumerate(scene.heights):
         v = [scene.slide if i == 0 else 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
         sim.place(i, [0.0, 0.0, float(z), 0.0, 0.0, 0.0], v)
     return sim
 
 
-def run_mechmanip(scene: Scene, budget: float) -> Run:
-    warm = mechmanip_simulator(scene)  # compiles the kernels for this scene's shapes
+def run_mechmanip(scene: Scene, budget: float, edges: int | None = None) -> Run:
+    warm = mechmanip_simulator(scene, edges)  # compiles the kernels for this scene's shapes
     try:
         warm.step()
         warm.step()
     except Exception:
         pass  # the timed run reports it
-    sim = mechmanip_simulator(scene)
+    sim = mechmanip_simulator(scene, edges)
     run = Run("mechmanip", positions=[sim.position.copy()], rotations=[sim.rotation.copy()])
     solvers: Counter[str] = Counter()
     steps = round(scene.duration / scene.h)
@@ -564,6 +568,7 @@ def main() -> int:
     parser.add_argument("--budget", type=float, default=90.0, help="wall s per mechmanip run")
     parser.add_argument("--lcp-count", type=int, default=5, help="LCPs of each kind")
     parser.add_argument("--lcp-repeat", type=int, default=200, help="solves per timing")
+    parser.add_argument("--edges", type=int, default=None, help="mechmanip pyramid edges")
     parser.add_argument("--only", nargs="*", default=None, help="scene names to run")
     parser.add_argument(
         "--at", default=None, metavar="REV", help="time this git commit (a clean snapshot)"
@@ -592,7 +597,7 @@ def main() -> int:
             f"\n{scene.name}: {len(scene.sizes)} box(es), h = {scene.h:g}, {scene.duration:g} s",
             flush=True,
         )
-        mine = run_mechmanip(scene, args.budget)
+        mine = run_mechmanip(scene, args.budget, args.edges)
         runs: list[Run] = [mine]
         # the same steps as mechmanip, or the whole scene when mechmanip raised
         peer = run_mujoco(scene, round(scene.duration / scene.h) if mine.error else mine.steps)
