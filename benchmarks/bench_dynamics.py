@@ -64,11 +64,12 @@ from pathlib import Path
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from mechmanip import POSITIVE, RigidBody
-from mechmanip.lcp import lemke
-from mechmanip.lcp.dynamics import HalfSpace, Simulator
+if TYPE_CHECKING:  # mechmanip is imported after ``--at`` has chosen which one
+    from mechmanip.lcp.dynamics import Simulator
 
 MU = 0.5
 GRAVITY = 9.81
@@ -132,6 +133,7 @@ class Run:
     engine: str
     steps: int = 0
     seconds: float = 0.0
+    step_times: list[float] = field(default_factory=list)
     positions: list[np.ndarray] = field(default_factory=list)
     rotations: list[np.ndarray] = field(default_factory=list)
     error: str | None = None
@@ -140,6 +142,11 @@ class Run:
     @property
     def rate(self) -> float:
         return self.steps / self.seconds if self.seconds > 0 else float("nan")
+
+    @property
+    def median_rate(self) -> float:
+        """Steps per second of the median step (robust to a loaded machine)."""
+        return 1.0 / float(np.median(self.step_times)) if self.step_times else self.rate
 
 
 def corners(size: tuple[float, float, float]) -> np.ndarray:
@@ -183,6 +190,9 @@ def tilt(r0: np.ndarray, r: np.ndarray) -> float:
 
 # -- engines --------------------------------------------------------------------------
 def mechmanip_simulator(scene: Scene, edges: int | None = None) -> Simulator:
+    from mechmanip import RigidBody
+    from mechmanip.lcp.dynamics import HalfSpace, Simulator
+
     bodies = [RigidBody.box(list(s), mass=MASS, mu=MU) for s in scene.sizes]
     floor = HalfSpace([0.0, 0.0, 1.0], 0.0, mu=MU)
     extra = {} if edges is None else {"edges": edges}
@@ -214,7 +224,8 @@ def run_mechmanip(scene: Scene, budget: float, edges: int | None = None) -> Run:
             run.seconds += clock() - t
             run.error = f"{type(exc).__name__} at t = {sim.time:.3f} s: {str(exc)[:160]}"
             break
-        run.seconds += clock() - t
+        run.step_times.append(clock() - t)
+        run.seconds += run.step_times[-1]
         run.steps += 1
         solvers[result.stats.solver] += 1
         if result.stats.attempts:
@@ -291,7 +302,7 @@ def physics(scene: Scene, run: Run) -> Physics:
     return Physics(
         p[-1, :, 2],
         float(np.max(np.abs(p[-1, :, 2] - scene.heights))),
-        float(np.max(penetrations(scene, p, r))),
+        float(np.max(penetrations(scene, p, r))) + 0.0,  # no -0.0
         float(np.max(np.linalg.norm(p[:, :, :2] - p[0, None, :, :2], axis=2))),
         tilt(r[0], r),
         float(p[-1, 0, 0] - p[0, 0, 0]),
@@ -452,6 +463,9 @@ def residual(m: np.ndarray, q: np.ndarray, z: np.ndarray) -> float:
 
 
 def lcp_rows(count: int, repeat: int, failed: list[str]) -> list[tuple]:
+    from mechmanip import POSITIVE
+    from mechmanip.lcp import lemke
+
     rows = []
     for kind in ("random PD", "contact PSD"):
         ms, qs = lcp_problems(kind, count)
@@ -542,7 +556,8 @@ def provenance() -> str:
     import mechmanip
 
     if os.environ.get("MECHMANIP_BENCH_COMMIT"):
-        return f"mechmanip at commit {os.environ['MECHMANIP_BENCH_COMMIT']} (a clean snapshot)"
+        where = Path(mechmanip.__file__).parent
+        return f"mechmanip at commit {os.environ['MECHMANIP_BENCH_COMMIT']} (snapshot in {where})"
     root = Path(__file__).resolve().parents[1]
     git = ["git", "-C", str(root)]
     try:
@@ -555,6 +570,15 @@ def provenance() -> str:
     changed = len(dirty.stdout.splitlines())
     state = f" + uncommitted changes in {changed} package files" if changed else ""
     return f"mechmanip from the working tree at commit {sha.stdout.strip()}{state}"
+
+
+def speed_ratio(r: float) -> str:
+    """``1/N`` for a slower mechmanip, ``N`` for a faster one."""
+    if not math.isfinite(r) or r <= 0:
+        return "-"
+    if r >= 1:
+        return f"{r:.1f}"
+    return f"1/{1 / r:.1f}" if r > 0.1 else f"1/{1 / r:,.0f}"
 
 
 def fmt_rate(x: float | None) -> str:
@@ -626,19 +650,19 @@ def main() -> int:
 
     lcp = lcp_rows(args.lcp_count, args.lcp_repeat, failed)
 
-    print("\n## Summary (mechmanip / peer: > 1 means mechmanip is faster)\n")
+    print("\n## Summary (speed ratio = mechmanip's rate / the peer's; 1/40 = 40 times slower)\n")
     print(
-        "| scene | h | steps | mechmanip steps/s | MuJoCo steps/s | mechmanip / MuJoCo "
-        "| target steps/s | met |"
+        "| scene | h | steps | mechmanip steps/s (median step) | MuJoCo steps/s "
+        "| mechmanip / MuJoCo | target steps/s | met |"
     )
     print("|---|---|---|---|---|---|---|---|")
     for scene, mine, mj in speed_rows:
-        ratio = "-" if mj is None or not mine.steps else f"1/{mj / mine.rate:,.0f}"
+        ratio = "-" if mj is None or not mine.steps else speed_ratio(mine.rate / mj)
         target = TARGETS[scene.kind]
         met = "raised" if mine.error else ("yes" if mine.rate >= target else "no")
         print(
-            f"| {scene.name} | {scene.h:g} | {mine.steps} | {fmt_rate(mine.rate)} | "
-            f"{fmt_rate(mj)} | {ratio} | {target:,.0f} | {met} |"
+            f"| {scene.name} | {scene.h:g} | {mine.steps} | {fmt_rate(mine.rate)} "
+            f"({fmt_rate(mine.median_rate)}) | {fmt_rate(mj)} | {ratio} | {target:,.0f} | {met} |"
         )
     print(
         "\n| scene | h | engine | final top z - rest (m) | max penetration (m) "
