@@ -11,7 +11,12 @@ Conventions
 * Euler angles are ZYZ ``(alpha, beta, gamma)``:
   ``R = rot(z, alpha) rot(y, beta) rot(z, gamma)`` (eq. 3.33-3.36), returned
   with ``beta`` in ``[0, pi]`` and ``alpha, gamma`` in ``(-pi, pi]``.
-* Homogeneous transforms are 4x4 ``[[R, d], [0, 1]]`` (eq. 3.102).
+* Homogeneous transforms are 4x4 ``[[R, d], [0, 1]]`` (eq. 3.102); a 3-D
+  pose is this one form on input and output.
+* Every function accepts one item or a stack (rotations ``(..., 3, 3)``,
+  transforms ``(..., 4, 4)``, vectors ``(..., 3)``, angles ``(...)``),
+  broadcasting the leading axes and checking the whole array once; one item in
+  gives exactly the single-item result.
 
 Examples
 --------
@@ -31,17 +36,35 @@ import math
 
 import numpy as np
 
-from mechmanip.errors import ValidationError
+from mechmanip.errors import ShapeError, ValidationError
+from mechmanip.quaternions import (
+    axis_angle_from_quaternion,
+    quaternion_angle,
+    quaternion_conjugate,
+    quaternion_distance,
+    quaternion_from_axis_angle,
+    quaternion_from_rotation,
+    quaternion_inverse,
+    quaternion_multiply,
+    quaternion_rotate,
+    rotation_from_quaternion,
+    slerp,
+)
 from mechmanip.tolerances import GEOMETRY_ATOL, ROTATION_ATOL, SKEW_ATOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import (
     as_finite_array,
+    as_real,
     as_rotation_matrix,
+    as_rotation_stack,
     as_unit_vector,
+    as_unit_vector_stack,
     as_vector,
+    as_vector_stack,
 )
 
 __all__ = [
+    "axis_angle_from_quaternion",
     "axis_angle_from_rotation",
     "compose_transforms",
     "cross_matrix",
@@ -62,6 +85,7 @@ __all__ = [
     "rotation_from_axis_angle",
     "rotation_from_euler_zyz",
     "rotation_from_quaternion",
+    "slerp",
     "transform",
     "transform_parts",
     "transform_point",
@@ -75,34 +99,51 @@ def _wrap(angle: float) -> float:
     return math.pi if wrapped == -math.pi else wrapped
 
 
+def _wrap_array(angle: FloatArray) -> FloatArray:
+    """Wrap angles to ``(-pi, pi]`` elementwise (as :func:`_wrap`)."""
+    wrapped = np.remainder(angle + math.pi, 2.0 * math.pi) - math.pi
+    # math.remainder rounds half to even; (-pi, pi] is what the single path returns
+    out: FloatArray = np.where(wrapped <= -math.pi, math.pi, wrapped)
+    return out
+
+
 # ----------------------------------------------------------------------------
 # Cross-product matrices and differential rotations
 # ----------------------------------------------------------------------------
 
 
 def cross_matrix(v: ArrayLike) -> FloatArray:
-    """Return the cross-product matrix ``[v]x`` with ``[v]x w = v x w`` (eq. 3.22).
+    """Return the cross-product matrices ``[v]x`` with ``[v]x w = v x w`` (eq. 3.22).
 
     Parameters
     ----------
-    v : array_like, shape (3,)
+    v : array_like, shape (3,) or (..., 3)
 
     Returns
     -------
-    numpy.ndarray, shape (3, 3)
-        The skew-symmetric matrix ``N`` of Rodrigues's formula.
+    numpy.ndarray, shape (3, 3) or (..., 3, 3)
+        The skew-symmetric matrix ``N`` of Rodrigues's formula (the so(3) hat).
 
     Examples
     --------
     >>> cross_matrix([1, 2, 3]) @ [4, 5, 6]
     array([-3.,  6., -3.])
+    >>> cross_matrix([[1, 0, 0], [0, 1, 0]]).shape
+    (2, 3, 3)
     """
-    x, y, z = as_vector(v, 3, name="v")
-    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    a = as_vector_stack(v, 3, name="v")
+    if a.ndim == 1:
+        x, y, z = a
+        return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    out = np.zeros((*a.shape[:-1], 3, 3))
+    out[..., 0, 1], out[..., 0, 2] = -a[..., 2], a[..., 1]
+    out[..., 1, 0], out[..., 1, 2] = a[..., 2], -a[..., 0]
+    out[..., 2, 0], out[..., 2, 1] = -a[..., 1], a[..., 0]
+    return out
 
 
 def uncross_matrix(m: ArrayLike, *, atol: float = SKEW_ATOL) -> FloatArray:
-    """Return ``v`` with ``cross_matrix(v) == m`` for a skew-symmetric ``m``.
+    """Return ``v`` with ``cross_matrix(v) == m`` for skew-symmetric ``m`` (so(3) vee).
 
     Raises
     ------
@@ -114,13 +155,26 @@ def uncross_matrix(m: ArrayLike, *, atol: float = SKEW_ATOL) -> FloatArray:
     >>> uncross_matrix(cross_matrix([1, 2, 3]))
     array([1., 2., 3.])
     """
-    a = as_finite_array(m, name="m", shape=(3, 3))
-    asym = float(np.max(np.abs(a + a.T)))
+    a = as_finite_array(m, name="m")
+    if a.ndim < 2 or a.shape[-2:] != (3, 3):
+        a = as_finite_array(m, name="m", shape=(3, 3))
+    asym = float(np.max(np.abs(a + np.swapaxes(a, -1, -2)))) if a.size else 0.0
     if asym > atol:
         raise ValidationError(
             f"Expected m to be skew-symmetric, got max|m + m^T| = {asym:.3g} > atol = {atol:g}"
         )
-    return np.array([a[2, 1] - a[1, 2], a[0, 2] - a[2, 0], a[1, 0] - a[0, 1]]) / 2.0
+    out: FloatArray = (
+        np.stack(
+            (
+                a[..., 2, 1] - a[..., 1, 2],
+                a[..., 0, 2] - a[..., 2, 0],
+                a[..., 1, 0] - a[..., 0, 1],
+            ),
+            axis=-1,
+        )
+        / 2.0
+    )
+    return out
 
 
 def differential_rotation(omega: ArrayLike, dt: float = 1.0) -> FloatArray:
@@ -135,9 +189,7 @@ def differential_rotation(omega: ArrayLike, dt: float = 1.0) -> FloatArray:
     >>> differential_rotation([0, 0, 1e-3]) @ [1, 0, 0]
     array([1.   , 0.001, 0.   ])
     """
-    step = float(dt)
-    if not math.isfinite(step):
-        raise ValidationError(f"Expected dt to be a finite number, got {dt!r}")
+    step = as_real(dt, name="dt")
     return np.eye(3) + step * cross_matrix(omega)
 
 
@@ -147,48 +199,56 @@ def differential_rotation(omega: ArrayLike, dt: float = 1.0) -> FloatArray:
 
 
 def rotation_from_axis_angle(
-    axis: ArrayLike, angle: float, *, atol: float = UNIT_ATOL
+    axis: ArrayLike, angle: float | ArrayLike, *, atol: float = UNIT_ATOL
 ) -> FloatArray:
-    """Rotation matrix ``rot(n, theta)`` by Rodrigues's formula (eq. 3.26).
+    """Rotation matrices ``rot(n, theta)`` by Rodrigues's formula (eq. 3.26).
 
     ``R = I + sin(theta) N + (1 - cos(theta)) N^2`` with ``N = [n]x``.
 
     Parameters
     ----------
-    axis : array_like, shape (3,)
-        Unit rotation axis ``n`` (checked, not normalised).
-    angle : float
-        Rotation angle ``theta`` in radians, right-handed about ``n``.
+    axis : array_like, shape (3,) or (..., 3)
+        Unit rotation axes ``n`` (checked, not normalised).
+    angle : float or array_like, shape (...)
+        Rotation angles ``theta`` in radians, right-handed about ``n``.
     atol : float
         Tolerance on ``|n| = 1``.
 
     Returns
     -------
-    numpy.ndarray, shape (3, 3)
+    numpy.ndarray, shape (3, 3) or (..., 3, 3)
 
     Raises
     ------
     NormalError
-        If the axis is zero or not a unit vector.
+        If an axis is zero or not a unit vector.
+    NonFiniteError
+        For a NaN or infinite angle.
 
     Examples
     --------
     >>> import numpy as np
     >>> np.round(rotation_from_axis_angle([1, 0, 0], np.pi / 2) @ [0, 1, 0], 12)
     array([0., 0., 1.])
+    >>> rotation_from_axis_angle([0, 0, 1], [0.1, 0.2, 0.3]).shape
+    (3, 3, 3)
     """
-    n = as_unit_vector(axis, 3, name="axis", atol=atol)
-    theta = float(angle)
-    if not math.isfinite(theta):
-        raise ValidationError(f"Expected angle to be a finite number, got {angle!r}")
-    big_n = cross_matrix(n)
-    return np.eye(3) + math.sin(theta) * big_n + (1.0 - math.cos(theta)) * (big_n @ big_n)
+    if np.ndim(axis) == 1 and np.ndim(angle) == 0:
+        n = as_unit_vector(axis, 3, name="axis", atol=atol)
+        theta = as_real(angle, name="angle")
+        big_n = cross_matrix(n)
+        return np.eye(3) + math.sin(theta) * big_n + (1.0 - math.cos(theta)) * (big_n @ big_n)
+    ns = as_unit_vector_stack(axis, 3, name="axis", atol=atol)
+    theta_s = as_finite_array(angle, name="angle")[..., None, None]
+    big = cross_matrix(ns)
+    out: FloatArray = np.eye(3) + np.sin(theta_s) * big + (1.0 - np.cos(theta_s)) * (big @ big)
+    return out
 
 
 def axis_angle_from_rotation(
     rotation: ArrayLike, *, atol: float = GEOMETRY_ATOL
-) -> tuple[FloatArray, float]:
-    """Axis and angle of a rotation matrix, robust at ``theta = 0`` and ``theta = pi``.
+) -> tuple[FloatArray, float | FloatArray]:
+    """Axes and angles of rotation matrices, robust at ``theta = 0`` and ``theta = pi``.
 
     The conversion goes through the largest-component quaternion
     (:func:`quaternion_from_rotation`), then ``theta = 2 atan2(|v|, q0)``, which
@@ -196,18 +256,18 @@ def axis_angle_from_rotation(
 
     Parameters
     ----------
-    rotation : array_like, shape (3, 3)
-        A rotation matrix.
+    rotation : array_like, shape (3, 3) or (..., 3, 3)
+        Rotation matrices.
     atol : float
         Below this sine of the half angle the rotation is taken as the
         identity, and the axis ``(0, 0, 1)`` is returned with angle 0.
 
     Returns
     -------
-    axis : numpy.ndarray, shape (3,)
-        Unit axis.
-    angle : float
-        Angle in ``[0, pi]``.
+    axis : numpy.ndarray, shape (3,) or (..., 3)
+        Unit axes.
+    angle : float or numpy.ndarray of shape (...)
+        Angles in ``[0, pi]``.
 
     Examples
     --------
@@ -216,22 +276,11 @@ def axis_angle_from_rotation(
     >>> axis, round(angle, 12)
     (array([1., 0., 0.]), 3.14159265359)
     """
-    q = quaternion_from_rotation(rotation)
-    return _axis_angle_from_unit_quaternion(q, atol=atol)
+    return axis_angle_from_quaternion(quaternion_from_rotation(rotation), atol=atol)
 
 
-def _axis_angle_from_unit_quaternion(q: FloatArray, *, atol: float) -> tuple[FloatArray, float]:
-    v = q[1:]
-    s = float(np.linalg.norm(v))
-    if s <= atol:
-        return np.array([0.0, 0.0, 1.0]), 0.0
-    angle = 2.0 * math.atan2(s, abs(float(q[0])))
-    axis = v / s if q[0] >= 0.0 else -v / s
-    return axis, angle
-
-
-def rotation_angle(rotation: ArrayLike) -> float:
-    """The angle in ``[0, pi]`` of a rotation matrix.
+def rotation_angle(rotation: ArrayLike) -> float | FloatArray:
+    """The angles in ``[0, pi]`` of rotation matrices.
 
     Examples
     --------
@@ -243,265 +292,87 @@ def rotation_angle(rotation: ArrayLike) -> float:
 
 
 # ----------------------------------------------------------------------------
-# Quaternions
-# ----------------------------------------------------------------------------
-
-
-def _as_quaternion(q: ArrayLike, name: str = "q") -> FloatArray:
-    return as_vector(q, 4, name=name)
-
-
-def _as_unit_quaternion(q: ArrayLike, name: str = "q", atol: float = UNIT_ATOL) -> FloatArray:
-    return as_unit_vector(q, 4, name=name, atol=atol)
-
-
-def quaternion_multiply(p: ArrayLike, q: ArrayLike) -> FloatArray:
-    """Quaternion product ``p q`` (eq. 3.53-3.54, 3.60).
-
-    ``pq = (p0 q0 - p.q, p0 q + q0 p + p x q)`` in scalar-first order.
-
-    Examples
-    --------
-    >>> quaternion_multiply([0, 1, 0, 0], [0, 0, 1, 0])   # i j = k
-    array([0., 0., 0., 1.])
-    """
-    a = _as_quaternion(p, "p")
-    b = _as_quaternion(q, "q")
-    p0, pv = a[0], a[1:]
-    q0, qv = b[0], b[1:]
-    out = np.empty(4)
-    out[0] = p0 * q0 - pv @ qv
-    out[1:] = p0 * qv + q0 * pv + np.cross(pv, qv)
-    return out
-
-
-def quaternion_conjugate(q: ArrayLike) -> FloatArray:
-    """Quaternion conjugate ``q* = (q0, -q1, -q2, -q3)`` (eq. 3.55).
-
-    Examples
-    --------
-    >>> quaternion_conjugate([1, 2, 3, 4])
-    array([ 1., -2., -3., -4.])
-    """
-    a = _as_quaternion(q)
-    return np.array([a[0], -a[1], -a[2], -a[3]])
-
-
-def quaternion_inverse(q: ArrayLike) -> FloatArray:
-    """Quaternion inverse ``q* / |q|^2`` (eq. 3.63).
-
-    Raises
-    ------
-    ValidationError
-        For the zero quaternion, which has no inverse.
-
-    Examples
-    --------
-    >>> quaternion_inverse([0, 0, 2, 0])
-    array([ 0. , -0. , -0.5, -0. ])
-    """
-    a = _as_quaternion(q)
-    n2 = float(a @ a)
-    if n2 == 0.0:
-        raise ValidationError(
-            "Expected a non-zero quaternion, got (0, 0, 0, 0), which has no inverse"
-        )
-    return quaternion_conjugate(a) / n2
-
-
-def quaternion_from_axis_angle(
-    axis: ArrayLike, angle: float, *, atol: float = UNIT_ATOL
-) -> FloatArray:
-    """Unit quaternion ``cos(theta/2) + sin(theta/2) n`` (eq. 3.64).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> np.round(quaternion_from_axis_angle([0, 0, 1], np.pi), 12)
-    array([0., 0., 0., 1.])
-    """
-    n = as_unit_vector(axis, 3, name="axis", atol=atol)
-    if not math.isfinite(float(angle)):
-        raise ValidationError(f"Expected angle to be a finite number, got {angle!r}")
-    half = 0.5 * float(angle)
-    return np.concatenate(([math.cos(half)], math.sin(half) * n))
-
-
-def quaternion_rotate(q: ArrayLike, point: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
-    """Rotate a point by a unit quaternion: the vector part of ``q x q*`` (eq. 3.66-3.72).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> q = quaternion_from_axis_angle([0, 0, 1], np.pi / 2)
-    >>> np.round(quaternion_rotate(q, [1, 0, 0]), 12)
-    array([0., 1., 0.])
-    """
-    u = _as_unit_quaternion(q, atol=atol)
-    x = as_vector(point, 3, name="point")
-    q0, v = u[0], u[1:]
-    # Expanded product: x + 2 q0 (v x x) + 2 v x (v x x).
-    t = 2.0 * np.cross(v, x)
-    out: FloatArray = x + q0 * t + np.cross(v, t)
-    return out
-
-
-def rotation_from_quaternion(q: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
-    """Rotation matrix of a unit quaternion (eq. 3.88).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> np.round(rotation_from_quaternion([0, 1, 0, 0]), 12)
-    array([[ 1.,  0.,  0.],
-           [ 0., -1.,  0.],
-           [ 0.,  0., -1.]])
-    """
-    u = _as_unit_quaternion(q, atol=atol)
-    q0, q1, q2, q3 = u
-    return np.array(
-        [
-            [
-                q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3,
-                2 * (q1 * q2 - q0 * q3),
-                2 * (q1 * q3 + q0 * q2),
-            ],
-            [
-                2 * (q1 * q2 + q0 * q3),
-                q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3,
-                2 * (q2 * q3 - q0 * q1),
-            ],
-            [
-                2 * (q1 * q3 - q0 * q2),
-                2 * (q2 * q3 + q0 * q1),
-                q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
-            ],
-        ]
-    )
-
-
-def quaternion_from_rotation(rotation: ArrayLike, *, atol: float = ROTATION_ATOL) -> FloatArray:
-    """Unit quaternion of a rotation matrix by the largest-component method (eq. 3.89-3.98).
-
-    Each of ``4 q_i^2`` is a combination of diagonal entries; the largest is
-    computed from the diagonal and the other three from off-diagonal sums and
-    differences divided by it, so no division by a small number occurs.
-
-    Parameters
-    ----------
-    rotation : array_like, shape (3, 3)
-        A rotation matrix (checked with tolerance ``atol``).
-
-    Returns
-    -------
-    numpy.ndarray, shape (4,)
-        Scalar-first unit quaternion with ``q0 >= 0``.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> np.round(quaternion_from_rotation(np.diag([-1.0, -1.0, 1.0])), 12)
-    array([0., 0., 0., 1.])
-    """
-    r = as_rotation_matrix(rotation, atol=atol)
-    trace = r[0, 0] + r[1, 1] + r[2, 2]
-    # 4 q_i^2 for i = 0..3
-    sq = np.array(
-        [
-            1.0 + trace,
-            1.0 + r[0, 0] - r[1, 1] - r[2, 2],
-            1.0 - r[0, 0] + r[1, 1] - r[2, 2],
-            1.0 - r[0, 0] - r[1, 1] + r[2, 2],
-        ]
-    )
-    k = int(np.argmax(sq))
-    qk = 0.5 * math.sqrt(sq[k])
-    f = 0.25 / qk
-    if k == 0:
-        q = np.array(
-            [qk, (r[2, 1] - r[1, 2]) * f, (r[0, 2] - r[2, 0]) * f, (r[1, 0] - r[0, 1]) * f]
-        )
-    elif k == 1:
-        q = np.array(
-            [(r[2, 1] - r[1, 2]) * f, qk, (r[0, 1] + r[1, 0]) * f, (r[0, 2] + r[2, 0]) * f]
-        )
-    elif k == 2:
-        q = np.array(
-            [(r[0, 2] - r[2, 0]) * f, (r[0, 1] + r[1, 0]) * f, qk, (r[1, 2] + r[2, 1]) * f]
-        )
-    else:
-        q = np.array(
-            [(r[1, 0] - r[0, 1]) * f, (r[0, 2] + r[2, 0]) * f, (r[1, 2] + r[2, 1]) * f, qk]
-        )
-    if q[0] < 0.0:
-        q = -q
-    return q / float(np.linalg.norm(q))
-
-
-def quaternion_angle(q: ArrayLike, *, atol: float = UNIT_ATOL) -> float:
-    """Rotation angle in ``[0, pi]`` of a unit quaternion: ``2 atan2(|v|, |q0|)``.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> round(quaternion_angle(quaternion_from_axis_angle([1, 0, 0], 3.0)), 12)
-    3.0
-    """
-    u = _as_unit_quaternion(q, atol=atol)
-    return 2.0 * math.atan2(float(np.linalg.norm(u[1:])), abs(float(u[0])))
-
-
-def quaternion_distance(p: ArrayLike, q: ArrayLike, *, atol: float = UNIT_ATOL) -> float:
-    """The angle of the rotation taking ``p`` to ``q``: a metric on rotations in ``[0, pi]``.
-
-    It is the angle of ``p* q``; since ``q`` and ``-q`` are the same rotation
-    the result is the same for either sign (exercise 3.12).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> a = quaternion_from_axis_angle([0, 0, 1], 0.25)
-    >>> b = quaternion_from_axis_angle([0, 0, 1], -0.5)
-    >>> round(quaternion_distance(a, -b), 12)
-    0.75
-    """
-    a = _as_unit_quaternion(p, "p", atol=atol)
-    b = _as_unit_quaternion(q, "q", atol=atol)
-    # the product of two unit quaternions is unit to rounding: check it loosely
-    return quaternion_angle(quaternion_multiply(quaternion_conjugate(a), b), atol=1e3 * atol)
-
-
-# ----------------------------------------------------------------------------
 # ZYZ Euler angles
 # ----------------------------------------------------------------------------
 
 
-def rotation_from_euler_zyz(alpha: float, beta: float, gamma: float) -> FloatArray:
-    """Rotation matrix of ZYZ Euler angles: ``rot(z, alpha) rot(y, beta) rot(z, gamma)`` (eq. 3.36).
+def rotation_from_euler_zyz(
+    alpha: float | ArrayLike, beta: float | ArrayLike, gamma: float | ArrayLike
+) -> FloatArray:
+    """Rotation matrices of ZYZ Euler angles: ``rot(z, alpha) rot(y, beta) rot(z, gamma)``
+    (eq. 3.36); the three angles may be arrays, broadcast together.
 
     Examples
     --------
     >>> import numpy as np
     >>> np.round(rotation_from_euler_zyz(np.pi / 2, 0.0, 0.0) @ [1, 0, 0], 12)
     array([0., 1., 0.])
+    >>> rotation_from_euler_zyz([0.1, 0.2], 0.3, 0.4).shape
+    (2, 3, 3)
     """
-    a, b, g = as_vector([alpha, beta, gamma], 3, name="Euler angles")
-    ca, sa = math.cos(a), math.sin(a)
-    cb, sb = math.cos(b), math.sin(b)
-    cg, sg = math.cos(g), math.sin(g)
-    return np.array(
-        [
-            [ca * cb * cg - sa * sg, -ca * cb * sg - sa * cg, ca * sb],
-            [sa * cb * cg + ca * sg, -sa * cb * sg + ca * cg, sa * sb],
-            [-sb * cg, sb * sg, cb],
-        ]
+    if np.ndim(alpha) == 0 and np.ndim(beta) == 0 and np.ndim(gamma) == 0:
+        a, b, g = (
+            as_real(x, name=n) for x, n in ((alpha, "alpha"), (beta, "beta"), (gamma, "gamma"))
+        )
+        ca, sa = math.cos(a), math.sin(a)
+        cb, sb = math.cos(b), math.sin(b)
+        cg, sg = math.cos(g), math.sin(g)
+        return np.array(
+            [
+                [ca * cb * cg - sa * sg, -ca * cb * sg - sa * cg, ca * sb],
+                [sa * cb * cg + ca * sg, -sa * cb * sg + ca * cg, sa * sb],
+                [-sb * cg, sb * sg, cb],
+            ]
+        )
+    angles = np.broadcast_arrays(
+        as_finite_array(alpha, name="alpha"),
+        as_finite_array(beta, name="beta"),
+        as_finite_array(gamma, name="gamma"),
     )
+    ca, cb, cg = (np.cos(x) for x in angles)
+    sa, sb, sg = (np.sin(x) for x in angles)
+    out = np.empty((*angles[0].shape, 3, 3))
+    out[..., 0, 0] = ca * cb * cg - sa * sg
+    out[..., 0, 1] = -ca * cb * sg - sa * cg
+    out[..., 0, 2] = ca * sb
+    out[..., 1, 0] = sa * cb * cg + ca * sg
+    out[..., 1, 1] = -sa * cb * sg + ca * cg
+    out[..., 1, 2] = sa * sb
+    out[..., 2, 0] = -sb * cg
+    out[..., 2, 1] = sb * sg
+    out[..., 2, 2] = cb
+    return out
+
+
+def _euler_zyz_stack(r: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The single-item method of :func:`euler_zyz_from_rotation`, elementwise."""
+    a_s = np.arctan2(r[..., 1, 2] + 0.0, r[..., 0, 2] + 0.0)
+    g_s = np.arctan2(r[..., 2, 1] + 0.0, -r[..., 2, 0] + 0.0)
+    upper = r[..., 2, 2] >= 0.0
+    sigma = np.where(
+        upper, np.arctan2(r[..., 1, 0] - r[..., 0, 1], r[..., 1, 1] + r[..., 0, 0]), a_s + g_s
+    )
+    delta = np.where(
+        upper,
+        a_s - g_s,
+        np.arctan2(-(r[..., 1, 0] + r[..., 0, 1]) + 0.0, r[..., 1, 1] - r[..., 0, 0]),
+    )
+    alpha = 0.5 * (sigma + delta)
+    gamma = 0.5 * (sigma - delta)
+    beta = np.arctan2(
+        r[..., 0, 2] * np.cos(alpha) + r[..., 1, 2] * np.sin(alpha) + 0.0, r[..., 2, 2]
+    )
+    flip = beta < 0.0
+    beta = np.where(flip, -beta, beta)
+    alpha = np.where(flip, alpha + math.pi, alpha)
+    gamma = np.where(flip, gamma + math.pi, gamma)
+    return _wrap_array(alpha), beta, _wrap_array(gamma)
 
 
 def euler_zyz_from_rotation(
     rotation: ArrayLike, *, atol: float = ROTATION_ATOL
-) -> tuple[float, float, float]:
-    """ZYZ Euler angles of a rotation matrix, uniform at ``sin(beta) = 0`` (eq. 3.38-3.48).
+) -> tuple[float, float, float] | tuple[FloatArray, FloatArray, FloatArray]:
+    """ZYZ Euler angles of rotation matrices, uniform at ``sin(beta) = 0`` (eq. 3.38-3.48).
 
     Following Mason, the sum ``sigma = alpha + gamma`` and difference
     ``delta = alpha - gamma`` are found first, from
@@ -522,13 +393,13 @@ def euler_zyz_from_rotation(
 
     Parameters
     ----------
-    rotation : array_like, shape (3, 3)
+    rotation : array_like, shape (3, 3) or (..., 3, 3)
     atol : float
         Tolerance of the rotation-matrix check.
 
     Returns
     -------
-    (alpha, beta, gamma) : tuple of float
+    (alpha, beta, gamma) : tuple of float (of arrays of shape (...) for a stack)
         ``beta`` in ``[0, pi]``; ``alpha`` and ``gamma`` in ``(-pi, pi]``. At
         ``beta = 0`` only ``alpha + gamma`` is determined and ``gamma`` is set so
         that ``alpha = gamma``; at ``beta = pi`` only ``alpha - gamma`` is, with
@@ -544,6 +415,8 @@ def euler_zyz_from_rotation(
     >>> round(a, 12), round(b, 12), round(g, 12)
     (0.4, 0.0, 0.4)
     """
+    if np.ndim(rotation) > 2:
+        return _euler_zyz_stack(as_rotation_stack(rotation, atol=atol))
     r = as_rotation_matrix(rotation, atol=atol)
     # "+ 0.0" turns -0.0 into +0.0: atan2(0, -0) would be pi where the angle is undetermined
     a_s = math.atan2(r[1, 2] + 0.0, r[0, 2] + 0.0)  # alpha, scaled by sin(beta)
@@ -612,18 +485,7 @@ def random_rotations(n: int, *, rng: np.random.Generator | int | None = None) ->
     ((2, 3, 3), True)
     """
     q = random_quaternions(n, rng=rng)
-    q0, q1, q2, q3 = q.T
-    out = np.empty((q.shape[0], 3, 3))
-    out[:, 0, 0] = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3
-    out[:, 0, 1] = 2 * (q1 * q2 - q0 * q3)
-    out[:, 0, 2] = 2 * (q1 * q3 + q0 * q2)
-    out[:, 1, 0] = 2 * (q1 * q2 + q0 * q3)
-    out[:, 1, 1] = q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3
-    out[:, 1, 2] = 2 * (q2 * q3 - q0 * q1)
-    out[:, 2, 0] = 2 * (q1 * q3 - q0 * q2)
-    out[:, 2, 1] = 2 * (q2 * q3 + q0 * q1)
-    out[:, 2, 2] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
-    return out
+    return rotation_from_quaternion(q.reshape(-1, 4)) if q.size else np.empty((0, 3, 3))
 
 
 # ----------------------------------------------------------------------------
@@ -634,31 +496,44 @@ def random_rotations(n: int, *, rng: np.random.Generator | int | None = None) ->
 def transform(
     rotation: ArrayLike, translation: ArrayLike, *, atol: float = ROTATION_ATOL
 ) -> FloatArray:
-    """The 4x4 homogeneous transform ``[[R, d], [0, 1]]`` of ``x -> R x + d`` (eq. 3.102).
+    """The 4x4 homogeneous transforms ``[[R, d], [0, 1]]`` of ``x -> R x + d`` (eq. 3.102).
+
+    ``rotation`` ``(..., 3, 3)`` and ``translation`` ``(..., 3)`` broadcast.
 
     Examples
     --------
     >>> import numpy as np
     >>> transform(np.eye(3), [1, 2, 3])[:3, 3]
     array([1., 2., 3.])
+    >>> transform(np.eye(3), [[1, 2, 3], [4, 5, 6]]).shape
+    (2, 4, 4)
     """
-    r = as_rotation_matrix(rotation, atol=atol)
-    d = as_vector(translation, 3, name="translation")
-    t = np.eye(4)
-    t[:3, :3] = r
-    t[:3, 3] = d
-    return t
+    if np.ndim(rotation) == 2 and np.ndim(translation) == 1:
+        r = as_rotation_matrix(rotation, atol=atol)
+        d = as_vector(translation, 3, name="translation")
+        t = np.eye(4)
+        t[:3, :3] = r
+        t[:3, 3] = d
+        return t
+    rs = as_rotation_stack(rotation, atol=atol)
+    ds = as_vector_stack(translation, 3, name="translation")
+    shape = np.broadcast_shapes(rs.shape[:-2], ds.shape[:-1])
+    out = np.zeros((*shape, 4, 4))
+    out[..., :3, :3] = rs
+    out[..., :3, 3] = ds
+    out[..., 3, 3] = 1.0
+    return out
 
 
 def transform_parts(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> tuple[FloatArray, FloatArray]:
-    """Split a homogeneous transform into ``(R, d)``, checking its structure.
+    """Split homogeneous transforms into ``(R, d)``, checking their structure.
 
     Raises
     ------
     ShapeError
-        If ``t`` is not 4x4.
+        If ``t`` is not 4x4 (or a stack of them).
     ValidationError
-        If the last row is not ``(0, 0, 0, 1)`` or the block is not a rotation.
+        If a last row is not ``(0, 0, 0, 1)`` or a block is not a rotation.
 
     Examples
     --------
@@ -667,6 +542,20 @@ def transform_parts(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> tuple[Float
     >>> d
     array([0., 0., 0.])
     """
+    if np.ndim(t) > 2:
+        m = as_finite_array(t, name="transform")
+        if m.shape[-2:] != (4, 4):
+            raise ShapeError(
+                f"Expected transform as an array of shape (..., 4, 4), got an array of shape "
+                f"{m.shape}"
+            )
+        row = float(np.max(np.abs(m[..., 3, :] - [0.0, 0.0, 0.0, 1.0]))) if m.size else 0.0
+        if row > atol:
+            raise ValidationError(
+                f"Expected transforms with last row (0, 0, 0, 1), got a deviation of {row:.3g}"
+            )
+        r = as_rotation_stack(m[..., :3, :3], name="transform rotation block", atol=atol)
+        return r, m[..., :3, 3].copy()
     m = as_finite_array(t, name="transform", shape=(4, 4))
     if float(np.max(np.abs(m[3] - [0.0, 0.0, 0.0, 1.0]))) > atol:
         raise ValidationError(
@@ -677,8 +566,16 @@ def transform_parts(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> tuple[Float
     ].copy()
 
 
+def _assemble(r: FloatArray, d: FloatArray) -> FloatArray:
+    out = np.zeros((*np.broadcast_shapes(r.shape[:-2], d.shape[:-1]), 4, 4))
+    out[..., :3, :3] = r
+    out[..., :3, 3] = d
+    out[..., 3, 3] = 1.0
+    return out
+
+
 def invert_transform(t: ArrayLike) -> FloatArray:
-    """Inverse of a transform by its structure: ``[[R^T, -R^T d], [0, 1]]`` (eq. 3.108).
+    """Inverses of transforms by their structure: ``[[R^T, -R^T d], [0, 1]]`` (eq. 3.108).
 
     Examples
     --------
@@ -688,14 +585,17 @@ def invert_transform(t: ArrayLike) -> FloatArray:
     True
     """
     r, d = transform_parts(t)
-    out = np.eye(4)
-    out[:3, :3] = r.T
-    out[:3, 3] = -r.T @ d
-    return out
+    if r.ndim == 2:
+        out = np.eye(4)
+        out[:3, :3] = r.T
+        out[:3, 3] = -r.T @ d
+        return out
+    rt = np.swapaxes(r, -1, -2)
+    return _assemble(rt, -np.einsum("...ij,...j->...i", rt, d))
 
 
 def compose_transforms(t2: ArrayLike, t1: ArrayLike) -> FloatArray:
-    """Composition ``T2 T1`` (``T1`` first): ``[[R2 R1, R2 d1 + d2], [0, 1]]`` (eq. 3.109).
+    """Compositions ``T2 T1`` (``T1`` first): ``[[R2 R1, R2 d1 + d2], [0, 1]]`` (eq. 3.109).
 
     Examples
     --------
@@ -706,20 +606,35 @@ def compose_transforms(t2: ArrayLike, t1: ArrayLike) -> FloatArray:
     """
     r2, d2 = transform_parts(t2)
     r1, d1 = transform_parts(t1)
-    out = np.eye(4)
-    out[:3, :3] = r2 @ r1
-    out[:3, 3] = r2 @ d1 + d2
-    return out
+    if r1.ndim == 2 and r2.ndim == 2:
+        out = np.eye(4)
+        out[:3, :3] = r2 @ r1
+        out[:3, 3] = r2 @ d1 + d2
+        return out
+    return _assemble(r2 @ r1, np.einsum("...ij,...j->...i", r2, d1) + d2)
 
 
 def transform_point(t: ArrayLike, point: ArrayLike) -> FloatArray:
-    """Apply a homogeneous transform to a point (eq. 3.103).
+    """Apply homogeneous transforms to points (eq. 3.103): ``R p + d``.
+
+    One transform and a stack of points ``(..., 3)``, a stack of transforms and
+    one point, or stacks of both (broadcast).
 
     Examples
     --------
     >>> import numpy as np
     >>> transform_point(transform(np.eye(3), [1, 0, 0]), [0, 0, 1])
     array([1., 0., 1.])
+    >>> transform_point(transform(np.eye(3), [1, 0, 0]), [[0, 0, 1], [0, 0, 2]])
+    array([[1., 0., 1.],
+           [1., 0., 2.]])
     """
     r, d = transform_parts(t)
-    return r @ as_vector(point, 3, name="point") + d
+    p = as_vector_stack(point, 3, name="point")
+    if r.ndim == 2:
+        if p.ndim == 1:
+            return r @ p + d
+        out: FloatArray = p @ r.T + d
+        return out
+    stacked: FloatArray = np.einsum("...ij,...j->...i", r, p) + d
+    return stacked

@@ -404,7 +404,8 @@ def screw_from_displacement(t: ArrayLike, *, atol: float = GEOMETRY_ATOL) -> Scr
     (array([1., 0., 0.]), 3.14159265359, 3.0)
     """
     r, d = transform_parts(t)
-    n, theta = axis_angle_from_rotation(r, atol=atol)
+    n, angle = axis_angle_from_rotation(r, atol=atol)
+    theta = float(angle)
     if theta <= atol:
         dist = float(np.linalg.norm(d))
         if dist == 0.0:

@@ -286,7 +286,7 @@ def as_friction(value: float, *, name: str = "mu") -> float:
     return mu
 
 
-def as_real(value: float, *, name: str = "value") -> float:
+def as_real(value: float | ArrayLike, *, name: str = "value") -> float:
     """Return ``value`` as a finite float.
 
     Examples
@@ -300,12 +300,12 @@ def as_real(value: float, *, name: str = "value") -> float:
     """
     if value is None or isinstance(value, _NON_REAL):
         raise ShapeError(f"Expected {name} to be a real number, got {value!r}")
-    if isinstance(value, np.ndarray) and value.ndim != 0:
+    if np.ndim(value) != 0:
         raise ShapeError(
-            f"Expected {name} to be a real number, got an array of shape {value.shape}"
+            f"Expected {name} to be a real number, got an array of shape {np.shape(value)}"
         )
     try:
-        x = float(value)
+        x = float(np.asarray(value, dtype=np.float64))
     except (TypeError, ValueError):
         raise ShapeError(f"Expected {name} to be a real number, got {value!r}") from None
     if not math.isfinite(x):
@@ -429,13 +429,13 @@ def as_vector_stack(value: ArrayLike, n: int, *, name: str = "vector") -> FloatA
     >>> as_vector_stack([1, 2], 3, name="p")
     Traceback (most recent call last):
     ...
-    mechmanip.errors.ShapeError: Expected p as an array of shape (..., 3), got an array ...
+    mechmanip.errors.ShapeError: Expected p as a vector of shape (3,) or a stack of shape ...
     """
     array = _to_float_array(value, name)
     if array.ndim == 0 or array.shape[-1] != n:
         raise ShapeError(
-            f"Expected {name} as an array of shape {_pretty_stack((n,))}, "
-            f"got an array of shape {array.shape}"
+            f"Expected {name} as a vector of shape ({n},) or a stack of shape "
+            f"{_pretty_stack((n,))}, got an array of shape {array.shape}"
         )
     _check_finite(array, name)
     return array

@@ -288,7 +288,7 @@ def test_rodrigues_rejects_bad_axes_and_angles() -> None:
         rotation_from_axis_angle([np.nan, 0, 1], 1.0)
     with pytest.raises(ShapeError, match=r"Expected axis as a vector of shape \(3,\).*\(2,\)"):
         rotation_from_axis_angle([0, 1], 1.0)
-    with pytest.raises(ValidationError, match="Expected angle to be a finite number"):
+    with pytest.raises(ValidationError, match="Expected angle to be finite"):
         rotation_from_axis_angle([0, 0, 1], np.nan)
     with pytest.raises(ValidationError, match="finite"):
         rotation_from_axis_angle([0, 0, 1], np.inf)
@@ -572,7 +572,7 @@ def test_quaternion_functions_reject_bad_unit_quaternions() -> None:
 
 def test_quaternion_from_axis_angle_rejects_non_finite_angles() -> None:
     for bad in (np.nan, np.inf, -np.inf):
-        with pytest.raises(ValidationError, match="Expected angle to be a finite number"):
+        with pytest.raises(ValidationError, match="Expected angle to be finite"):
             quaternion_from_axis_angle([0, 0, 1], bad)
 
 
@@ -740,7 +740,7 @@ def test_euler_beta_pi_convention_alpha_equals_minus_gamma(delta: float) -> None
 
 
 def test_euler_rejects_bad_input() -> None:
-    with pytest.raises(NonFiniteError, match="Expected Euler angles to be finite"):
+    with pytest.raises(NonFiniteError, match="Expected alpha to be finite"):
         rotation_from_euler_zyz(np.nan, 0.0, 0.0)
     with pytest.raises(ValidationError, match=r"det R = -1"):
         euler_zyz_from_rotation(np.diag([-1.0, 1.0, 1.0]))
