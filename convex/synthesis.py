@@ -386,7 +386,7 @@ def polygon_boundary_contacts(
     >>> polygon_boundary_contacts([[0, 0], [0, 3], [4, 0]])
     Traceback (most recent call last):
     ...
-    mechmanip.errors.ValidationError: Expected the polygon vertices in counter-clockwise order ...
+    mechmanip.errors.ShapeError: Expected counter-clockwise polygon vertices
     """
     v = _polygon(vertices, atol=atol)
     if isinstance(per_edge, bool) or not isinstance(per_edge, (int, np.integer)) or per_edge < 1:
