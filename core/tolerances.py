@@ -176,6 +176,9 @@ SCALE_FLOOR: float = 1e-300
 #: Statics, cvxpy backend: certificate tolerance, relative to the data scale (conic
 #: solvers behind cvxpy are accurate to about 1e-8).
 CVXPY_ATOL: float = 1e-7
+#: Statics, cvxpy backend: Clarabel is asked for ``CVXPY_ATOL`` times this, then times its
+#: square when the answer does not re-check.
+CVXPY_ACCURACY_STEP: float = 0.01
 #: NNLS: relative tolerance of the KKT check of a non-negative least-squares solution.
 NNLS_KKT_RTOL: float = 1e-9
 #: NNLS: stopping tolerance of the bounded-variable least-squares fallback (BVLS).
@@ -186,26 +189,29 @@ SOCP_ATOL: float = 1e-10
 #: Synthesis: the smallest fraction of an edge by which a finger is moved off a vertex
 #: before closure_exists_on_polygon gives up.
 SYNTHESIS_MIN_INSET: float = 1e-6
-#: Quality: Wolfe's nearest-point iteration stops when no generator lies nearer the origin
-#: than the current point's supporting plane by more than this fraction of ``max|g|^2``.
-QUALITY_NEAREST_RTOL: float = 1e-15
+#: Quality: Wolfe's nearest-point iteration stops when no generator lies beyond the current
+#: point's supporting plane by more than this fraction of ``max|g| |y|`` (rounding of g . y).
+QUALITY_NEAREST_RTOL: float = 1e-14
 
 # --- lcp engine ------------------------------------------------------------------
-#: LCPs (lcp.complementarity): complementarity re-check of a solution, relative to
-#: ``max(1, |M|, |q|)`` and to ``max(1, |z|)``.
+#: LCPs (lcp.complementarity.all_lcp_solutions): tolerance of the basis enumeration,
+#: relative to ``max(1, |M|, |q|)`` and to ``max(1, |z|)``.
 LCP_ATOL: float = 1e-9
-#: Lemke's method: tableau entries at or below this are not pivots (absolute).
+#: LCPs (lemke, solve_lcp): the scale-free re-check of a solution,
+#: ``max_i |min(z_i / |z|, w_i / (|M| |z| + |q|)_i)|``, and of an infeasibility
+#: certificate (``M' y <= rtol |M|' y``, ``q . y < -rtol |q| . y``).
+LCP_RTOL: float = 1e-9
+#: Lemke's method: entries of the equilibrated tableau (data scaled to magnitude ~1 by
+#: powers of two) at or below this are not pivots, i.e. relative to the data's scale.
 LEMKE_PIVOT_ATOL: float = 1e-12
-#: Lemke's method: ratio-test values within this are ties, broken lexicographically.
+#: Lemke's method: ratio-test values within this (times ``max(1, |ratio|)``, in the
+#: equilibrated tableau) are ties, broken lexicographically.
 LEMKE_TIE_ATOL: float = 1e-12
-#: LCP as a QP (method="qp"): Clarabel's feasibility and gap tolerances.
+#: LCP as a QP (method="qp"): Clarabel's feasibility and gap tolerances (on the QP
+#: normalised to ``max|M| = max|q| = 1``).
 LCP_QP_SOLVER_ATOL: float = 1e-10
-#: LCP as a QP: the re-check accepts this many times ``atol`` (interior-point accuracy).
-LCP_QP_CHECK_FACTOR: float = 1e3
 #: LCP by CasADi/IPOPT (method="casadi-nlp"): IPOPT's convergence tolerance.
 LCP_NLP_SOLVER_ATOL: float = 1e-12
-#: LCP by CasADi (QP and NLP routes): the re-check accepts this many times ``atol``.
-LCP_NLP_CHECK_FACTOR: float = 1e4
 #: Time stepping (lcp.dynamics.Simulator): default activation distance (m); contacts with
 #: a smaller gap (plus the distance covered in the step) enter the step.
 STEP_ACTIVATION: float = 1e-3
@@ -226,6 +232,9 @@ STEP_LCP_RTOL: float = 1e-9
 #: Time stepping: the regularised fallback solves ``M + eps I`` with ``eps`` this
 #: fraction of the equilibrated ``M``'s largest entry.
 STEP_REGULARISATION_RTOL: float = 1e-10
+#: Time stepping: block principal pivoting steps that polish Lemke's near-solution of a
+#: step's LCP (each solves one basis exactly).
+STEP_POLISH_MAX_ITERATIONS: int = 20
 #: Time stepping, contacts between bodies (lcp.contact_detection): two candidate faces
 #: whose separations differ by at most this fraction of the pair's size are a tie (the
 #: previous step's face is kept); also the margin, as a fraction of a face's extent, by

@@ -9,6 +9,7 @@ from scipy.optimize import linprog
 from mechmanip import Status, ValidationError
 from mechmanip.lcp.complementarity import (
     all_lcp_solutions,
+    lcp_relative_residual,
     lcp_residual,
     lemke,
     solve_lcp,
@@ -27,6 +28,16 @@ def _check(r, m, q) -> None:
     assert r.holds
     assert lcp_residual(m, q, r.z) <= 1e-9 * max(1.0, np.abs(r.z).max())
     assert np.allclose(r.w, m @ r.z + q)
+    assert r.relative_residual == lcp_relative_residual(m, q, r.z) <= 1e-9
+
+
+def _check_certificate(r, m, q) -> None:
+    """An independent re-check of a Farkas vector: y >= 0, M'y <= 0, q.y < 0."""
+    y = r.infeasibility
+    assert r.status is Status.INFEASIBLE and y is not None and y.max() == 1.0
+    assert y.min() >= 0.0
+    assert np.all(m.T @ y <= 1e-9 * (np.abs(m).T @ y))
+    assert q @ y < -1e-9 * (np.abs(q) @ y)
 
 
 @pytest.mark.parametrize("compiled", [True, False])
@@ -60,8 +71,9 @@ def test_psd_lcps_solve_iff_feasible(rng) -> None:
                 qp.holds
                 and abs(qp.z @ m @ qp.z / 2 + q @ qp.z - (r.z @ m @ r.z / 2 + q @ r.z)) < 1e-6
             )
-        else:
-            assert r.status is Status.RAY_TERMINATION
+        else:  # PSD is copositive-plus: the ray's z-part is a certificate
+            assert r.status is Status.INFEASIBLE and not r.stats.attempts
+            _check_certificate(r, m, q)
             rays += 1
             assert not reference
     assert solved > 20 and rays > 20
@@ -85,13 +97,16 @@ def test_copositive_plus_and_degenerate_problems(rng) -> None:
         assert r.holds == _feasible(m, q), (m, q)
         if r.holds:
             _check(r, m, q)
+        else:
+            _check_certificate(r, m, q)
 
 
 def test_ray_termination_when_there_is_no_solution() -> None:
     m = -np.eye(2)
     q = np.array([1.0, -1.0])
     r = lemke(m, q)
-    assert r.status is Status.RAY_TERMINATION
+    assert r.status is Status.INFEASIBLE  # M = -I is not copositive, but y = e2 proves it
+    _check_certificate(r, m, q)
     assert all_lcp_solutions(m, q) == []
 
 
@@ -154,16 +169,18 @@ def test_results_follow_the_result_protocol() -> None:
     assert r.status is Status.SOLVED is Status.HOLDS and r.holds and r.decided
     assert r.stats.solver.startswith("lemke/") and r.stats.status == "solved"
     assert r.stats.iterations == 3 and r.stats.seconds >= 0.0
-    ray = lemke(-np.eye(2), [1.0, -1.0])
-    assert not ray.holds and not ray.decided and ray.stats.status == "ray termination"
+    none = lemke(-np.eye(2), [1.0, -1.0])
+    assert not none.holds and none.decided and none.stats.status.startswith("ray termination")
     limit = lemke(np.eye(6) + np.triu(np.ones((6, 6)), 1) * 2, -np.ones(6), max_iterations=1)
     assert limit.status is Status.LIMIT and limit.stats.iterations == 1
     qp = solve_lcp(m, q, method="qp")
     assert qp.holds and qp.stats.solver == "clarabel-qp" and qp.stats.status == "Solved"
     assert qp.stats.iterations > 0 and qp.stats.inaccurate is False
-    # an unbounded QP (M = 0, q < 0): the LCP has no solution, as Clarabel says it
+    # an unbounded QP (M = 0, q < 0): no solution; Lemke proves it, after Clarabel
     none = solve_lcp(np.zeros((1, 1)), [-1.0], method="qp")
-    assert none.status is Status.INFEASIBLE and none.stats.status == "DualInfeasible"
+    assert none.status is Status.INFEASIBLE and "DualInfeasible" in none.stats.status
+    assert none.stats.attempts == ("clarabel-qp", "lemke/numba")
+    _check_certificate(none, np.zeros((1, 1)), np.array([-1.0]))
 
 
 def test_old_names_warn() -> None:
