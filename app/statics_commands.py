@@ -128,9 +128,7 @@ def closure_command(args: argparse.Namespace) -> int:
     quality_failure = None  # the closure answers stand even when the quality solve fails
     if not args.no_quality:
         try:
-            quality = ferrari_canny(
-                contacts, norm=args.norm, edges=a.edges, torque_scale=a.torque_scale
-            )
+            quality = ferrari_canny(contacts, norm=args.norm, edges=a.edges)
         except SolverError as exc:
             quality_failure = f"solver failure: quality: {exc}"
     twist_names = "(vx, vy, omega)" if scene.dim == 2 else "(omega, v0)"

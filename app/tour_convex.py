@@ -204,7 +204,8 @@ def square_grasp_quality() -> TourResult:
     """
     from mechmanip.convex.quality import ferrari_canny
 
-    eps = ferrari_canny(square_fingers(), norm="L1").epsilon
+    # the book's value is about the square's centre with unit length scale (the half side)
+    eps = ferrari_canny(square_fingers(), norm="L1", length_scale=1.0).epsilon
     return TourResult(
         "grasp quality of the square's four fingers",
         "section 7.1 (Ferrari-Canny epsilon, L1), figure 5.8",

@@ -71,10 +71,13 @@ def pipe_clamp(distance: float, mu: float = 0.25) -> tuple[list[Contact], FloatA
     The pipe (diameter 2) lies along ``x``; the sliding element (length 2)
     touches the pipe's top at ``x = 0`` and its bottom at ``x = 2``. The applied
     force ``(-1, 0)`` acts on the face along the line ``y = distance``. The
-    clamp jams (equilibrium exists) iff ``distance >= 4`` for ``mu = 0.25``; in
-    general iff ``distance >= 1 / mu``: with both contact forces on the edges of
-    their friction cones the moment balance ``d F = 2 n + t1 - t2`` and
-    ``F = t1 + t2 <= 2 mu n`` give ``d >= 2 n / F = 1 / mu``.
+    clamp jams (equilibrium exists) iff ``distance >= 4`` for ``mu = 0.25``;
+    for ``mu <= 1`` iff ``distance >= 1 / mu``: with both contact forces on the
+    edges of their friction cones the moment balance ``d F = 2 n + t1 - t2``
+    and ``F = t1 + t2 <= 2 mu n`` give ``d >= 2 n / F = 1 / mu``. For
+    ``mu > 1`` it jams at every ``distance``: the line between the contacts
+    (at 45 degrees to the normals) is then inside both friction cones, so the
+    two contacts are in force closure and balance any load.
 
     Examples
     --------

@@ -26,10 +26,23 @@ distance ``-dist(0, P) < 0``, and it is 0 when the origin is on the boundary.
 ``P_inf`` always contains the origin (all forces zero), so its epsilon is 0,
 never negative, without closure.
 
-Moments are taken about a reference point ``origin`` (the coordinate origin by
-default; pass the centre of mass for a frame-independent measure) and divided
-by ``torque_scale``, a characteristic length that makes forces and moments
-commensurable.
+Moments are taken about a reference point (``origin``: the centre of mass when
+it is known, by default the contacts' centroid) and divided by a length scale
+(``length_scale``: by default the grasp's radius, the largest distance from
+the reference point to a contact, as GraspIt and Dex-Net use), so that forces
+and moments are commensurable. With these defaults ``epsilon`` is independent
+of the frame and of the units: translating, rotating (planar grasps,
+frictionless spatial ones) or scaling a grasp leaves it unchanged. Both are
+reported in the result (``reference``, ``length_scale``).
+
+The book's value ``1 / sqrt(5)`` for the square of figure 5.8 is about the
+square's centre with unit length scale (``length_scale=1``, the half side);
+with the default scale, the radius ``sqrt(2)``, the same square scores
+``1 / sqrt(6)``, at any size.
+
+Near the boundary (``|epsilon|`` within the tolerance of 0) the decision is
+taken by :func:`mechmanip.convex.closure.force_closure` with the same
+generators, so that ``epsilon > 0`` exactly when it reports closure.
 
 References
 ----------
@@ -46,17 +59,24 @@ the vertices of a tetrahedron whose facets are all at distance ``1 / sqrt(5)``:
 >>> from mechmanip.convex.quality import ferrari_canny
 >>> fingers = [Contact.frictionless([-1, -1], [0, 1]), Contact.frictionless([-1, -1], [1, 0]),
 ...            Contact.frictionless([1, 1], [0, -1]), Contact.frictionless([1, 1], [-1, 0])]
->>> round(ferrari_canny(fingers).epsilon * 5**0.5, 12)
+>>> round(ferrari_canny(fingers, length_scale=1.0).epsilon * 5**0.5, 12)
 1.0
->>> ferrari_canny(fingers, norm="Linf").epsilon
+>>> ferrari_canny(fingers, norm="Linf", length_scale=1.0).epsilon
 1.0
+
+With the default length scale (the radius ``sqrt(2)``) it is ``1 / sqrt(6)``:
+
+>>> r = ferrari_canny(fingers)
+>>> round(r.epsilon * 6**0.5, 12), r.reference.tolist(), round(r.length_scale**2, 12)
+(1.0, [0.0, 0.0], 2.0)
 """
 
 from __future__ import annotations
 
 import time
+import warnings
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -65,11 +85,16 @@ from scipy.spatial import ConvexHull, QhullError
 from mechmanip._deprecation import module_getattr
 from mechmanip._values import ArrayValue
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
-from mechmanip.convex.nnls import nnls_checked
+from mechmanip.convex.closure import force_closure
+from mechmanip.convex.nearest_point import nearest_point
 from mechmanip.convex.statics_results import warn_renamed
 from mechmanip.errors import CertificateError, SolverError, ValidationError
-from mechmanip.results import Decision, SolverStats, Status
-from mechmanip.tolerances import CERTIFICATE_ATOL, PYRAMID_EDGES, RANK_RTOL
+from mechmanip.results import NEGATIVE, POSITIVE, Decision, SolverStats, Status
+from mechmanip.tolerances import (
+    CERTIFICATE_ATOL,
+    PYRAMID_EDGES,
+    RANK_RTOL,
+)
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_positive, as_vector, frozen_copy
 
@@ -102,11 +127,14 @@ class FerrariCannyResult(ArrayValue, Decision):
         (lower-dimensional) set, so there is no closure and no
         full-dimensional hull (qhull is not used, or failed); ``epsilon`` is
         then ``-dist(0, P)`` (0 when the origin lies in the flat set).
+        ``INACCURATE``: force closure holds, but by less than rounding, so
+        that no positive ``epsilon`` could be measured (``epsilon = 0``).
     epsilon : float
         ``min_{|a|=1} h_P(a)``: the inscribed-ball radius when positive, the
         signed distance ``-dist(0, P)`` when negative (origin outside), 0 on
-        the boundary. It equals ``h_P(worst_direction)`` (computed exactly in
-        NumPy) and is optimal to within ``gap``.
+        the boundary. It is ``h_P(worst_direction)`` (computed exactly in
+        NumPy), or 0 when that is positive but closure fails, and the true
+        value lies in ``[epsilon - gap, epsilon]``.
     worst_direction : numpy.ndarray, shape (d,)
         Unit wrench direction ``a`` of the nearest facet (origin inside) or
         ``-y / |y|`` for the nearest point ``y`` of ``P`` (origin outside):
@@ -130,16 +158,25 @@ class FerrariCannyResult(ArrayValue, Decision):
         expansion, or the L1 hull reported for an L-infinity set without
         closure).
     wrenches : numpy.ndarray, shape (d, K)
-        The generator columns used (moments about ``origin``, divided by
-        ``torque_scale``).
+        The generator columns used (moments about ``reference``, divided by
+        ``length_scale``).
     owner : numpy.ndarray of int, shape (K,)
         Contact index of each column.
     rank : int
         Numerical rank of the generators.
+    reference : numpy.ndarray, shape (2,) or (3,)
+        The point the moments are taken about (``origin``, or the contacts'
+        centroid).
+    length_scale : float
+        The length dividing the moments (``length_scale``, or the largest
+        distance from ``reference`` to a contact; 1 if all contacts are at
+        the reference point).
     stats : SolverStats
         ``"qhull"`` (hulls) or ``"support-expansion"`` (L-infinity by support
         points), with the support-expansion steps as ``iterations`` (0 for
-        hull computations) and the wall time.
+        hull computations) and the wall time. Near the boundary ``attempts``
+        ends with the force-closure test that decided (``"force_closure:nnls"``,
+        ...).
 
     Examples
     --------
@@ -150,6 +187,8 @@ class FerrariCannyResult(ArrayValue, Decision):
     >>> r = ferrari_canny([Contact.frictionless([0, 0], [0, 1])])
     >>> r.status, r.epsilon, r.worst_direction
     (<Status.DEGENERATE: 'degenerate'>, -1.0, array([ 0., -1.,  0.]))
+    >>> r.reference.tolist(), r.length_scale
+    ([0.0, 0.0], 1.0)
     """
 
     status: Status
@@ -164,6 +203,8 @@ class FerrariCannyResult(ArrayValue, Decision):
     wrenches: FloatArray
     owner: IntArray
     rank: int
+    reference: FloatArray
+    length_scale: float
     stats: SolverStats
 
     @property
@@ -186,7 +227,12 @@ class FerrariCannyResult(ArrayValue, Decision):
 
 @dataclass(frozen=True, slots=True)
 class _Hull:
-    """Internal: one measured hull, before it is packed into a result."""
+    """Internal: one measured hull, before it is packed into a result.
+
+    ``inside`` is set for an L1 set whose nearest facet is within the
+    tolerance of the origin: the result if closure holds (``self`` is the
+    result if it does not).
+    """
 
     status: Status
     epsilon: float
@@ -196,6 +242,7 @@ class _Hull:
     normals: FloatArray
     offsets: FloatArray
     iterations: int = 0
+    inside: _Hull | None = None
 
 
 def _frozen_int(array: IntArray) -> IntArray:
@@ -210,41 +257,23 @@ def _generators_about(
     edges: int,
     inscribed: bool,
     origin: FloatArray,
-    torque_scale: float,
+    length_scale: float,
 ) -> tuple[FloatArray, IntArray]:
-    """Generator columns with moments about ``origin``, divided by ``torque_scale``."""
-    w, owner = wrench_matrix(items, edges=edges, inscribed=inscribed)
+    """Generator columns with moments about ``origin``, divided by ``length_scale``.
+
+    The moments are formed from the contact points relative to ``origin``
+    (not by shifting moments about the coordinate origin), so that no digits
+    are lost to a far-away frame.
+    """
+    local = [Contact(c.point - origin, c.normal, c.mu, c.model, c.torsion) for c in items]
+    w, owner = wrench_matrix(local, edges=edges, inscribed=inscribed)
     w = np.array(w, dtype=np.float64, copy=True)
-    if w.shape[0] == 3:
-        w[2] -= origin[0] * w[1] - origin[1] * w[0]
-        w[2] /= torque_scale
-    else:
-        w[3:] -= np.cross(origin, w[:3].T).T
-        w[3:] /= torque_scale
+    w[2 if w.shape[0] == 3 else slice(3, None)] /= length_scale
     return w, owner
 
 
 def _unit(v: FloatArray) -> FloatArray:
     return v / float(np.linalg.norm(v))
-
-
-def _min_norm_point(g: FloatArray) -> FloatArray:
-    """The point of ``conv(rows of g)`` nearest the origin, by one NNLS solve.
-
-    ``min_{x >= 0} |G^T x|^2 + (1 . x - 1)^2`` has the solution ``x = s z``
-    with ``z`` the simplex weights of the nearest point and ``s = 1 / (1 +
-    |G^T z|^2)``: for fixed ``z`` the best ``s`` gives ``q / (1 + q)``,
-    increasing in ``q = |G^T z|^2``.
-    """
-    k, d = g.shape
-    a = np.vstack((g.T, np.ones((1, k))))
-    b = np.zeros(d + 1)
-    b[-1] = 1.0
-    x = nnls_checked(a, b)
-    total = float(x.sum())
-    if not total > 0.0:
-        raise SolverError("minimum-norm point: the NNLS solution is zero")
-    return np.asarray(g.T @ (x / total), dtype=np.float64)
 
 
 def _facets(hull: Any) -> tuple[FloatArray, FloatArray]:
@@ -269,33 +298,29 @@ def _flat_or_outside(
     g: FloatArray,
     *,
     tol: float,
+    rtol: float,
     status: Status,
     fallback: FloatArray,
     points: FloatArray,
     normals: FloatArray,
     offsets: FloatArray,
 ) -> _Hull:
-    """Origin not interior: ``epsilon = -dist(0, conv g)``, certified by the nearest point."""
-    y = _min_norm_point(g)
+    """Origin not interior: ``epsilon = -dist(0, conv g)``, certified by the nearest point.
+
+    Any point ``y`` of the set and any unit ``a`` bound ``-|y| <= epsilon <=
+    h(a)``; the better of ``a = -y / |y|`` and ``fallback`` (a facet normal or
+    the normal of the flat set) is kept. The origin being not interior,
+    ``epsilon <= 0`` too; within ``tol`` of the set it is reported as 0. The
+    interval's width is the reported ``gap`` (no exception: near the
+    boundary the direction ``-y / |y|`` of a tiny ``y`` is inexact).
+    """
+    y = nearest_point(g, rtol=rtol)
     dist = float(np.linalg.norm(y))
-    if dist > tol:
-        a = -y / dist
-        eps = float(np.max(g @ a))
-        gap = eps + dist  # -|y| <= epsilon <= h(a)
-        if not -tol <= gap <= tol:
-            raise CertificateError(
-                "epsilon: the nearest-point certificate failed "
-                f"(h(a) = {eps:.3g}, |y| = {dist:.3g})"
-            )
-        return _Hull(status, eps, a, max(gap, 0.0), points, normals, offsets)
-    a = _unit(fallback)
-    height = float(np.max(g @ a))
-    if abs(height) > tol:
-        raise CertificateError(
-            f"epsilon: the origin is in the hull, but h(a) = {height:.3g} along the "
-            "reported boundary direction"
-        )
-    return _Hull(status, 0.0, a, abs(height), points, normals, offsets)
+    directions = [_unit(fallback)] if dist == 0.0 else [-y / dist, _unit(fallback)]
+    heights = [float(np.max(g @ a)) for a in directions]
+    best = int(np.argmin(heights))
+    eps = 0.0 if dist <= tol else min(heights[best], 0.0)
+    return _Hull(status, eps, directions[best], eps + dist, points, normals, offsets)
 
 
 def _l1_hull(g: FloatArray, *, tol: float, rtol: float) -> tuple[_Hull, int]:
@@ -309,14 +334,14 @@ def _l1_hull(g: FloatArray, *, tol: float, rtol: float) -> tuple[_Hull, int]:
     empty_n, empty_b = np.zeros((0, d)), np.zeros(0)
     if affine < d:
         return _flat_or_outside(
-            g, tol=tol, status=Status.DEGENERATE, fallback=avt[-1],
+            g, tol=tol, rtol=rtol, status=Status.DEGENERATE, fallback=avt[-1],
             points=g, normals=empty_n, offsets=empty_b,
         ), rank  # fmt: skip
     try:
         hull = _qhull(g)
     except QhullError:
         return _flat_or_outside(
-            g, tol=tol, status=Status.DEGENERATE, fallback=avt[-1],
+            g, tol=tol, rtol=rtol, status=Status.DEGENERATE, fallback=avt[-1],
             points=g, normals=empty_n, offsets=empty_b,
         ), rank  # fmt: skip
     normals, offsets = _facets(hull)
@@ -332,10 +357,25 @@ def _l1_hull(g: FloatArray, *, tol: float, rtol: float) -> tuple[_Hull, int]:
         return _Hull(
             Status.HOLDS, eps, a, max(gap, 0.0), vertices, normals, offsets
         ), rank  # fmt: skip
-    return _flat_or_outside(
-        g, tol=tol, status=Status.FAILS, fallback=normals[i],
+    outside = _flat_or_outside(
+        g, tol=tol, rtol=rtol, status=Status.FAILS, fallback=normals[i],
         points=vertices, normals=normals, offsets=offsets,
-    ), rank  # fmt: skip
+    )  # fmt: skip
+    if offsets[i] < -tol:
+        return outside, rank
+    # within tol of the boundary: measure the inside answer too; the caller decides
+    directions = [normals[i]]
+    exact = _facet_normal(g[np.asarray(hull.simplices)[i]], normals[i], rtol)
+    if exact is not None:
+        directions.append(exact)
+    heights = [float(np.max(g @ a)) for a in directions]
+    best = int(np.argmin(heights))
+    lower = max(float(offsets[i]), 0.0)
+    inside = _Hull(
+        Status.HOLDS, heights[best], directions[best], max(heights[best] - lower, 0.0),
+        vertices, normals, offsets,
+    )  # fmt: skip
+    return replace(outside, inside=inside), rank
 
 
 def _violation(points: FloatArray, normals: FloatArray, offsets: FloatArray) -> float:
@@ -513,11 +553,12 @@ def ferrari_canny(
     norm: str = "L1",
     edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
-    torque_scale: float = 1.0,
+    length_scale: float | None = None,
     origin: ArrayLike | None = None,
     method: str = "support",
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
+    torque_scale: float | None = None,
 ) -> FerrariCannyResult:
     """The Ferrari-Canny epsilon quality of a grasp (largest origin-centred ball in the wrench set).
 
@@ -534,7 +575,9 @@ def ferrari_canny(
 
     ``epsilon > 0`` if and only if the contacts are in force closure with the
     same generators (:func:`mechmanip.convex.closure.force_closure` with
-    ``friction="pyramid"``).
+    ``friction="pyramid"``): when the nearest facet is within ``atol`` of the
+    origin, that test decides (recorded in ``stats.attempts``), so the two
+    agree up to the boundary; no exception is raised there.
 
     Parameters
     ----------
@@ -546,14 +589,18 @@ def ferrari_canny(
         Friction-pyramid edges per spatial Coulomb contact.
     inscribed : bool
         Inscribed (conservative) or circumscribed pyramids.
-    torque_scale : float
-        Characteristic length ``> 0`` dividing the moment components.
+    length_scale : float, optional
+        Characteristic length ``> 0`` dividing the moment components
+        (default: the grasp's radius, the largest distance from the reference
+        point to a contact, or 1 if that is 0). Pass ``1.0`` for moments in
+        the units of the data (the book's convention).
     origin : array_like, shape (2,) or (3,), optional
-        Reference point of the moments (default: the coordinate origin).
-        Moving the grasp rigidly together with ``origin`` leaves ``epsilon``
-        unchanged (exactly for planar grasps and frictionless spatial ones;
-        spatial pyramids are oriented by the frame, see
-        :func:`mechmanip.contact.tangent_basis`).
+        Reference point of the moments: the centre of mass when known
+        (default: the contacts' centroid). Moving the grasp rigidly together
+        with ``origin`` leaves ``epsilon`` unchanged (exactly for planar
+        grasps and frictionless spatial ones; spatial pyramids are oriented by
+        the frame, see :func:`mechmanip.contact.tangent_basis`); so does
+        scaling it with the default ``length_scale``.
     method : {"support", "hull"}
         L-infinity only. ``"support"`` (default) grows an inner polytope from
         support points of ``P`` until its nearest facet is a facet of ``P``;
@@ -570,6 +617,9 @@ def ferrari_canny(
     rtol : float
         Relative singular-value threshold for the rank and for flat sets
         (default :data:`mechmanip.tolerances.RANK_RTOL`).
+    torque_scale : float, optional
+        Deprecated spelling of ``length_scale`` (one release, with a
+        ``DeprecationWarning``).
 
     Returns
     -------
@@ -579,7 +629,7 @@ def ferrari_canny(
     ------
     ValidationError
         Empty or mixed contact lists, unknown ``norm`` or ``method``,
-        ``torque_scale <= 0``, a malformed ``origin``.
+        ``length_scale <= 0``, a malformed ``origin``.
     CertificateError, SolverError
         If qhull's hull or the nearest point fails its NumPy re-check.
 
@@ -609,6 +659,14 @@ def ferrari_canny(
     >>> linf = ferrari_canny(grasp, norm="Linf")
     >>> l1.holds, round(l1.epsilon, 6), round(linf.epsilon, 6)
     (True, 0.333333, 0.57735)
+    >>> l1.reference.tolist(), l1.length_scale
+    ([0.0, 0.0], 1.0)
+
+    Scaled by 1000 and moved far away, the grasp scores the same:
+
+    >>> far = [Contact(1000 * c.point + 1e6, c.normal, mu=0.5) for c in grasp]
+    >>> abs(ferrari_canny(far).epsilon - l1.epsilon) < 1e-12
+    True
 
     Without friction the wrenches are collinear and the measure is 0:
 
@@ -622,21 +680,56 @@ def ferrari_canny(
         raise ValidationError(f"Expected norm to be 'L1' or 'Linf', got {norm!r}")
     if method not in _METHODS:
         raise ValidationError(f"Expected method to be 'support' or 'hull', got {method!r}")
-    scale_length = as_positive(torque_scale, name="torque_scale")
+    if torque_scale is not None:
+        warnings.warn(
+            "ferrari_canny(torque_scale=...) is now length_scale=...; the old name goes in "
+            "the next release",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        if length_scale is not None:
+            raise ValidationError("Expected length_scale or torque_scale, not both")
+        length_scale = torque_scale
     atol = as_positive(atol, name="atol")
     rtol = as_positive(rtol, name="rtol")
     dim = items[0].dim
-    ref = np.zeros(dim) if origin is None else as_vector(origin, dim, name="origin")
+    points = np.array([c.point for c in items])
+    ref = points.mean(axis=0) if origin is None else as_vector(origin, dim, name="origin")
+    if length_scale is None:
+        radius = float(np.max(np.linalg.norm(points - ref, axis=1)))
+        scale_length = radius if radius > 0.0 else 1.0
+    else:
+        scale_length = as_positive(length_scale, name="length_scale")
     w, owner = _generators_about(
-        items, edges=edges, inscribed=inscribed, origin=ref, torque_scale=scale_length
+        items, edges=edges, inscribed=inscribed, origin=ref, length_scale=scale_length
     )
     g = np.ascontiguousarray(w.T)
     tol = atol * float(np.max(np.linalg.norm(g, axis=1)))
     l1, rank = _l1_hull(g, tol=tol, rtol=rtol)
+    attempts: tuple[str, ...] = ()
+    near = l1.inside
+    if near is not None:
+        holds, note = _closure_decides(
+            items, edges=edges, inscribed=inscribed, atol=atol, rtol=rtol
+        )
+        attempts = ("qhull", note)
+        if holds is None:  # the closure test gave no answer: the sign of the nearest facet
+            holds = float(np.min(near.offsets)) > 0.0
+        if holds:
+            l1 = (
+                near if near.epsilon > 0.0 else replace(near, status=Status.INACCURATE, epsilon=0.0)
+            )
     result, exact, solver = l1, True, "qhull"
     if norm == "Linf":
         blocks = [g[owner == i] for i in range(len(items))]
-        if l1.status is not Status.HOLDS:
+        if l1.status is Status.HOLDS and near is not None:
+            # closure by less than the tolerance: h_inf along the L1 direction bounds epsilon
+            # above, the L1 set's lower bound (P_1 is inside P_inf) below
+            height = float(_linf_support(blocks, l1.direction[None, :])[0][0])
+            lower = l1.epsilon - l1.gap
+            result = replace(l1, epsilon=height, gap=max(height - lower, 0.0))
+            exact = False
+        elif l1.status is not Status.HOLDS:
             # the origin is in P_inf and on its boundary: h(a) = 0 along the L1 direction
             height = float(_linf_support(blocks, l1.direction[None, :])[0][0])
             result = _Hull(l1.status, 0.0, l1.direction, height, l1.points, l1.normals, l1.offsets)
@@ -659,5 +752,26 @@ def ferrari_canny(
         frozen_copy(w),
         _frozen_int(owner),
         rank,
-        SolverStats(solver, "ok", result.iterations, time.perf_counter() - start),
+        frozen_copy(ref + 0.0),
+        scale_length,
+        SolverStats(solver, "ok", result.iterations, time.perf_counter() - start, attempts),
     )
+
+
+def _closure_decides(
+    items: list[Contact], *, edges: int, inscribed: bool, atol: float, rtol: float
+) -> tuple[bool | None, str]:
+    """Force closure of the same generators, for a set whose boundary is within ``atol``.
+
+    Returns the decision (``None`` if the test answered neither yes nor no, or
+    raised) and a note for ``stats.attempts``.
+    """
+    try:
+        closure = force_closure(
+            items, friction="pyramid", edges=edges, inscribed=inscribed, atol=atol, rtol=rtol
+        )
+    except (CertificateError, SolverError) as exc:
+        return None, f"force_closure:{type(exc).__name__}"
+    if closure.status in POSITIVE or closure.status in NEGATIVE:
+        return closure.holds, f"force_closure:{closure.stats.solver}"
+    return None, f"force_closure:{closure.status.value}"

@@ -10,7 +10,12 @@ coefficient ``mu >= 0`` and a model:
     a hard finger: any force in the cone ``|f_t| <= mu f_n`` (section 6.1);
 ``soft_finger``
     a Coulomb point contact that also resists torsion about the normal up to
-    ``torsion * f_n`` (spatial only; ``torsion`` is a length).
+    ``torsion * f_n`` (spatial only; ``torsion`` is a length). The two models
+    couple friction and torsion differently: the pyramid
+    (:meth:`Contact.wrench_generators`) linearly, ``|f_t|_P / mu + |tau| /
+    torsion <= f_n`` (``|.|_P`` the pyramid's gauge), the exact cone
+    (:meth:`Contact.friction_cone`) elliptically, ``sqrt(|f_t|^2 / mu^2 +
+    tau^2 / torsion^2) <= f_n``.
 
 A contact is planar when its point has 2 coordinates and spatial when it has 3.
 Planar wrenches are ``(fx, fy, n)``, spatial wrenches ``(f, n0)``.

@@ -134,9 +134,12 @@ def test_pinwheel_escape_is_a_clockwise_rotation(capsys: pytest.CaptureFixture[s
     np.testing.assert_allclose(data["form_closure"]["escape_twist"], [0, 0, -1], atol=1e-9)
 
 
-def test_square_quality_is_one_over_root_five(capsys: pytest.CaptureFixture[str]) -> None:
+def test_square_quality_about_the_centroid_over_the_radius(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    # the book's 1/sqrt(5) is with unit length scale; the default scale is the radius sqrt(2)
     data = run_json(capsys, "closure", EXAMPLES / "square_fingers.toml")
-    assert data["quality"]["epsilon"] == pytest.approx(1 / math.sqrt(5), rel=1e-9)
+    assert data["quality"]["epsilon"] == pytest.approx(1 / math.sqrt(6), rel=1e-9)
     np.testing.assert_allclose(data["form_closure"]["multipliers_per_contact"], [0.25] * 4)
     linf = run_json(capsys, "closure", EXAMPLES / "square_fingers.toml", "--norm", "Linf")
     assert linf["quality"]["epsilon"] == pytest.approx(1.0)

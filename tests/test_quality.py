@@ -99,8 +99,9 @@ def _rotation(rng: np.random.Generator) -> np.ndarray:
 
 def test_square_l1_epsilon_is_distance_to_tetrahedron_facets() -> None:
     # facets of conv{(0,1,-1), (1,0,1), (0,-1,-1), (-1,0,1)}: normals (+-2,0,-1)/sqrt5 and
-    # (0,+-2,1)/sqrt5, all at distance 1/sqrt5 (e.g. (2,0,-1).(0,1,-1)/sqrt5 = 1/sqrt5)
-    r = ferrari_canny(SQUARE)
+    # (0,+-2,1)/sqrt5, all at distance 1/sqrt5 (e.g. (2,0,-1).(0,1,-1)/sqrt5 = 1/sqrt5);
+    # the book's value is about the square's centre (the centroid) with unit length scale
+    r = ferrari_canny(SQUARE, length_scale=1.0)
     assert r.status is Status.CLOSURE and r.holds and r.exact_hull
     assert r.epsilon == pytest.approx(1 / np.sqrt(5), abs=1e-12)
     np.testing.assert_allclose(r.facet_offsets, np.full(4, 1 / np.sqrt(5)), atol=1e-12)
@@ -112,11 +113,24 @@ def test_square_l1_epsilon_is_distance_to_tetrahedron_facets() -> None:
 
 
 @pytest.mark.parametrize("s", [0.5, 2.0, 3.0])
-def test_square_torque_scale_matches_hand_formula(s: float) -> None:
+def test_square_length_scale_matches_hand_formula(s: float) -> None:
     # moments divided by s: facet (2, 0, -s) . (0, 1, -1/s) = 1, so epsilon = 1 / sqrt(4 + s^2)
-    assert ferrari_canny(SQUARE, torque_scale=s).epsilon == pytest.approx(
-        1 / np.sqrt(4 + s * s), abs=1e-12
-    )
+    r = ferrari_canny(SQUARE, length_scale=s)
+    assert r.epsilon == pytest.approx(1 / np.sqrt(4 + s * s), abs=1e-12)
+    assert r.length_scale == s and r.reference.tolist() == [0.0, 0.0]
+
+
+def test_square_default_scale_is_the_radius_at_every_size() -> None:
+    # radius sqrt(2) about the centroid: epsilon = 1 / sqrt(4 + 2); the issue's square scaled
+    # by 10 scored 0.499 (moments about the origin, scale 1) instead of the unscaled 0.447
+    for k in (1e-12, 1e-3, 1.0, 10.0, 1e3, 1e12):
+        big = [F(k * np.asarray(c.point), c.normal) for c in SQUARE]
+        # L-inf: h(+-e1) = h(+-e2) = 1 still bound the zonotope, the other facets are farther
+        for norm, value in (("L1", 1 / np.sqrt(6)), ("Linf", 1.0)):
+            r = ferrari_canny(big, norm=norm)
+            assert r.epsilon == pytest.approx(value, rel=1e-9), (k, norm)
+            assert r.length_scale == pytest.approx(k * np.sqrt(2), rel=1e-15)
+    assert ferrari_canny(SQUARE, length_scale=1.0, norm="Linf").epsilon == pytest.approx(1.0)
 
 
 @pytest.mark.parametrize("method", ["support", "hull"])
@@ -124,7 +138,7 @@ def test_square_linf_epsilon_is_zonotope_facet_distance(method: str) -> None:
     # P_inf = sum of segments [0, w_k], a zonotope; its facet normals are w_i x w_j.
     # (0,1,-1) x (0,-1,-1) = (-2,0,0): h(+-e1) = 1; (1,0,1) x (-1,0,1) ~ e2: h = 1;
     # the other four pairs give normals like (1,-1,-1)/sqrt3 with h = 2/sqrt3 > 1.
-    r = ferrari_canny(SQUARE, norm="Linf", method=method)
+    r = ferrari_canny(SQUARE, norm="Linf", method=method, length_scale=1.0)
     assert r.holds and r.norm == "Linf"
     assert r.epsilon == pytest.approx(1.0, abs=1e-12)
     axes = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]])
@@ -159,7 +173,9 @@ def test_pinwheel_is_outside_with_reference_distance() -> None:
     assert not force_closure(pin).holds
     assert r.epsilon < 0 and not r.holds
     assert r.epsilon == pytest.approx(-_distance_to_hull(_rows(r)), abs=1e-6)
-    assert r.epsilon == pytest.approx(-1.0, abs=1e-12)  # all wrenches have n = 1, f sums to 0
+    # all moments are 1 (divided by the radius sqrt 2) and the forces sum to 0
+    assert r.epsilon == pytest.approx(-(0.5**0.5), abs=1e-12)
+    assert ferrari_canny(pin, length_scale=1.0).epsilon == pytest.approx(-1.0, abs=1e-12)
     assert ferrari_canny(pin, norm="Linf").epsilon == 0.0
 
 
@@ -263,8 +279,8 @@ def test_linf_contains_l1(rng: np.random.Generator) -> None:
 def test_duplicating_contacts_separates_the_norms() -> None:
     # L1: the union of generators is unchanged; L-inf: the Minkowski sum doubles
     doubled = SQUARE + SQUARE
-    assert ferrari_canny(doubled).epsilon == pytest.approx(1 / np.sqrt(5), abs=1e-12)
-    assert ferrari_canny(doubled, norm="Linf").epsilon == pytest.approx(2.0, abs=1e-9)
+    assert ferrari_canny(doubled, length_scale=1).epsilon == pytest.approx(0.2**0.5, abs=1e-12)
+    assert ferrari_canny(doubled, norm="Linf", length_scale=1).epsilon == pytest.approx(2.0)
 
 
 # ----------------------------------------------------------------------------
@@ -320,13 +336,14 @@ def test_scaling_is_normalised_away(rng: np.random.Generator) -> None:
     base = {norm: ferrari_canny(grasp, norm=norm).epsilon for norm in ("L1", "Linf")}
     # normals given with any length are normalised: generators have unit normal force
     scaled = [Contact.from_direction(c.point, 7.5 * c.normal, mu=c.mu) for c in grasp]
-    # scaling the geometry by s and the torque scale by s changes nothing
+    # scaling the geometry by s and the length scale by s changes nothing
     big = [Contact(4.0 * c.point, c.normal, mu=c.mu) for c in grasp]
     for norm in ("L1", "Linf"):
         assert ferrari_canny(scaled, norm=norm).epsilon == pytest.approx(base[norm], abs=1e-12)
-        assert ferrari_canny(big, norm=norm, torque_scale=4.0).epsilon == pytest.approx(
-            base[norm], abs=1e-10
-        )
+        one = ferrari_canny(grasp, norm=norm, length_scale=1.0, origin=[0, 0]).epsilon
+        assert ferrari_canny(
+            big, norm=norm, length_scale=4.0, origin=[0, 0]
+        ).epsilon == pytest.approx(one, abs=1e-10)
     normal_parts = [float(np.asarray(ferrari_canny([c]).wrenches)[:2, 0] @ c.normal) for c in grasp]
     np.testing.assert_allclose(normal_parts, 1.0, atol=1e-12)
 
@@ -360,9 +377,13 @@ def test_invalid_arguments_raise_validation_errors() -> None:
         ferrari_canny(SQUARE, norm="L2")
     with pytest.raises(ValidationError, match="method"):
         ferrari_canny(SQUARE, norm="Linf", method="qhull")
-    for bad in (0.0, -1.0):
-        with pytest.raises(ValidationError, match="torque_scale"):
-            ferrari_canny(SQUARE, torque_scale=bad)
+    for bad in (0.0, -1.0, float("nan")):
+        with pytest.raises(ValidationError, match="length_scale"):
+            ferrari_canny(SQUARE, length_scale=bad)
+    with pytest.warns(DeprecationWarning, match="length_scale"):
+        assert ferrari_canny(SQUARE, torque_scale=1.0).epsilon == pytest.approx(0.2**0.5)
+    with pytest.warns(DeprecationWarning), pytest.raises(ValidationError, match="not both"):
+        ferrari_canny(SQUARE, torque_scale=1.0, length_scale=2.0)
     with pytest.raises(ShapeError, match="origin"):
         ferrari_canny(SQUARE, origin=[0.0, 0.0, 0.0])
     with pytest.raises(ValidationError, match="at least one contact"):
@@ -384,3 +405,133 @@ def test_quality_results_follow_the_protocol_and_old_names_warn() -> None:
         assert r.iterations == r.stats.iterations
     with pytest.warns(DeprecationWarning, match="seconds"):
         assert r.seconds == r.stats.seconds
+
+
+# ----------------------------------------------------------------------------
+# reference point and length scale; the boundary
+# ----------------------------------------------------------------------------
+
+
+def _reference_l1(grasp: list[Contact]) -> float:
+    """Independent L1 epsilon: moments about the centroid over the radius, scipy's hull."""
+    pts = np.array([c.point for c in grasp])
+    centre = pts.mean(axis=0)
+    radius = float(np.max(np.linalg.norm(pts - centre, axis=1)))
+    rows = []
+    for c in grasp:
+        t = np.array([-c.normal[1], c.normal[0]])
+        for f in (c.normal - c.mu * t, c.normal + c.mu * t) if c.mu > 0 else (c.normal,):
+            r = c.point - centre
+            rows.append([f[0], f[1], (r[0] * f[1] - r[1] * f[0]) / radius])
+    hull = ConvexHull(np.array(rows))
+    return float(np.min(-hull.equations[:, -1]))
+
+
+def test_triangle_scores_the_same_with_the_frame_at_a_corner_or_at_the_centroid() -> None:
+    from mechmanip.convex.examples import triangle_grasp
+
+    corner = triangle_grasp(0.5)  # the frame's origin is the vertex (0, 0)
+    centroid = np.array([5.0, 3.0]) / 3.0
+    centred = [Contact(c.point - centroid, c.normal, mu=c.mu) for c in corner]
+    for norm in ("L1", "Linf"):
+        a, b = ferrari_canny(corner, norm=norm), ferrari_canny(centred, norm=norm)
+        assert a.epsilon > 0.0
+        assert b.epsilon == pytest.approx(a.epsilon, rel=1e-12)
+        np.testing.assert_allclose(a.reference - b.reference, centroid, atol=1e-12)
+    assert ferrari_canny(corner).epsilon == pytest.approx(_reference_l1(corner), abs=1e-12)
+
+
+def test_translated_rotated_scaled_grasps_keep_epsilon(rng: np.random.Generator) -> None:
+    checked = 0
+    for _ in range(25):
+        grasp = _closure_grasp(rng, _planar_grasp, int(rng.integers(3, 6)))
+        base = {norm: ferrari_canny(grasp, norm=norm).epsilon for norm in ("L1", "Linf")}
+        assert base["L1"] == pytest.approx(_reference_l1(grasp), rel=1e-9)
+        # (a grasp of size 1e-3 at 1e3 has lost 1e-10 of its own coordinates: not tested)
+        for shift, k in ((1e6, 1.0), (0.0, 1e-12), (0.0, 1e12), (10.0, 1e-3), (-1e6, 1e3)):
+            th = rng.uniform(0, 2 * np.pi)
+            rot = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+            offset = shift * rng.uniform(-1, 1, 2)
+            moved = [Contact(k * rot @ c.point + offset, rot @ c.normal, mu=c.mu) for c in grasp]
+            for norm in ("L1", "Linf"):
+                r = ferrari_canny(moved, norm=norm)
+                assert r.epsilon == pytest.approx(base[norm], rel=1e-9), (shift, k, norm)
+                assert r.length_scale == pytest.approx(k * ferrari_canny(grasp).length_scale)
+                checked += 1
+    assert checked == 250
+    # spatial, frictionless (no frame-oriented pyramid): translated 1e6, rotated, scaled
+    for _ in range(4):
+        grasp = [F(c.point, c.normal) for c in _spatial_grasp(rng, 9, mu=0.0)]
+        if not force_closure(grasp).holds:
+            continue
+        base_eps = ferrari_canny(grasp).epsilon
+        rot = _rotation(rng)
+        for shift, k in ((1e6, 1.0), (0.0, 1e-12), (0.0, 1e12)):
+            moved = [F(k * rot @ c.point + shift, rot @ c.normal) for c in grasp]
+            assert ferrari_canny(moved).epsilon == pytest.approx(base_eps, rel=1e-9)
+
+
+def test_reference_point_may_be_the_centre_of_mass() -> None:
+    # a square about its centroid equals the same square about the (given) centre of mass
+    r = ferrari_canny(SQUARE, origin=[0.0, 0.0])
+    assert r.epsilon == ferrari_canny(SQUARE).epsilon
+    off = ferrari_canny(SQUARE, origin=[0.5, 0.0])
+    assert off.reference.tolist() == [0.5, 0.0] and off.epsilon != r.epsilon
+    # the radius from (0.5, 0) to (-1, -1)
+    assert off.length_scale == pytest.approx(np.hypot(1.5, 1.0))
+
+
+@pytest.mark.parametrize("rel", [1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13])
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_beam_in_chasm_answers_at_the_boundary_consistently_with_force_closure(
+    rel: float, side: float
+) -> None:
+    from mechmanip.convex.examples import beam_in_chasm
+
+    grasp = beam_in_chasm(np.tan(0.2) * (1 + side * rel))
+    try:
+        closure: bool | None = force_closure(grasp).holds
+    except Exception:  # force closure's own boundary answers are not this module's
+        closure = None
+    for norm in ("L1", "Linf"):
+        r = ferrari_canny(grasp, norm=norm)  # never raises
+        assert (r.epsilon > 0.0) == r.holds
+        if closure is not None:
+            assert r.holds == closure
+        if not r.holds:
+            assert r.epsilon <= 0.0 and (norm == "L1" or r.epsilon == 0.0)
+        # the stated certificate: the true value is in [epsilon - gap, epsilon]
+        assert r.gap <= 1e-9 * max(1.0, abs(r.epsilon))
+    if side < 0 and rel >= 1e-8:  # outside: the signed distance is linear in the margin
+        eps = ferrari_canny(grasp).epsilon
+        assert eps == pytest.approx(-0.19866933 * rel, rel=1e-6)
+
+
+def test_bisected_grasps_answer_and_agree_with_force_closure(rng: np.random.Generator) -> None:
+    # scale the friction of closure grasps down to the boundary by bisection
+    for _ in range(6):
+        grasp = _closure_grasp(rng, _planar_grasp, 3)
+        lo, hi = 0.0, 1.0  # scale factor of every mu: closure at hi, not at lo
+
+        def at(k: float, g: list[Contact] = grasp) -> list[Contact]:
+            return [Contact(c.point, c.normal, mu=k * c.mu) for c in g]
+
+        if force_closure(at(0.0)).holds:
+            continue
+        while hi - lo > 1e-12 * hi:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (lo, mid) if force_closure(at(mid)).holds else (mid, hi)
+        for k in (lo, hi, lo * (1 - 1e-12), hi * (1 + 1e-12)):
+            closure = force_closure(at(k)).holds
+            for norm in ("L1", "Linf"):
+                r = ferrari_canny(at(k), norm=norm)
+                assert r.holds == closure == (r.epsilon > 0.0)
+
+
+def test_pipe_clamp_with_mu_above_one_is_in_force_closure() -> None:
+    from mechmanip.convex.examples import pipe_clamp
+
+    for mu, closed in ((0.9, False), (1.0, False), (1.1, True), (3.0, True)):
+        contacts, _ = pipe_clamp(0.0, mu)
+        assert force_closure(contacts).holds is closed
+        assert (ferrari_canny(contacts).epsilon > 0) is closed
