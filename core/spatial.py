@@ -3,7 +3,11 @@
 This module gathers :mod:`mechmanip.rotation` (Mason 2001, section 3.1-3.2:
 rotation matrices, quaternions, ZYZ Euler angles, homogeneous transforms) and
 :mod:`mechmanip.screws` (section 3.2-3.3: Plücker lines, screws, twists,
-wrenches, Chasles and Poinsot, contact screws and first-order constraint).
+wrenches, Chasles and Poinsot, contact screws and first-order constraint), and
+:mod:`mechmanip.se3` (exponential coordinates, adjoints, interpolation,
+projection onto SO(3) and SE(3)). Every conversion, product and transform
+takes one item or a stack (``(..., 3, 3)``, ``(..., 4, 4)``, ``(..., 4)``,
+``(..., 6)``) and checks the whole array once.
 Planar twists and wrenches are in :mod:`mechmanip.planar`
 (``mechmanip.spatial.PlanarTwist`` and ``PlanarWrench`` are deprecated aliases).
 
@@ -20,6 +24,7 @@ from __future__ import annotations
 
 from mechmanip._deprecation import module_getattr
 from mechmanip.rotation import (
+    axis_angle_from_quaternion,
     axis_angle_from_rotation,
     compose_transforms,
     cross_matrix,
@@ -40,6 +45,7 @@ from mechmanip.rotation import (
     rotation_from_axis_angle,
     rotation_from_euler_zyz,
     rotation_from_quaternion,
+    slerp,
     transform,
     transform_parts,
     transform_point,
@@ -68,6 +74,21 @@ from mechmanip.screws import (
     screw_pitch,
     twist_is_feasible,
 )
+from mechmanip.se3 import (
+    ad,
+    adjoint,
+    project_to_se3,
+    project_to_so3,
+    rotation_from_rotation_vector,
+    rotation_vector_from_rotation,
+    screw_interpolation,
+    transform_from_twist,
+    transform_twists,
+    transform_wrenches,
+    twist_from_transform,
+    twist_hat,
+    twist_vee,
+)
 
 __all__ = [
     "Line",
@@ -76,6 +97,9 @@ __all__ = [
     "ScrewMotion",
     "Twist",
     "Wrench",
+    "ad",
+    "adjoint",
+    "axis_angle_from_quaternion",
     "axis_angle_from_rotation",
     "classify_reciprocity",
     "compose_transforms",
@@ -90,6 +114,8 @@ __all__ = [
     "line_through",
     "lines_intersect",
     "poinsot_reduction",
+    "project_to_se3",
+    "project_to_so3",
     "quaternion_angle",
     "quaternion_conjugate",
     "quaternion_distance",
@@ -106,14 +132,24 @@ __all__ = [
     "rotation_from_axis_angle",
     "rotation_from_euler_zyz",
     "rotation_from_quaternion",
+    "rotation_from_rotation_vector",
+    "rotation_vector_from_rotation",
     "screw_axis",
     "screw_from_displacement",
     "screw_from_line",
+    "screw_interpolation",
     "screw_pitch",
+    "slerp",
     "transform",
+    "transform_from_twist",
     "transform_parts",
     "transform_point",
+    "transform_twists",
+    "transform_wrenches",
+    "twist_from_transform",
+    "twist_hat",
     "twist_is_feasible",
+    "twist_vee",
     "uncross_matrix",
 ]
 
