@@ -185,6 +185,8 @@ CERTIFICATE_NAMES: dict[str, str] = {
     "separating_vector": "a vector y with y . g >= 0 on every generator and y . x < 0 "
     "(a point outside a cone, in spaces that are not twist/wrench spaces)",
     "z": "an LCP solution, with w = M z + q",
+    "infeasibility": "a Farkas vector y >= 0 with M' y <= 0 and q . y < 0: the LCP (M, q) "
+    "has no feasible point, hence no solution",
     "impulse": "a contact impulse inside its cone (impact)",
     "path": "a sequence of configurations re-checked against the obstacles (plans)",
 }
