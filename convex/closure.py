@@ -48,16 +48,24 @@ import numpy as np
 from mechmanip._deprecation import module_getattr
 from mechmanip.contact import Contact, stacked_wrench_matrix, validate_contacts
 from mechmanip.convex.cones import full_space_test
-from mechmanip.convex.statics_results import ClosureResult, cone_blocks, scale_moments
+from mechmanip.convex.statics_results import (
+    ClosureResult,
+    StaticsFrame,
+    caller_escape,
+    check_balance,
+    cone_blocks,
+    cone_escape_to_caller,
+    statics_frame,
+)
 from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.results import SolverStats, Status
 from mechmanip.screws import power_covector
 from mechmanip.tolerances import (
     CERTIFICATE_ATOL,
-    INTERIOR_POINT_ATOL,
     PYRAMID_EDGES,
     RANK_RTOL,
     SCALE_FLOOR,
+    STATICS_CONE_ATOL,
     UNIT_ATOL,
 )
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
@@ -92,20 +100,22 @@ def _pyramid_closure(
     *,
     edges: int,
     inscribed: bool,
-    torque_scale: float,
+    frame: StaticsFrame,
     atol: float,
     rtol: float,
     start: float,
 ) -> ClosureResult:
     as_edge_count(edges)
     w, owner = stacked_wrench_matrix(contacts, int(edges), bool(inscribed))
-    if torque_scale != 1.0:
-        w = scale_moments(w, torque_scale)
-    test = full_space_test(w.T, atol=atol, rtol=rtol, start=start)
+    wn = frame.normalise(w, owner, contacts)
+    test = full_space_test(wn.T, atol=atol, rtol=rtol, start=start)
     w.setflags(write=False)  # freshly built here: freeze in place instead of copying
-    escape = test.separating_vector
-    if escape is not None and escape.shape[0] == 6:
-        escape = frozen_copy(power_covector(escape))
+    k_cols = max(1.0, float(w.shape[1]))
+    escape = None
+    if test.separating_vector is not None:
+        escape = caller_escape(frame, test.separating_vector, w, wn, 10.0 * atol * k_cols)
+    if test.multipliers is not None:
+        check_balance(w, test.multipliers, 10.0 * atol * k_cols, "closure")
     return ClosureResult(
         test.status,
         test.margin,
@@ -115,6 +125,8 @@ def _pyramid_closure(
         escape,
         test.rank,
         test.stats,  # timed from ``start``: the whole decision
+        frame.point,
+        frame.length,
     )
 
 
@@ -143,28 +155,18 @@ def _check_cone_closure(
     return k, float(depth)
 
 
-def _check_cone_escape(blocks: list[FloatArray], t: FloatArray, atol: float) -> FloatArray:
-    t = t / float(np.linalg.norm(t))
-    for i, b in enumerate(blocks):
-        u = b.T @ t
-        gap = float(u[0] - np.linalg.norm(u[1:])) if u.size > 1 else float(u[0])
-        if gap < -atol * max(1.0, float(np.abs(b).max())):
-            raise CertificateError(
-                f"exact-cone closure: escape twist check failed at contact {i} (gap {gap:.3g})"
-            )
-    return t
-
-
 def _clarabel_cone_closure(
-    contacts: list[Contact], *, torque_scale: float, atol: float, rtol: float, start: float
+    contacts: list[Contact], *, frame: StaticsFrame, atol: float, rtol: float, start: float
 ) -> ClosureResult:
     from mechmanip.convex.socp import project_onto_cone_sum
 
-    blocks = cone_blocks(contacts, torque_scale)
-    b_all = np.hstack(blocks)
+    cblocks = cone_blocks(contacts)
+    b_all = np.hstack(cblocks)
     d, _ = b_all.shape
-    owner = np.concatenate([np.full(b.shape[1], i, dtype=np.int64) for i, b in enumerate(blocks)])
-    sv = np.linalg.svd(b_all, compute_uv=False)
+    owner = np.concatenate([np.full(b.shape[1], i, dtype=np.int64) for i, b in enumerate(cblocks)])
+    nb_all = frame.normalise(b_all, owner, contacts)
+    blocks = [nb_all[:, owner == i] for i in range(len(cblocks))]
+    sv = np.linalg.svd(nb_all, compute_uv=False)
     rank = int(np.sum(sv > rtol * float(sv[0])))
 
     def result(
@@ -178,23 +180,26 @@ def _clarabel_cone_closure(
         multipliers = None if k is None else frozen_copy(k)
         return ClosureResult(
             status, margin, frozen_copy(b_all), owner, multipliers, twist, rank,
-            _elapsed(stats, start),
+            _elapsed(stats, start), frame.point, frame.length,
         )  # fmt: skip
 
     if rank < d:
-        _, _, vt = np.linalg.svd(b_all.T)
-        t = _check_cone_escape(blocks, vt[-1] if vt.shape[0] == d else np.eye(d)[0], atol)
+        _, _, vt = np.linalg.svd(nb_all.T)
+        u = vt[-1] if vt.shape[0] == d else np.eye(d)[0]
         # a null twist has zero power against every contact: t and -t both escape
+        t = cone_escape_to_caller(frame, u, cblocks, blocks, max(atol, rtol), "exact-cone closure")
         return result(Status.FAILS, -1.0, None, t, SolverStats("closed-form", "rank-deficient"))
     axes = np.column_stack([b[:, 0] for b in blocks]).sum(axis=1)
     proj = project_onto_cone_sum(blocks, -axes)
-    scale = max(float(np.abs(b_all).max()), SCALE_FLOOR)
-    # an answer Clarabel flags as inaccurate is re-checked exactly as a clean one: a
-    # failed check raises CertificateError, never returns an answer
+    scale = max(float(np.abs(nb_all).max()), SCALE_FLOOR)
+    # an answer Clarabel flags as inaccurate is re-checked exactly as a clean one
     if proj.distance <= atol * scale * len(blocks):
-        k, depth = _check_cone_closure(blocks, np.array(proj.forces), atol)
+        k, depth = _check_cone_closure(blocks, np.array(proj.forces), 10.0 * atol * len(blocks))
+        check_balance(b_all, k, 10.0 * atol * len(blocks), "exact-cone closure")
         return result(Status.HOLDS, depth, k, None, proj.stats)
-    t = _check_cone_escape(blocks, np.array(proj.separating), atol)
+    t = cone_escape_to_caller(
+        frame, np.array(proj.separating), cblocks, blocks, atol, "exact-cone closure"
+    )
     margin = -proj.distance / max(float(np.linalg.norm(axes)), SCALE_FLOOR)
     return result(Status.FAILS, margin, None, t, proj.stats)
 
@@ -205,10 +210,12 @@ def force_closure(
     friction: str = "pyramid",
     edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
-    torque_scale: float = 1.0,
+    origin: ArrayLike | None = None,
+    length_scale: float | None = None,
+    torque_scale: float | None = None,
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
-    cone_atol: float = INTERIOR_POINT_ATOL,
+    cone_atol: float = STATICS_CONE_ATOL,
     backend: str = "direct",
 ) -> ClosureResult:
     """Decide force closure of planar or spatial contacts (def. 7.1), with a certificate.
@@ -225,14 +232,24 @@ def force_closure(
         :data:`mechmanip.tolerances.PYRAMID_EDGES`).
     inscribed : bool
         Inscribed (conservative) or circumscribed pyramids.
-    torque_scale : float
-        Characteristic length dividing the moment components (changes the
-        margin, never the decision).
+    origin : array_like, optional
+        The reference point wrenches are formed about to decide (e.g. the
+        body's centre of mass); default the contacts' centroid. The decision
+        does not depend on it, nor on where the coordinate origin is: the
+        problem is solved about this point with moments divided by
+        ``length_scale``, so its tolerances are relative to the grasp's own
+        force and length scales. Certificates are in the caller's frame.
+    length_scale : float, optional
+        The length dividing moments (default: the largest distance from the
+        reference point to a contact). It changes the margin, never the decision.
+    torque_scale : float, optional
+        The former name of ``length_scale`` (still accepted).
     atol, rtol : float
-        Certificate tolerance (relative to the data scale) and rank tolerance.
+        Certificate tolerance (relative to the normalised data, whose
+        generators have unit normal force) and rank tolerance.
     cone_atol : float
-        Tolerance of the exact-cone (Clarabel) certificates, relative to the
-        data scale (:data:`mechmanip.tolerances.INTERIOR_POINT_ATOL`).
+        Tolerance of the exact-cone (Clarabel) answers, relative to the
+        normalised data (:data:`mechmanip.tolerances.STATICS_CONE_ATOL`).
     backend : {"direct", "cvxpy"}
         ``"direct"`` (NNLS, Clarabel called directly) or the cvxpy model of
         :func:`mechmanip.convex.modeling.closure_problem` (slower; same decisions
@@ -252,55 +269,63 @@ def force_closure(
     Examples
     --------
     Two frictional fingers squeezing a disc along a diameter: with
-    ``mu = 0.5`` the grasp is in force closure in the plane.
+    ``mu = 0.5`` the grasp is in force closure in the plane, wherever it is:
 
     >>> from mechmanip import Contact
     >>> grasp = [Contact([1, 0], [-1, 0], mu=0.5), Contact([-1, 0], [1, 0], mu=0.5)]
-    >>> force_closure(grasp).holds
+    >>> r = force_closure(grasp)
+    >>> r.holds, r.reference, r.length_scale
+    (True, array([0., 0.]), 1.0)
+    >>> far = [Contact(c.point + 1e6, c.normal, mu=0.5) for c in grasp]
+    >>> force_closure(far).holds
     True
-    >>> force_closure([Contact([1, 0], [-1, 0]), Contact([-1, 0], [1, 0])]).holds
-    False
+    >>> no = force_closure([Contact([1, 0], [-1, 0]), Contact([-1, 0], [1, 0])])
+    >>> no.holds, no.escape_twist      # turning about the centroid
+    (False, array([0., 0., 1.]))
     """
     start = time.perf_counter()
     items = validate_contacts(contacts)
-    scale = as_positive(torque_scale, name="torque_scale")
+    frame = statics_frame(items, origin=origin, length_scale=_length(length_scale, torque_scale))
     if backend == "cvxpy":
         from mechmanip.convex.modeling import solve_closure_cvxpy
 
         return solve_closure_cvxpy(
-            items, friction=friction, edges=edges, inscribed=inscribed, torque_scale=scale
-        )
+            items, friction=friction, edges=edges, inscribed=inscribed, origin=frame.point,
+            length_scale=frame.length,
+        )  # fmt: skip
     if backend != "direct":
         raise ValidationError(f"Expected backend to be 'direct' or 'cvxpy', got {backend!r}")
     if friction == "pyramid":
         return _pyramid_closure(
-            items, edges=edges, inscribed=inscribed, torque_scale=scale, atol=atol, rtol=rtol,
+            items, edges=edges, inscribed=inscribed, frame=frame, atol=atol, rtol=rtol,
             start=start,
         )  # fmt: skip
     if friction == "cone":
         if items[0].dim == 2:
             # planar friction cones have two edges: the pyramid is the exact cone
             return _pyramid_closure(
-                items, edges=4, inscribed=True, torque_scale=scale, atol=atol, rtol=rtol,
-                start=start,
-            )  # fmt: skip
-        return _clarabel_cone_closure(
-            items, torque_scale=scale, atol=cone_atol, rtol=rtol, start=start
-        )
+                items, edges=4, inscribed=True, frame=frame, atol=atol, rtol=rtol, start=start
+            )
+        return _clarabel_cone_closure(items, frame=frame, atol=cone_atol, rtol=rtol, start=start)
     raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
 
 
 def form_closure(
     contacts: Sequence[Contact],
     *,
-    torque_scale: float = 1.0,
+    origin: ArrayLike | None = None,
+    length_scale: float | None = None,
+    torque_scale: float | None = None,
     atol: float = CERTIFICATE_ATOL,
     rtol: float = RANK_RTOL,
 ) -> ClosureResult:
     """First-order form closure (def. 7.3): force closure of the contact normals alone.
 
     Friction coefficients are ignored. In the plane at least 4 contacts are
-    needed, in space at least 7 (theorem 5.6).
+    needed, in space at least 7 (theorem 5.6). ``origin``, ``length_scale``
+    (alias ``torque_scale``), ``atol`` and ``rtol`` are those of
+    :func:`force_closure`: the decision is formed about the contacts' centroid
+    (or ``origin``) and does not depend on the caller's frame.
 
     Examples
     --------
@@ -311,10 +336,19 @@ def form_closure(
     """
     start = time.perf_counter()
     items = [Contact.frictionless(c.point, c.normal) for c in validate_contacts(contacts)]
-    scale = as_positive(torque_scale, name="torque_scale")
+    frame = statics_frame(items, origin=origin, length_scale=_length(length_scale, torque_scale))
     return _pyramid_closure(
-        items, edges=4, inscribed=True, torque_scale=scale, atol=atol, rtol=rtol, start=start
+        items, edges=4, inscribed=True, frame=frame, atol=atol, rtol=rtol, start=start
     )
+
+
+def _length(length_scale: float | None, torque_scale: float | None) -> float | None:
+    """The one length scale of ``length_scale=`` and its former name ``torque_scale=``."""
+    if torque_scale is None:
+        return length_scale
+    if length_scale is not None and length_scale != torque_scale:
+        raise ValidationError("Expected one of length_scale and torque_scale, got both")
+    return as_positive(torque_scale, name="torque_scale")
 
 
 # ----------------------------------------------------------------------------

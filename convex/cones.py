@@ -69,7 +69,7 @@ __all__ = [
 
 # HiGHS's default feasibility tolerances (1e-7) are looser than the certificate checks;
 # near-degenerate cones (two nearly parallel generators) need the LPs solved tighter.
-_HIGHS_TIGHT = {
+HIGHS_TIGHT = {
     "primal_feasibility_tolerance": HIGHS_FEASIBILITY_ATOL,
     "dual_feasibility_tolerance": HIGHS_FEASIBILITY_ATOL,
 }
@@ -280,9 +280,7 @@ def _contains_lp(g: FloatArray, target: FloatArray, tol: float, start: float) ->
     """Membership by LP (HiGHS) when NNLS gives no checkable answer: the separation LP
     ``min y . v : G y >= 0, |y|_inf <= 1`` has optimum 0 exactly when ``v`` is in the cone."""
     k, d = g.shape
-    sep = solve_lp(
-        target, a_ub=-g, b_ub=np.zeros(k), bounds=[(-1.0, 1.0)] * d, options=_HIGHS_TIGHT
-    )
+    sep = solve_lp(target, a_ub=-g, b_ub=np.zeros(k), bounds=[(-1.0, 1.0)] * d, options=HIGHS_TIGHT)
     if sep.status is not Status.OPTIMAL or sep.x is None:
         raise SolverError(
             f"cone membership: HiGHS failed on the separation LP ({sep.stats.status})"
@@ -297,7 +295,7 @@ def _contains_lp(g: FloatArray, target: FloatArray, tol: float, start: float) ->
     cost = np.concatenate([np.zeros(k), np.ones(2 * d)])
     fit = solve_lp(
         cost, a_eq=np.hstack([g.T, np.eye(d), -np.eye(d)]), b_eq=target, bounds=(0.0, None),
-        options=_HIGHS_TIGHT,
+        options=HIGHS_TIGHT,
     )  # fmt: skip
     if fit.status is not Status.OPTIMAL or fit.x is None:
         raise SolverError(f"cone membership: HiGHS failed on the fitting LP ({fit.stats.status})")
@@ -469,6 +467,7 @@ def _full_space_lp(g: FloatArray, *, tol: float, rtol: float, start: float) -> F
         a_ub=np.hstack([-g, np.ones((k, 1))]),
         b_ub=np.zeros(k),
         bounds=[(-1.0, 1.0)] * d + [(None, None)],
+        options=HIGHS_TIGHT,
     )
     if primal.status is not Status.OPTIMAL or primal.x is None:
         raise SolverError(f"full-space test: HiGHS failed on the escape LP ({primal.stats.status})")
@@ -487,13 +486,49 @@ def _full_space_lp(g: FloatArray, *, tol: float, rtol: float, start: float) -> F
         a_eq=np.vstack([np.hstack([g.T, np.zeros((d, 1))]), np.hstack([np.ones(k), [0.0]])]),
         b_eq=np.concatenate([np.zeros(d), [1.0]]),
         bounds=[(0.0, None)] * k + [(None, None)],
+        options=HIGHS_TIGHT,
     )
-    if dual.status is not Status.OPTIMAL or dual.x is None or rank < d:
-        raise CertificateError("full-space test: no solver produced a certificate that checks")
-    multipliers = np.asarray(dual.x[:k], dtype=np.float64)
-    e = g.T @ multipliers
-    if not float(multipliers.min()) > 0.0 or math.sqrt(float(e @ e)) > 10.0 * tol:
-        raise CertificateError("full-space test: the LP multipliers failed their check")
+    multipliers = None if dual.x is None else np.asarray(dual.x[:k], dtype=np.float64)
+    if (
+        dual.status is not Status.OPTIMAL
+        or multipliers is None
+        or rank < d
+        or not float(multipliers.min()) > 0.0
+        or float(np.linalg.norm(g.T @ multipliers)) > 10.0 * tol
+    ):
+        # on the boundary itself: neither LP's optimum is a certificate; an escape of
+        # positive total power, G t >= s with sum(G t) = 1, is (s >= -tol |t|)
+        return _boundary_escape(g, tol=tol, rank=rank, start=start)
     margin = float(multipliers.min()) * k
     stats = _lp_stats(dual, start, attempts)
     return FullSpaceTest(Status.HOLDS, frozen_copy(multipliers), None, margin, rank, stats)
+
+
+def _boundary_escape(g: FloatArray, *, tol: float, rank: int, start: float) -> FullSpaceTest:
+    """The last resort on the boundary of ``pos(G) = R^d``: ``max s : G t >= s, c . t = 1``
+    (``c`` the sum of the generators; HiGHS). Any ``t`` with ``G t >= 0`` and ``G t != 0``
+    has ``c . t > 0``, so an optimum ``s >= -tol |t|`` is an escape at the stated tolerance;
+    a clearly negative one, with the dual multipliers failing, leaves no certificate."""
+    k, d = g.shape
+    c = g.sum(axis=0)
+    cost = np.zeros(d + 1)
+    cost[-1] = -1.0
+    lp = solve_lp(
+        cost,
+        a_ub=np.hstack([-g, np.ones((k, 1))]),
+        b_ub=np.zeros(k),
+        a_eq=np.concatenate([c, [0.0]])[None, :],
+        b_eq=np.ones(1),
+        bounds=[(None, None)] * (d + 1),
+        options=HIGHS_TIGHT,
+    )
+    if lp.status is Status.OPTIMAL and lp.x is not None:
+        t = np.asarray(lp.x[:d], dtype=np.float64)
+        size = float(np.linalg.norm(t))
+        if size > 0.0 and float((g @ t).min()) >= -tol * size * math.sqrt(d):
+            stats = _lp_stats(lp, start, ("nnls", "bvls", "highs", "highs-boundary"))
+            return FullSpaceTest(Status.FAILS, None, frozen_copy(t / size + 0.0), 0.0, rank, stats)
+    raise CertificateError(
+        "full-space test: no solver (NNLS, BVLS, HiGHS escape, dual and boundary LPs) "
+        "produced a certificate that checks"
+    )

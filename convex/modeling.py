@@ -38,14 +38,22 @@ from mechmanip.contact import Contact, validate_contacts, wrench_matrix
 from mechmanip.convex.statics_results import (
     ClosureResult,
     EquilibriumResult,
-    cone_blocks,
-    per_contact_wrenches,
-    scale_moments,
+    StaticsFrame,
+    balanced_result,
+    caller_escape,
+    cone_escape_to_caller,
+    statics_frame,
 )
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.results import SolverStats, Status
 from mechmanip.screws import power_covector
-from mechmanip.tolerances import CVXPY_ATOL, PYRAMID_EDGES, RANK_RTOL, SCALE_FLOOR
+from mechmanip.tolerances import (
+    CVXPY_ACCURACY_STEP,
+    CVXPY_ATOL,
+    PYRAMID_EDGES,
+    RANK_RTOL,
+    SCALE_FLOOR,
+)
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_positive, as_vector, frozen_copy
 
@@ -80,16 +88,35 @@ def _cvxpy() -> Any:
 
 
 def _blocks(
-    contacts: list[Contact], friction: str, edges: int, inscribed: bool, torque_scale: float
-) -> tuple[FloatArray, list[FloatArray], str]:
+    contacts: list[Contact], friction: str, edges: int, inscribed: bool, frame: StaticsFrame
+) -> tuple[FloatArray, FloatArray, list[FloatArray], str]:
+    """Caller-frame columns, the same about the frame's point with scaled moments, the
+    normalised columns of each contact, and the kind of cone (``"rays"`` or ``"soc"``)."""
     if friction == "pyramid":
         w, owner = wrench_matrix(contacts, edges=edges, inscribed=inscribed)
-        w = scale_moments(w, torque_scale)
-        return w, [w[:, owner == i] for i in range(len(contacts))], "rays"
-    if friction == "cone":
-        blocks = cone_blocks(contacts, torque_scale)
-        return np.hstack(blocks), blocks, "soc"
-    raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
+        kind = "rays"
+    elif friction == "cone":
+        cols = [np.array(c.friction_cone().basis) for c in contacts]
+        w = np.hstack(cols)
+        owner = np.repeat(np.arange(len(cols)), [b.shape[1] for b in cols])
+        kind = "soc"
+    else:
+        raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
+    wn = frame.normalise(w, owner, contacts)
+    return w, wn, [wn[:, owner == i] for i in range(len(contacts))], kind
+
+
+def _frame(
+    items: list[Contact],
+    origin: ArrayLike | None,
+    length_scale: float | None,
+    torque_scale: float | None,
+) -> StaticsFrame:
+    if torque_scale is not None:
+        if length_scale is not None and length_scale != torque_scale:
+            raise ValidationError("Expected one of length_scale and torque_scale, got both")
+        length_scale = as_positive(torque_scale, name="torque_scale")
+    return statics_frame(items, origin=origin, length_scale=length_scale)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -130,13 +157,19 @@ def closure_problem(
     friction: str = "pyramid",
     edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
-    torque_scale: float = 1.0,
+    origin: ArrayLike | None = None,
+    length_scale: float | None = None,
+    torque_scale: float | None = None,
 ) -> ClosureProblem:
     """Build the force-closure problem (def. 7.1) as a cvxpy problem.
 
     Pyramid: ``max s`` s.t. ``W k = 0``, ``k >= s``, ``sum k = 1``, ``s <= 1``.
     Exact cones: ``max s`` s.t. ``sum B_i y_i = 0``, ``y_i0 - |y_i[1:]| >= s``,
-    ``sum y_i0 = 1``, ``s <= 1``.
+    ``sum y_i0 = 1``, ``s <= 1``. ``W`` (the problem's ``wrenches``) is formed
+    about the contacts' centroid (or ``origin``) with moments divided by
+    ``length_scale`` (default: the largest distance from that point to a
+    contact; ``torque_scale`` is its former name), so that the problem is
+    well scaled wherever the grasp is and in any units.
 
     Examples
     --------
@@ -146,8 +179,8 @@ def closure_problem(
     """
     cp = _cvxpy()
     items = validate_contacts(contacts)
-    scale = as_positive(torque_scale, name="torque_scale")
-    w, blocks, kind = _blocks(items, friction, edges, inscribed, scale)
+    frame = _frame(items, origin, length_scale, torque_scale)
+    _, w, blocks, kind = _blocks(items, friction, edges, inscribed, frame)
     s = cp.Variable(name="depth")
     forces = [cp.Variable(b.shape[1], name=f"contact{i}") for i, b in enumerate(blocks)]
     total = sum(b @ f for b, f in zip(blocks, forces, strict=True))
@@ -167,13 +200,28 @@ def closure_problem(
     return ClosureProblem(problem, forces, s, frozen_copy(w), balance)
 
 
+def _tight(atol: float) -> dict[str, float]:
+    """Clarabel's settings for an answer accurate to ``atol`` (feasibility and gaps)."""
+    return {"tol_feas": atol, "tol_gap_abs": atol, "tol_gap_rel": atol}
+
+
+def _solve(problem: Any, solver: str, accuracy: float) -> None:
+    """Solve with Clarabel at ``accuracy``, or with another solver at its defaults."""
+    if solver.upper() == "CLARABEL":
+        problem.solve(solver=solver, **_tight(accuracy))
+    else:
+        problem.solve(solver=solver)
+
+
 def solve_closure_cvxpy(
     contacts: Sequence[Contact],
     *,
     friction: str = "pyramid",
     edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
-    torque_scale: float = 1.0,
+    origin: ArrayLike | None = None,
+    length_scale: float | None = None,
+    torque_scale: float | None = None,
     atol: float = CVXPY_ATOL,
     rtol: float = RANK_RTOL,
     solver: str = "CLARABEL",
@@ -181,7 +229,9 @@ def solve_closure_cvxpy(
     """Decide force closure through cvxpy; the certificate is re-checked like the fast path's.
 
     ``atol`` is looser than the fast path's because conic solvers are accurate
-    to about ``1e-8``; decisions agree away from margins below it.
+    to about ``1e-8``; decisions agree away from margins below it. Clarabel is
+    asked for ``atol / 100``. The problem is formed as in :func:`closure_problem`;
+    the escape twist is reported (and re-checked) in the caller's frame.
 
     Examples
     --------
@@ -191,10 +241,14 @@ def solve_closure_cvxpy(
     """
     cp = _cvxpy()
     start = time.perf_counter()
+    items = validate_contacts(contacts)
+    frame = _frame(items, origin, length_scale, torque_scale)
+    w_caller, _, _, _ = _blocks(items, friction, edges, inscribed, frame)
     model = closure_problem(
-        contacts, friction=friction, edges=edges, inscribed=inscribed, torque_scale=torque_scale
-    )
-    model.problem.solve(solver=solver)
+        items, friction=friction, edges=edges, inscribed=inscribed, origin=frame.point,
+        length_scale=frame.length,
+    )  # fmt: skip
+    _solve(model.problem, solver, atol / 100.0)
     status = model.problem.status
     if status not in ("optimal", "optimal_inaccurate", "infeasible", "infeasible_inaccurate"):
         raise SolverError(f"cvxpy ({solver}) failed on the closure problem: {status}")
@@ -213,7 +267,8 @@ def solve_closure_cvxpy(
         if float(np.linalg.norm(w @ k)) > 1e3 * atol * scale:
             raise CertificateError("cvxpy closure: the multipliers do not balance")
         return ClosureResult(
-            Status.HOLDS, depth, frozen_copy(w), owner, frozen_copy(k), None, rank, stats,
+            Status.HOLDS, depth, frozen_copy(w_caller), owner, frozen_copy(k), None, rank, stats,
+            frame.point, frame.length,
         )  # fmt: skip
     if rank < d:
         t = np.linalg.svd(w.T)[2][-1]
@@ -225,7 +280,7 @@ def solve_closure_cvxpy(
             for p in powers
         ]
         escape = cp.Problem(cp.Maximize(sum(p[0] for p in powers)), [*cones, cp.abs(t_var) <= 1])
-        escape.solve(solver=solver)
+        _solve(escape, solver, atol / 100.0)
         if escape.status not in ("optimal", "optimal_inaccurate"):
             raise SolverError(f"cvxpy ({solver}) failed on the escape problem: {escape.status}")
         t = np.asarray(t_var.value, dtype=np.float64)
@@ -234,9 +289,16 @@ def solve_closure_cvxpy(
         raise CertificateError("cvxpy closure: the dual gave no escape twist")
     t = t / norm + 0.0
     _check_escape(w, model.forces, t, friction, 1e3 * atol * scale)
+    if friction == "pyramid":
+        twist = caller_escape(frame, t, w_caller, w, 1e3 * atol)
+    else:
+        blocks_c = [w_caller[:, owner == i] for i in range(len(items))]
+        blocks_n = [w[:, owner == i] for i in range(len(items))]
+        u = cone_escape_to_caller(frame, t, blocks_c, blocks_n, 1e3 * atol, "cvxpy closure")
+        twist = frozen_copy(power_covector(u))
     return ClosureResult(
-        Status.FAILS, min(depth, 0.0), frozen_copy(w), owner, None,
-        frozen_copy(power_covector(t)), rank, stats,
+        Status.FAILS, min(depth, 0.0), frozen_copy(w_caller), owner, None, twist, rank, stats,
+        frame.point, frame.length,
     )  # fmt: skip
 
 
@@ -296,8 +358,17 @@ def equilibrium_problem(
     friction: str = "pyramid",
     edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
+    origin: ArrayLike | None = None,
+    length_scale: float | None = None,
 ) -> EquilibriumProblem:
     """Build static equilibrium (section 6.5) as a cvxpy feasibility problem.
+
+    ``load`` has its moment about the coordinate origin; the problem's
+    ``wrenches`` and ``load`` are about the contacts' centroid (or ``origin``)
+    with moments divided by ``length_scale`` (default: the largest distance
+    from that point to a contact), so that it is well scaled anywhere and in
+    any units. The force variables are the caller's (generator multipliers or
+    cone coordinates).
 
     Examples
     --------
@@ -311,10 +382,12 @@ def equilibrium_problem(
     items = validate_contacts(contacts)
     d = 3 if items[0].dim == 2 else 6
     w0 = as_vector(np.asarray(load, dtype=np.float64), d, name="load")
-    w, blocks, kind = _blocks(items, friction, edges, inscribed, 1.0)
+    frame = statics_frame(items, origin=origin, length_scale=length_scale)
+    _, w, blocks, kind = _blocks(items, friction, edges, inscribed, frame)
+    wl = frame.normalise_load(w0)
     forces = [cp.Variable(b.shape[1], name=f"contact{i}") for i, b in enumerate(blocks)]
     total = sum(b @ f for b, f in zip(blocks, forces, strict=True))
-    constraints = [total + w0 == 0]
+    constraints = [total + wl == 0]
     if kind == "rays":
         constraints += [f >= 0 for f in forces]
         normals = cp.hstack([cp.sum(f) for f in forces])  # every generator has unit normal part
@@ -322,7 +395,11 @@ def equilibrium_problem(
         constraints += [f >= 0 if f.shape[0] == 1 else cp.SOC(f[0], f[1:]) for f in forces]
         normals = cp.hstack([f[0] for f in forces])
     problem = cp.Problem(cp.Minimize(0), constraints)
-    return EquilibriumProblem(problem, forces, normals, frozen_copy(w), frozen_copy(w0))
+    return EquilibriumProblem(problem, forces, normals, frozen_copy(w), frozen_copy(wl))
+
+
+#: Clarabel accuracies tried in turn by :func:`solve_equilibrium_cvxpy` (fractions of ``atol``).
+_ACCURACY_STEPS = (CVXPY_ACCURACY_STEP, CVXPY_ACCURACY_STEP**2)
 
 
 def solve_equilibrium_cvxpy(
@@ -332,10 +409,26 @@ def solve_equilibrium_cvxpy(
     friction: str = "pyramid",
     edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
+    origin: ArrayLike | None = None,
+    length_scale: float | None = None,
     atol: float = CVXPY_ATOL,
     solver: str = "CLARABEL",
 ) -> EquilibriumResult:
     """Decide equilibrium through cvxpy, as the distance ``min |W k + load|`` over the cones.
+
+    The distance is posed as ``min s : |W k + load| <= s`` on the normalised
+    data of :func:`equilibrium_problem`; Clarabel is asked for an accuracy of
+    ``atol / 100`` and, when the answer does not re-check, ``atol / 1e4``
+    (``stats.attempts`` lists the accuracies tried). No equilibrium is proved by
+    the dual of the distance constraint, a twist reported (and re-checked) in
+    the caller's frame.
+
+    Raises
+    ------
+    CertificateError, SolverError
+        When no accuracy gives an answer that re-checks
+        (:func:`~mechmanip.convex.static_equilibrium.equilibrium` then falls
+        back to the direct solvers).
 
     Examples
     --------
@@ -346,35 +439,97 @@ def solve_equilibrium_cvxpy(
     cp = _cvxpy()
     start = time.perf_counter()
     items = validate_contacts(contacts)
-    model = equilibrium_problem(items, load, friction=friction, edges=edges, inscribed=inscribed)
-    w, w0 = np.array(model.wrenches), np.array(model.load)
-    total = sum(w[:, _slice(model.forces, i)] @ f for i, f in enumerate(model.forces))
-    distance = cp.Problem(cp.Minimize(cp.norm(total + w0)), model.problem.constraints[1:])
-    distance.solve(solver=solver)
-    if distance.status not in ("optimal", "optimal_inaccurate"):
-        raise SolverError(f"cvxpy ({solver}) failed on the equilibrium problem: {distance.status}")
-    k = np.concatenate([np.asarray(f.value, dtype=np.float64) for f in model.forces])
+    d = 3 if items[0].dim == 2 else 6
+    w0 = as_vector(np.asarray(load, dtype=np.float64), d, name="load")
+    frame = statics_frame(items, origin=origin, length_scale=length_scale)
+    w_caller, _, _, _ = _blocks(items, friction, edges, inscribed, frame)
+    model = equilibrium_problem(
+        items, w0, friction=friction, edges=edges, inscribed=inscribed, origin=frame.point,
+        length_scale=frame.length,
+    )  # fmt: skip
+    w, wl = np.array(model.wrenches), np.array(model.load)
     owner = np.concatenate(
         [np.full(f.shape[0], i, dtype=np.int64) for i, f in enumerate(model.forces)]
     )
-    r = w @ k + w0
-    res = math.sqrt(float(r @ r))
-    scale = max(float(np.abs(w).max()), float(np.abs(w0).max()), SCALE_FLOOR)
-    stats = _stats(distance, solver, start)
-    if res <= atol * scale:
-        forces, wrenches = per_contact_wrenches(w, owner, k, len(items), items[0].dim)
+    total = sum(w[:, _slice(model.forces, i)] @ f for i, f in enumerate(model.forces))
+    s = cp.Variable(name="distance")
+    dist = cp.SOC(s, total + wl)
+    distance = cp.Problem(cp.Minimize(s), [dist, *model.problem.constraints[1:]])
+    scale = max(float(np.abs(w).max()), float(np.abs(wl).max()), SCALE_FLOOR)
+    tried: list[str] = []
+    failure = "no attempt"
+    for step in _ACCURACY_STEPS if solver.upper() == "CLARABEL" else (1.0,):
+        accuracy = atol * step
+        tried.append(f"cvxpy/{solver.lower()}@{accuracy:.0e}")
+        _solve(distance, solver, accuracy)
+        if distance.status not in ("optimal", "optimal_inaccurate"):
+            failure = f"status {distance.status}"
+            continue
+        st = _stats(distance, solver, start)
+        stats = SolverStats(
+            st.solver, st.status, st.iterations, st.seconds, tuple(tried), st.inaccurate
+        )
+        k = np.concatenate([np.asarray(f.value, dtype=np.float64) for f in model.forces])
+        if friction == "pyramid":
+            k = np.maximum(k, 0.0)
+        r = w @ k + wl
+        res = math.sqrt(float(r @ r))
+        try:
+            if res <= atol * scale:
+                tol = 10.0 * atol * max(1.0, float(len(k)))
+                return balanced_result(
+                    items, frame, k, w_caller, w0, owner, res, tol, stats, atol / 100.0
+                )
+            z = r if dist.dual_value is None else np.asarray(dist.dual_value[1]).ravel()
+            twist = _equilibrium_escape(frame, friction, model.forces, w, wl, w_caller, owner,
+                                        [z, r], atol * scale, 10.0 * atol)  # fmt: skip
+        except CertificateError as exc:
+            failure = str(exc)
+            continue
+        if float(w0 @ power_covector(twist)) <= 0.0:
+            failure = "the load does no work on the caller-frame twist"
+            continue
         return EquilibriumResult(
-            Status.HOLDS, frozen_copy(w0), frozen_copy(k), frozen_copy(forces),
-            frozen_copy(wrenches), None, res, frozen_copy(w), owner, stats,
+            Status.FAILS, frozen_copy(w0), None, None, None, twist, res,
+            frozen_copy(w_caller), owner, stats, frame.point, frame.length,
         )  # fmt: skip
-    t = r / res + 0.0
-    _check_escape(w, model.forces, t, friction, 1e3 * atol * scale)
-    if float(w0 @ t) <= 0.0:
-        raise CertificateError("cvxpy equilibrium: the load does no work on the twist")
-    return EquilibriumResult(
-        Status.FAILS, frozen_copy(w0), None, None, None,
-        frozen_copy(power_covector(t)), res, frozen_copy(w), owner, stats,
-    )  # fmt: skip
+    raise CertificateError(f"cvxpy ({solver}) equilibrium: no accuracy re-checked ({failure})")
+
+
+def _equilibrium_escape(
+    frame: StaticsFrame,
+    friction: str,
+    forces: list[Any],
+    w: FloatArray,
+    wl: FloatArray,
+    w_caller: FloatArray,
+    owner: Any,
+    candidates: list[FloatArray],
+    tol: float,
+    caller_tol: float,
+) -> FloatArray:
+    """The first candidate direction ``u`` (the distance constraint's dual, then the
+    residual) with ``W^T u`` in the dual cones and ``load . u > 0``, as a caller-frame twist."""
+    failure = "no candidate"
+    for z in candidates:
+        norm = float(np.linalg.norm(z))
+        if not norm > 0.0:
+            continue
+        u = np.asarray(z, dtype=np.float64) / norm
+        try:
+            _check_escape(w, forces, u, friction, tol)
+            if float(wl @ u) <= 0.0:
+                raise CertificateError("cvxpy equilibrium: the load does no work on the twist")
+            if friction == "pyramid":
+                return caller_escape(frame, u, w_caller, w, caller_tol)
+            n = int(owner.max()) + 1
+            blocks_c = [w_caller[:, owner == i] for i in range(n)]
+            blocks_n = [w[:, owner == i] for i in range(n)]
+            t = cone_escape_to_caller(frame, u, blocks_c, blocks_n, caller_tol, "cvxpy equilibrium")
+            return frozen_copy(power_covector(t))
+        except CertificateError as exc:
+            failure = str(exc)
+    raise CertificateError(failure)
 
 
 def _slice(forces: list[Any], i: int) -> slice:

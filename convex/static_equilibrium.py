@@ -29,6 +29,7 @@ each other, so the individual forces are not unique (section 6.5, example 2).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Sequence
@@ -37,17 +38,25 @@ import numpy as np
 
 from mechmanip._deprecation import module_getattr
 from mechmanip.contact import Contact, validate_contacts, wrench_matrix
+from mechmanip.convex.cones import HIGHS_TIGHT
 from mechmanip.convex.nnls import nnls_checked
-from mechmanip.convex.statics_results import EquilibriumResult, per_contact_wrenches
+from mechmanip.convex.statics_results import (
+    EquilibriumResult,
+    StaticsFrame,
+    balanced_result,
+    caller_escape,
+    cone_escape_to_caller,
+    statics_frame,
+)
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.results import SolverStats, Status
 from mechmanip.screws import power_covector
 from mechmanip.solvers import LPSolution, solve_lp
 from mechmanip.tolerances import (
     CERTIFICATE_ATOL,
-    INTERIOR_POINT_ATOL,
     PYRAMID_EDGES,
     SCALE_FLOOR,
+    STATICS_CONE_ATOL,
 )
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import as_vector, frozen_copy
@@ -91,121 +100,147 @@ def _check_infeasible(w: FloatArray, load: FloatArray, t: FloatArray, tol: float
     return t
 
 
+def _escape_result(
+    frame: StaticsFrame,
+    u: FloatArray,
+    w: FloatArray,
+    wn: FloatArray,
+    load: FloatArray,
+    owner: IntArray,
+    residual: float,
+    tol: float,
+    stats: SolverStats,
+) -> EquilibriumResult:
+    """No equilibrium: the normalised escape ``u`` as a caller-frame twist, re-checked."""
+    twist = caller_escape(frame, u, w, wn, tol)
+    if float(load @ power_covector(twist)) <= 0.0:
+        raise CertificateError("equilibrium: the load does no work on the escape twist")
+    return EquilibriumResult(
+        Status.FAILS, frozen_copy(load), None, None, None, twist, residual, frozen_copy(w),
+        owner, stats, frame.point, frame.length,
+    )  # fmt: skip
+
+
 def _equilibrium_pyramid(
     items: list[Contact],
     load: FloatArray,
     *,
+    frame: StaticsFrame,
     edges: int,
     inscribed: bool,
     atol: float,
     start: float,
 ) -> EquilibriumResult:
     w, owner = wrench_matrix(items, edges=edges, inscribed=inscribed)
-    scale = max(float(np.abs(w).max()), float(np.abs(load).max()), SCALE_FLOOR)
+    wn = frame.normalise(w, owner, items)
+    ln = frame.normalise_load(load)
+    scale = max(float(np.abs(wn).max()), float(np.abs(ln).max()), SCALE_FLOOR)
     tol = atol * scale * max(1.0, float(w.shape[1]))
+    check = 10.0 * atol * max(1.0, float(w.shape[1]))
     try:
-        k = nnls_checked(w, -load)
+        k = nnls_checked(wn, -ln)
     except SolverError:
-        return _equilibrium_lp(items, load, w, owner, tol=tol, start=start)
-    r = w @ k + load
+        return _equilibrium_lp(items, frame, load, w, wn, ln, owner, tol=tol, start=start)
+    r = wn @ k + ln
     res = math.sqrt(float(r @ r))
-    if res > tol and (float((w.T @ r).min()) < -tol * res or float(load @ r) <= 0.0):
+    if res > tol and (float((wn.T @ r).min()) < -tol * res or float(ln @ r) <= 0.0):
         # a residual too small to give a clean certificate: decide by LP
-        return _equilibrium_lp(items, load, w, owner, tol=tol, start=start)
-    if res <= tol:
-        forces, wrenches = per_contact_wrenches(w, owner, k, len(items), items[0].dim)
-        return EquilibriumResult(
-            Status.HOLDS, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
-            frozen_copy(wrenches), None, res, frozen_copy(w), owner,
-            _stats("nnls", "solved", start),
-        )  # fmt: skip
-    t = _check_infeasible(w, load, r, tol)
-    return EquilibriumResult(
-        Status.FAILS, frozen_copy(load), None, None, None,
-        frozen_copy(power_covector(t)), res,
-        frozen_copy(w), owner, _stats("nnls", "solved", start),
-    )  # fmt: skip
+        return _equilibrium_lp(items, frame, load, w, wn, ln, owner, tol=tol, start=start)
+    stats = _stats("nnls", "solved", start)
+    try:
+        if res <= tol:
+            return balanced_result(items, frame, k, w, load, owner, res, check, stats, atol)
+        t = _check_infeasible(wn, ln, r, tol)
+        return _escape_result(frame, t, w, wn, load, owner, res, check, stats)
+    except CertificateError:
+        return _equilibrium_lp(items, frame, load, w, wn, ln, owner, tol=tol, start=start)
 
 
 def _equilibrium_lp(
     items: list[Contact],
+    frame: StaticsFrame,
     load: FloatArray,
     w: FloatArray,
+    wn: FloatArray,
+    ln: FloatArray,
     owner: IntArray,
     *,
     tol: float,
     start: float,
 ) -> EquilibriumResult:
-    """Decide ``-load in pos(W)`` by LP (HiGHS) near the boundary where NNLS is ambiguous.
+    """Decide ``-load in pos(W)`` by LP (HiGHS, tight tolerances) where NNLS is ambiguous.
 
     The escape LP ``max load . u : W^T u >= 0, |u|_inf <= 1`` is solved: its optimum is 0 exactly
     when equilibrium holds (Farkas), and then the forces come from
-    ``min |W k + load|_1, k >= 0``.
+    ``min |W k + load|_1, k >= 0``. Both run on the normalised data.
     """
-    d, m = w.shape
-    escape = solve_lp(-load, a_ub=-w.T, b_ub=np.zeros(m), bounds=[(-1.0, 1.0)] * d)
+    d, m = wn.shape
+    check = 10.0 * tol / max(1.0, float(np.abs(wn).max())) * math.sqrt(d)
+    escape = solve_lp(
+        -ln, a_ub=-wn.T, b_ub=np.zeros(m), bounds=[(-1.0, 1.0)] * d, options=HIGHS_TIGHT
+    )
     if escape.status is not Status.OPTIMAL or escape.x is None:
         raise SolverError(f"equilibrium: HiGHS failed on the escape LP ({escape.stats.status})")
     u = escape.x
     if -escape.objective > tol and np.any(u):
-        t = _check_infeasible(w, load, u, tol * math.sqrt(d))
-        return EquilibriumResult(
-            Status.FAILS, frozen_copy(load), None, None, None,
-            frozen_copy(power_covector(t)), math.nan, frozen_copy(w), owner,
-            _lp_stats(escape, start),
-        )  # fmt: skip
+        t = _check_infeasible(wn, ln, u, tol * math.sqrt(d))
+        return _escape_result(
+            frame, t, w, wn, load, owner, math.nan, check, _lp_stats(escape, start)
+        )
     cost = np.concatenate([np.zeros(m), np.ones(2 * d)])
     balance = solve_lp(
-        cost, a_eq=np.hstack([w, np.eye(d), -np.eye(d)]), b_eq=-load, bounds=(0.0, None)
-    )
+        cost, a_eq=np.hstack([wn, np.eye(d), -np.eye(d)]), b_eq=-ln, bounds=(0.0, None),
+        options=HIGHS_TIGHT,
+    )  # fmt: skip
     if balance.status is not Status.OPTIMAL or balance.x is None:
         raise SolverError(f"equilibrium: HiGHS failed on the balance LP ({balance.stats.status})")
-    k = np.asarray(balance.x[:m], dtype=np.float64)
-    r = w @ k + load
+    k = np.maximum(np.asarray(balance.x[:m], dtype=np.float64), 0.0)
+    r = wn @ k + ln
     res = math.sqrt(float(r @ r))
-    if res > 10.0 * tol or float(k.min(initial=0.0)) < -tol:
-        raise CertificateError(
-            f"equilibrium: the LP forces leave a residual of {res:.3g} or are negative"
-        )
-    forces, wrenches = per_contact_wrenches(w, owner, k, len(items), items[0].dim)
-    return EquilibriumResult(
-        Status.HOLDS, frozen_copy(load), frozen_copy(k), frozen_copy(forces),
-        frozen_copy(wrenches), None, res, frozen_copy(w), owner, _lp_stats(balance, start),
-    )  # fmt: skip
+    if res > 10.0 * tol:
+        raise CertificateError(f"equilibrium: the LP forces leave a residual of {res:.3g}")
+    return balanced_result(
+        items, frame, k, w, load, owner, res, check, _lp_stats(balance, start), CERTIFICATE_ATOL
+    )
 
 
 def _equilibrium_cone(
-    items: list[Contact], load: FloatArray, *, cone_atol: float, start: float
+    items: list[Contact],
+    load: FloatArray,
+    *,
+    frame: StaticsFrame,
+    cone_atol: float,
+    start: float,
 ) -> EquilibriumResult:
     from mechmanip.convex.socp import project_onto_cone_sum
 
-    blocks = [np.array(c.friction_cone().basis) for c in items]
-    b_all = np.hstack(blocks)
-    sizes = [b.shape[1] for b in blocks]
+    cblocks = [np.array(c.friction_cone().basis) for c in items]
+    b_all = np.hstack(cblocks)
+    sizes = [b.shape[1] for b in cblocks]
     owner = np.repeat(np.arange(len(items), dtype=np.int64), sizes)
-    proj = project_onto_cone_sum(blocks, -load)
-    scale = max(float(np.abs(b_all).max()), float(np.abs(load).max()), SCALE_FLOOR)
+    nb_all = frame.normalise(b_all, owner, items)
+    blocks = [nb_all[:, owner == i] for i in range(len(items))]
+    ln = frame.normalise_load(load)
+    proj = project_onto_cone_sum(blocks, -ln)
+    scale = max(float(np.abs(nb_all).max()), float(np.abs(ln).max()), SCALE_FLOOR)
     tol = cone_atol * scale * len(blocks)
+    check = 10.0 * cone_atol * len(blocks)
+    stats = _elapsed(proj.stats, start)
     if proj.distance <= tol:
         y = np.array(proj.forces)
-        forces, wrenches = per_contact_wrenches(b_all, owner, y, len(items), items[0].dim)
-        return EquilibriumResult(
-            Status.HOLDS, frozen_copy(load), frozen_copy(y), frozen_copy(forces),
-            frozen_copy(wrenches), None, proj.distance, frozen_copy(b_all), owner,
-            _elapsed(proj.stats, start),
-        )  # fmt: skip
-    t = np.array(proj.separating)
-    for i, b in enumerate(blocks):
-        u = b.T @ t
-        gap = float(u[0] - (np.linalg.norm(u[1:]) if u.size > 1 else 0.0))
-        if gap < -tol:
-            raise CertificateError(f"equilibrium (exact cones): twist check failed at contact {i}")
+        return balanced_result(
+            items, frame, y, b_all, load, owner, proj.distance, check, stats, cone_atol
+        )
+    u = np.array(proj.separating)
+    if float(ln @ u) <= 0.0:
+        raise CertificateError("equilibrium (exact cones): the load does no work on the twist")
+    t = cone_escape_to_caller(frame, u, cblocks, blocks, check, "equilibrium (exact cones)")
     if float(load @ t) <= 0.0:
         raise CertificateError("equilibrium (exact cones): the load does no work on the twist")
     return EquilibriumResult(
         Status.FAILS, frozen_copy(load), None, None, None,
-        frozen_copy(power_covector(t + 0.0)), proj.distance, frozen_copy(b_all), owner,
-        _elapsed(proj.stats, start),
+        frozen_copy(power_covector(t)), proj.distance, frozen_copy(b_all), owner,
+        stats, frame.point, frame.length,
     )  # fmt: skip
 
 
@@ -216,8 +251,10 @@ def equilibrium(
     friction: str = "pyramid",
     edges: int = PYRAMID_EDGES,
     inscribed: bool = True,
+    origin: ArrayLike | None = None,
+    length_scale: float | None = None,
     atol: float = CERTIFICATE_ATOL,
-    cone_atol: float = INTERIOR_POINT_ATOL,
+    cone_atol: float = STATICS_CONE_ATOL,
     backend: str = "direct",
 ) -> EquilibriumResult:
     """Can the contacts balance ``load``? Returns the forces, or a twist that proves not (6.5).
@@ -227,16 +264,27 @@ def equilibrium(
     contacts : sequence of Contact
         All planar or all spatial.
     load : array_like, shape (3,) or (6,), or PlanarWrench / Wrench
-        The applied wrench (e.g. gravity) that the contact wrenches must cancel.
+        The applied wrench (e.g. gravity) that the contact wrenches must cancel,
+        with its moment about the coordinate origin (as every wrench of the
+        library): a weight ``m g`` at the centre of mass ``c`` is
+        ``(m g, c x m g)``.
     friction : {"pyramid", "cone"}
         Linearised friction cones (exact in the plane) or exact second-order cones.
     edges, inscribed
         Pyramid settings for spatial Coulomb contacts.
+    origin : array_like, optional
+        The reference point the problem is solved about (e.g. the centre of
+        mass); default the contacts' centroid. The load is moved to it and
+        all moments are divided by ``length_scale``, so that the decision
+        does not depend on the caller's origin or units; results are reported
+        in the caller's frame.
+    length_scale : float, optional
+        Default: the largest distance from the reference point to a contact.
     atol : float
-        Tolerance of the balance residual, relative to the data scale.
+        Tolerance of the balance residual, relative to the normalised data.
     cone_atol : float
-        Tolerance of the exact-cone (Clarabel) answers, relative to the data
-        scale (:data:`mechmanip.tolerances.INTERIOR_POINT_ATOL`).
+        Tolerance of the exact-cone (Clarabel) answers, relative to the
+        normalised data (:data:`mechmanip.tolerances.STATICS_CONE_ATOL`).
     backend : {"direct", "cvxpy"}
         NNLS / Clarabel called directly, or the cvxpy model of
         :func:`mechmanip.convex.modeling.equilibrium_problem`.
@@ -250,7 +298,9 @@ def equilibrium(
     ValidationError
         Bad contacts, a load of the wrong dimension, unknown ``friction``.
     CertificateError, SolverError
-        If a solver's answer fails its re-check.
+        Only when no method (NNLS, HiGHS at tight tolerances, Clarabel; for
+        ``backend="cvxpy"`` Clarabel at tightening accuracies, then the direct
+        solvers) produces an answer that re-checks.
 
     Examples
     --------
@@ -268,21 +318,38 @@ def equilibrium(
     items = validate_contacts(contacts)
     d = 3 if items[0].dim == 2 else 6
     w0 = as_vector(np.asarray(load, dtype=np.float64), d, name="load")
+    frame = statics_frame(items, origin=origin, length_scale=length_scale)
     if backend == "cvxpy":
         from mechmanip.convex.modeling import solve_equilibrium_cvxpy
 
-        return solve_equilibrium_cvxpy(
-            items, w0, friction=friction, edges=edges, inscribed=inscribed
-        )
+        try:
+            return solve_equilibrium_cvxpy(
+                items, w0, friction=friction, edges=edges, inscribed=inscribed,
+                origin=frame.point, length_scale=frame.length,
+            )  # fmt: skip
+        except (CertificateError, SolverError):
+            pass  # no cvxpy answer re-checks: the direct solvers decide, and stats say so
+        answer = equilibrium(
+            items, w0, friction=friction, edges=edges, inscribed=inscribed,
+            origin=frame.point, length_scale=frame.length, atol=atol, cone_atol=cone_atol,
+        )  # fmt: skip
+        st = answer.stats
+        stats = SolverStats(
+            st.solver, st.status, st.iterations, time.perf_counter() - start,
+            ("cvxpy/clarabel", *(st.attempts or (st.solver,))), st.inaccurate,
+        )  # fmt: skip
+        return dataclasses.replace(answer, stats=stats)
     if backend != "direct":
         raise ValidationError(f"Expected backend to be 'direct' or 'cvxpy', got {backend!r}")
     if friction == "pyramid":
         return _equilibrium_pyramid(
-            items, w0, edges=edges, inscribed=inscribed, atol=atol, start=start
+            items, w0, frame=frame, edges=edges, inscribed=inscribed, atol=atol, start=start
         )
     if friction == "cone":
         if items[0].dim == 2:
             # planar friction cones have two edges: the pyramid is the exact cone
-            return _equilibrium_pyramid(items, w0, edges=4, inscribed=True, atol=atol, start=start)
-        return _equilibrium_cone(items, w0, cone_atol=cone_atol, start=start)
+            return _equilibrium_pyramid(
+                items, w0, frame=frame, edges=4, inscribed=True, atol=atol, start=start
+            )
+        return _equilibrium_cone(items, w0, frame=frame, cone_atol=cone_atol, start=start)
     raise ValidationError(f"Expected friction to be 'pyramid' or 'cone', got {friction!r}")
