@@ -147,4 +147,6 @@ def module_getattr(module_name: str, moved: Mapping[str, tuple[str, str]]) -> Ca
         )
         return getattr(importlib.import_module(new_module), new_name)
 
+    # the table stays readable, so that a test can check every alias resolves
+    __getattr__.moved = dict(moved)  # type: ignore[attr-defined]
     return __getattr__

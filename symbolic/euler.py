@@ -42,7 +42,7 @@ from mechmanip.errors import ShapeError, SolverError, ValidationError
 from mechmanip.symbolic._checks import column_vector
 from mechmanip.symbolic.compile import to_numpy
 from mechmanip.symbolic.inertia import check_inertia
-from mechmanip.tolerances import ODE_ATOL, ODE_RTOL
+from mechmanip.tolerances import EVENT_HOLD_FRACTION, ODE_ATOL, ODE_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_vector
 
@@ -406,7 +406,7 @@ def polhode(
         return np.array(acc(*y), dtype=np.float64)
 
     # ignore the trivial zero at t = 0: the event is held positive for a short time
-    t_min = 1e-3 * float(np.linalg.norm(w0) / np.linalg.norm(a0))
+    t_min = EVENT_HOLD_FRACTION * float(np.linalg.norm(w0) / np.linalg.norm(a0))
 
     def back(t: float, y: FloatArray) -> float:
         return float((y - w0) @ a0) if t > t_min else 1.0

@@ -104,19 +104,59 @@ def _imports(module: str) -> Iterator[tuple[str, int, list[str]]]:
             yield node.args[0].value, node.lineno, []
 
 
+def _reexports() -> dict[str, dict[str, str]]:
+    """package ``__init__`` -> {name it re-exports: the module that defines the name}."""
+    table: dict[str, dict[str, str]] = {}
+    for module, path in MODULES.items():
+        if path.name != "__init__.py":
+            continue
+        names: dict[str, str] = {}
+        for node in ast.parse(path.read_text()).body:
+            if isinstance(node, ast.ImportFrom):
+                target = _resolve(module, node)
+                for alias in node.names:
+                    if target in MODULES and f"{target}.{alias.name}" not in MODULES:
+                        names[alias.asname or alias.name] = target
+        table[module] = names
+    # a name re-exported through a chain of packages belongs to its defining module
+    for names in table.values():
+        for name, where in list(names.items()):
+            seen = set()
+            while where in table and name in table[where] and where not in seen:
+                seen.add(where)
+                where = table[where][name]
+            names[name] = where
+    return table
+
+
 def _internal_edges() -> dict[str, set[str]]:
-    """module -> the package modules it imports (``from pkg import mod`` resolved to mod)."""
+    """module -> the package modules it imports.
+
+    ``from pkg import mod`` is an edge to ``pkg.mod``; ``from pkg import name``
+    where ``pkg/__init__`` re-exports ``name`` is an edge to the module that
+    defines ``name`` (importing a re-exported name still runs ``pkg/__init__``,
+    which is an edge to it as well, unless the importer lives inside ``pkg``,
+    where Python has already run it).
+    """
+    reexports = _reexports()
     edges: dict[str, set[str]] = {m: set() for m in MODULES}
     for module in MODULES:
         for target, _, names in _imports(module):
-            if not target.startswith("mechmanip"):
+            if not target.startswith("mechmanip") or target not in MODULES:
+                continue
+            inside = module.startswith(target + ".")
+            if not names:
+                edges[module].add(target)
                 continue
             for name in names:
                 if f"{target}.{name}" in MODULES:
                     edges[module].add(f"{target}.{name}")
-            plain = not names or not all(f"{target}.{n}" in MODULES for n in names)
-            if target in MODULES and plain:
-                edges[module].add(target)
+                elif name in reexports.get(target, {}):
+                    edges[module].add(reexports[target][name])
+                    if not inside:
+                        edges[module].add(target)
+                else:
+                    edges[module].add(target)
     return edges
 
 
@@ -130,9 +170,14 @@ def test_imports_flow_downward_only() -> None:
     wrong = []
     for module in MODULES:
         own = LAYERS[_part(module)]
-        for target, line, _ in _imports(module):
-            if target.startswith("mechmanip") and LAYERS[_part(target)] > own:
-                wrong.append(f"{module}:{line} imports {target}")
+        for target, line, names in _imports(module):
+            if not target.startswith("mechmanip"):
+                continue
+            # ``from mechmanip import lcp`` imports the sub-package, not the model
+            targets = [target] + [f"{target}.{n}" for n in names if f"{target}.{n}" in LAYERS]
+            for t in targets:
+                if LAYERS[_part(t)] > own:
+                    wrong.append(f"{module}:{line} imports {t}")
     assert wrong == []
 
 
@@ -171,14 +216,7 @@ def test_no_import_cycles() -> None:
     for v in sorted(edges):
         if v not in index:
             visit(v)
-    # a package __init__ re-exporting its own modules is not a cycle of modules
-    real = [
-        c
-        for c in cycles
-        if not all(
-            MODULES[m].name == "__init__.py" or any(m.startswith(o + ".") for o in c) for m in c
-        )
-    ]
+    real = cycles
     assert real == []
 
 
@@ -200,18 +238,33 @@ def test_module_is_short_enough_to_hold(module: str) -> None:
     assert lines <= MAX_LINES, f"{module} has {lines} lines; split it by book section"
 
 
+def _constant_value(node: ast.AST) -> object:
+    """The value of a float literal or of an arithmetic expression of literals (``10**-9``)."""
+    if isinstance(node, ast.Constant):
+        return node.value
+    if isinstance(node, ast.BinOp | ast.UnaryOp) and all(
+        isinstance(n, ast.Constant | ast.BinOp | ast.UnaryOp | ast.operator | ast.unaryop)
+        for n in ast.walk(node)
+    ):
+        try:
+            value = eval(compile(ast.Expression(node), "<literal>", "eval"), {"__builtins__": {}})
+        except (ArithmeticError, TypeError, ValueError):
+            return None
+        return (
+            float(value) if isinstance(value, int | float) and not isinstance(value, bool) else None
+        )
+    return None
+
+
 def test_no_bare_thresholds_outside_tolerances() -> None:
     wrong = []
     for module, path in MODULES.items():
         if module == "mechmanip.tolerances":
             continue
         for node in ast.walk(ast.parse(path.read_text())):
-            if (
-                isinstance(node, ast.Constant)
-                and isinstance(node.value, float)
-                and 0.0 < abs(node.value) < SMALL_FLOAT
-            ):
-                wrong.append(f"{module}:{node.lineno}: {node.value!r}")
+            value = _constant_value(node)
+            if isinstance(value, float) and 0.0 < abs(value) < SMALL_FLOAT:
+                wrong.append(f"{module}:{node.lineno}: {value!r}")
     assert wrong == [], "name these thresholds in mechmanip.tolerances"
 
 
@@ -241,3 +294,53 @@ def test_deprecated_module_aliases_point_at_real_modules() -> None:
     for old, new in MOVED_MODULES.items():
         assert new in MODULES, new
         assert old not in MODULES, f"{old} still exists as a file"
+
+
+def test_deprecated_name_aliases_point_at_real_names() -> None:
+    """Every deprecated alias (a module_getattr table) resolves to a real name.
+
+    These tables are the only references allowed to point upward: they import
+    by a string, at the moment an old name is used, and warn.
+    """
+    seen = 0
+    for module in MODULES:
+        table = getattr(
+            getattr(importlib.import_module(module), "__getattr__", None), "moved", None
+        )
+        for old, (target, name) in (table or {}).items():
+            seen += 1
+            assert target in MODULES, f"{module}.{old}: {target} is not a module"
+            assert hasattr(importlib.import_module(target), name), f"{module}.{old} -> {name}"
+    assert seen > 40  # the walk sees the tables
+
+
+def test_the_checks_catch_what_they_promise(tmp_path: Path) -> None:
+    """The walk itself is tested: an upward import, a package import, a cycle through an
+    ``__init__`` and a folded threshold are all seen."""
+    global MODULES
+    saved = MODULES
+    fake = {
+        "mechmanip.convex": tmp_path / "convex" / "__init__.py",
+        "mechmanip.convex.cyc_x": tmp_path / "convex" / "cyc_x.py",
+        "mechmanip.convex.cyc_y": tmp_path / "convex" / "cyc_y.py",
+        "mechmanip.geometry": tmp_path / "geometry.py",
+    }
+    sources = {
+        "mechmanip.convex": "from mechmanip.convex.cyc_x import f\n",
+        "mechmanip.convex.cyc_x": "from mechmanip.convex.cyc_y import g\ndef f(): pass\n",
+        "mechmanip.convex.cyc_y": "def g():\n    from mechmanip.convex import f\n",
+        "mechmanip.geometry": "from mechmanip import lcp\nTHRESHOLD = 10**-9\n",
+    }
+    for name, path in fake.items():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(sources[name])
+    try:
+        MODULES = fake
+        with pytest.raises(AssertionError, match=r"mechmanip\.lcp"):
+            test_imports_flow_downward_only()
+        with pytest.raises(AssertionError, match="cyc_x"):
+            test_no_import_cycles()
+        with pytest.raises(AssertionError, match="1e-09"):
+            test_no_bare_thresholds_outside_tolerances()
+    finally:
+        MODULES = saved
