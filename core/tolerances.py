@@ -14,7 +14,7 @@ keyword             meaning
                     (``|M|``, ``|q|``, a length scale, the largest singular
                     value); the default kind wherever a problem has a scale
 ``<what>_atol``,    a second tolerance of one routine, named for what it
-``<what>_rtol``     bounds (``pivot_rtol``, ``unit_atol``, ``cone_atol``,
+``<what>_rtol``     bounds (``pivot_atol``, ``unit_atol``, ``cone_atol``,
                     ``goal_atol``); never ``tol``, ``tolerance`` or ``eps``
 ``max_iterations``  an iteration, pivot or expansion cap
 ``edges``           pyramid edges of a linearised friction cone; default
@@ -92,6 +92,9 @@ RECIPROCAL_RTOL: float = 1e-9
 PLOT_RTOL: float = 1e-9
 
 # --- symbolic engine -------------------------------------------------------------
+#: Fraction of the natural time scale |w0| / |dw/dt| during which the return-to-start
+#: event of a torque-free motion is held off (its trivial zero at t = 0).
+EVENT_HOLD_FRACTION: float = 1e-3
 #: Relative tolerance of the symbolic engine's ODE integrations (scipy ``solve_ivp``,
 #: DOP853): torque-free motion and polhodes (symbolic.euler), bracket manoeuvres
 #: (symbolic.nonholonomic); conserved momentum and energy drift stay near it.
@@ -309,6 +312,9 @@ SCENE_SYMMETRY_RTOL: float = 1e-9
 SCENE_DEFINITE_RTOL: float = 1e-12
 #: Scene simulator: deepest initial penetration into fixed geometry, relative to body size.
 SCENE_PENETRATION_RTOL: float = 1e-6
+#: Command line: certificate entries below this fraction of the vector's largest entry print
+#: as 0 (solver noise below the text's 6 significant digits; ``--json`` keeps the values).
+CLI_DISPLAY_RTOL: float = 1e-6
 #: Tour: quantities in closed form agree with the book to rounding.
 TOUR_EXACT_ATOL: float = 1e-12
 #: Tour: a quantity that must vanish exactly up to the last bits.
