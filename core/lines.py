@@ -28,13 +28,14 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from mechmanip._values import ArrayValue, array_protocol
 from mechmanip.errors import ValidationError
+from mechmanip.rotation import transform_parts
 from mechmanip.tolerances import GEOMETRY_ATOL, INCIDENCE_ATOL, PLUCKER_RTOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_vector, frozen_copy
@@ -65,6 +66,11 @@ class Line(ArrayValue):
         ``q``.
     moment : array_like, shape (3,)
         ``q0``.
+    point : array_like, shape (3,), optional
+        A point known to lie on the line (checked: ``p x q = q0`` to rounding).
+        It is kept as :attr:`anchor` and makes :func:`line_distance` exact far
+        from the origin, where the moments ``q0`` of nearby lines are large and
+        cancel. Not part of equality.
 
     Examples
     --------
@@ -74,8 +80,11 @@ class Line(ArrayValue):
 
     direction: FloatArray
     moment: FloatArray
+    anchor: FloatArray | None = field(default=None, compare=False, repr=False)
 
-    def __init__(self, direction: ArrayLike, moment: ArrayLike) -> None:
+    def __init__(
+        self, direction: ArrayLike, moment: ArrayLike, *, point: ArrayLike | None = None
+    ) -> None:
         q = as_vector(direction, 3, name="direction")
         q0 = as_vector(moment, 3, name="moment")
         scale = max(float(np.linalg.norm(q)), float(np.linalg.norm(q0)))
@@ -88,8 +97,19 @@ class Line(ArrayValue):
                 "Expected Plücker coordinates with q . q0 = 0 (eq. 3.112), "
                 f"got q . q0 = {float(q @ q0):.3g}"
             )
+        anchor = None
+        if point is not None:
+            anchor = as_vector(point, 3, name="point")
+            defect = float(np.linalg.norm(np.cross(anchor, q) - q0))
+            size = float(np.linalg.norm(anchor)) * float(np.linalg.norm(q)) + scale
+            if not np.any(q) or defect > PLUCKER_RTOL * size:
+                raise ValidationError(
+                    f"Expected point on the line (p x q = q0), got |p x q - q0| = {defect:.3g}"
+                )
+            anchor = frozen_copy(anchor)
         object.__setattr__(self, "direction", frozen_copy(q))
         object.__setattr__(self, "moment", frozen_copy(q0))
+        object.__setattr__(self, "anchor", anchor)
 
     @classmethod
     def from_vector(cls, coordinates: ArrayLike) -> Line:
@@ -137,6 +157,35 @@ class Line(ArrayValue):
     def __array__(self, dtype: Any = None, copy: bool | None = None) -> FloatArray:
         return array_protocol(self.vector, dtype, copy)
 
+    def transformed(self, t: ArrayLike) -> Line:
+        """The line after the rigid displacement ``T = (R, d)``: ``q' = R q``,
+        ``q0' = R q0 + d x (R q)`` (the adjoint map, MLS eq. 2.58), its anchor moved too.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from mechmanip.rotation import transform
+        >>> line = line_through([0, 0, 0], [0, 0, 1]).transformed(transform(np.eye(3), [1, 0, 0]))
+        >>> line.point_nearest_origin() + 0.0, line.contains([1, 0, 5])
+        (array([1., 0., 0.]), True)
+        """
+        r, d = transform_parts(t)
+        q = r @ self.direction
+        point = None if self.anchor is None else r @ self.anchor + d
+        return Line(q, r @ self.moment + np.cross(d, q), point=point)
+
+    def some_point(self) -> FloatArray:
+        """A point of the line: its :attr:`anchor` when known, else :meth:`point_nearest_origin`.
+
+        Examples
+        --------
+        >>> line_through([5, 0, 0], [0, 1, 0]).some_point()
+        array([5., 0., 0.])
+        """
+        if self.anchor is not None:
+            return np.array(self.anchor)
+        return self.point_nearest_origin()
+
     @property
     def is_at_infinity(self) -> bool:
         """True when the direction vector is exactly zero."""
@@ -151,7 +200,7 @@ class Line(ArrayValue):
         array([0., 0., 1.])
         """
         s = float(np.linalg.norm(self.moment if self.is_at_infinity else self.direction))
-        return Line(self.direction / s, self.moment / s)
+        return Line(self.direction / s, self.moment / s, point=self.anchor)
 
     def point_nearest_origin(self) -> FloatArray:
         """The point ``q x q0 / q . q`` of the line nearest the origin.
@@ -204,7 +253,7 @@ def line_through(point: ArrayLike, direction: ArrayLike) -> Line:
     q = as_vector(direction, 3, name="direction")
     if not np.any(q):
         raise ValidationError("Expected a non-zero line direction, got (0, 0, 0)")
-    return Line(q, np.cross(p, q))
+    return Line(q, np.cross(p, q), point=p)
 
 
 def reciprocal_product(a: ArrayLike | Line, b: ArrayLike | Line) -> float:
@@ -270,24 +319,37 @@ def line_angle(l1: Line, l2: Line) -> float:
 def line_distance(l1: Line, l2: Line, *, atol: float = GEOMETRY_ATOL) -> float:
     """Shortest distance between two lines (eq. 3.120), parallel lines included.
 
-    For non-parallel lines ``d = |l1 * l2| / |q1 x q2|``. For parallel lines
-    (``|q1 x q2| <= atol |q1| |q2|``), where eq. 3.120 fails, the distance is
-    ``|q1 x (r2 - r1)| / |q1|`` with ``r1, r2`` the points nearest the origin.
+    Eq. 3.120, ``d = |l1 * l2| / |q1 x q2|``, is evaluated about a point ``a``
+    of ``l1`` instead of the origin (the product is the same about any point):
+    ``l1 * l2 = q1 . m2`` with ``m2 = (b - a) x q2`` for a point ``b`` of ``l2``
+    (or ``q02 - a x q2``). About the origin the moments of two lines near
+    ``(1e6, 1e6, 1e6)`` are 1e6 times larger than the answer and cancel; about
+    ``a`` nothing cancels, and with both lines' anchors
+    (:func:`line_through` keeps them) the result is accurate to rounding.
+    Parallel lines (``|q1 x q2| <= atol |q1| |q2|``), where eq. 3.120 fails,
+    give ``|q1 x m2| / (|q1| |q2|)``.
 
     Examples
     --------
     >>> line_distance(line_through([0, 0, 0], [1, 0, 0]), line_through([0, 2, 0], [-1, 0, 0]))
     2.0
+    >>> a = line_through([1e6, 1e6, 1e6], [1, 0, 0])
+    >>> line_distance(a, line_through([1e6, 1e6 + 1, 1e6], [0, 0, 1]))
+    1.0
     """
     for name, line in (("l1", l1), ("l2", l2)):
         if line.is_at_infinity:
             raise ValidationError(f"Expected {name} to be a finite line, got a line at infinity")
     q1, q2 = l1.direction, l2.direction
-    cross = float(np.linalg.norm(np.cross(q1, q2)))
-    if cross > atol * float(np.linalg.norm(q1) * np.linalg.norm(q2)):
-        return abs(reciprocal_product(l1, l2)) / cross
-    r = l2.point_nearest_origin() - l1.point_nearest_origin()
-    return float(np.linalg.norm(np.cross(q1, r)) / np.linalg.norm(q1))
+    a = l1.some_point()
+    b = l2.anchor
+    m2 = l2.moment - np.cross(a, q2) if b is None else np.cross(b - a, q2)
+    c = np.cross(q1, q2)
+    cross = float(np.linalg.norm(c))
+    n1, n2 = float(np.linalg.norm(q1)), float(np.linalg.norm(q2))
+    if cross > atol * n1 * n2:
+        return abs(float(q1 @ m2)) / cross
+    return float(np.linalg.norm(np.cross(q1, m2)) / (n1 * n2))
 
 
 def lines_intersect(l1: Line, l2: Line, *, atol: float = INCIDENCE_ATOL) -> bool:

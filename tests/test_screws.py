@@ -952,3 +952,72 @@ def test_relative_tolerance_keyword_is_rtol_and_old_atol_warns() -> None:
     with pytest.warns(DeprecationWarning, match="twist_is_feasible\\(..., atol=\\) is deprecated"):
         assert not twist_is_feasible(Twist([0, 0, 0], [1, 0, -1e-12]), [c], atol=1e-15)
     assert twist_is_feasible(Twist([0, 0, 0], [1, 0, -1e-12]), [c], rtol=1e-9)
+
+
+# ----------------------------------------------------------------------------
+# Lines far from the origin, Line.transformed (issue 18)
+# ----------------------------------------------------------------------------
+
+
+def _exact_distance(p1, q1, p2, q2) -> float:  # type: ignore[no-untyped-def]
+    import mpmath
+
+    with mpmath.workdps(40):
+        a = [mpmath.mpf(float(x)) for x in p1]
+        b = [mpmath.mpf(float(x)) for x in p2]
+        u = [mpmath.mpf(float(x)) for x in q1]
+        v = [mpmath.mpf(float(x)) for x in q2]
+        c = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+        return float(abs(sum((b[i] - a[i]) * c[i] for i in range(3))) / mpmath.norm(c))
+
+
+@pytest.mark.parametrize("offset", [0.0, 1e6, 1e12])
+def test_line_distance_is_accurate_far_from_the_origin(offset: float) -> None:
+    from mechmanip.lines import line_distance, line_through
+
+    rng = np.random.default_rng(21)
+    worst = 0.0
+    for _ in range(200):
+        p1 = offset + rng.standard_normal(3)
+        p2 = offset + rng.standard_normal(3)
+        q1, q2 = rng.standard_normal((2, 3))
+        exact = _exact_distance(p1, q1, p2, q2)
+        got = line_distance(line_through(p1, q1), line_through(p2, q2))
+        worst = max(worst, abs(got - exact) / exact)
+    assert worst < 1e-12
+    # parallel lines far away
+    d = line_distance(
+        line_through([offset, offset, offset], [1, 1, 0]),
+        line_through([offset, offset, offset + 0.5], [2, 2, 0]),
+    )
+    assert abs(d - 0.5) < 1e-15 * max(1.0, offset)
+
+
+def test_line_distance_without_anchors_matches_the_plucker_formula() -> None:
+    from mechmanip.lines import Line, line_distance, line_through
+
+    l1 = line_through([1, 0, 0], [0, 1, 1])
+    l2 = line_through([0, 1, 1], [1, 0, -1])
+    bare1, bare2 = Line(l1.direction, l1.moment), Line(l2.direction, l2.moment)
+    assert bare1.anchor is None and bare1 == l1  # the anchor is not part of equality
+    assert abs(line_distance(bare1, bare2) - 1 / math.sqrt(3)) < 1e-15
+    assert abs(line_distance(bare1, l2) - line_distance(l1, l2)) < 1e-15
+    with pytest.raises(ValidationError, match="point on the line"):
+        Line([0, 0, 1], [0, -1, 0], point=[0, 0, 0])
+
+
+def test_line_transformed_agrees_with_moving_its_points() -> None:
+    from mechmanip.lines import line_through
+    from mechmanip.rotation import random_rotations, transform
+    from mechmanip.se3 import adjoint
+
+    rng = np.random.default_rng(22)
+    for r in random_rotations(20, rng=23):
+        t = transform(r, 1e3 * rng.standard_normal(3))
+        p, q = rng.standard_normal((2, 3))
+        moved = line_through(p, q).transformed(t)
+        expected = line_through(r @ p + t[:3, 3], r @ q)
+        np.testing.assert_allclose(moved.vector, expected.vector, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(moved.vector, adjoint(t) @ line_through(p, q).vector, atol=1e-12)
+        assert moved.contains(r @ (p + 3 * q) + t[:3, 3])
+        assert moved.anchor is not None
