@@ -39,7 +39,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["CODE_ITERATION_LIMIT", "CODE_RAY", "CODE_SOLVED", "HAVE_NUMBA", "lemke_kernel"]
+__all__ = [
+    "CODE_ITERATION_LIMIT",
+    "CODE_RAY",
+    "CODE_SOLVED",
+    "HAVE_NUMBA",
+    "lemke_kernel",
+    "residuals",
+]
 
 CODE_SOLVED = 0
 CODE_RAY = 1
@@ -239,6 +246,47 @@ def _lemke_python(
     return z, ray, pivots, code
 
 
+def residuals(m: np.ndarray, q: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, float, float]:
+    """``(w, relative, absolute)``: ``w = M z + q``, the scale-free residual
+    ``max_i |min(z_i / max|z|, w_i / (|M| |z| + |q|)_i)|`` and
+    ``max(-min z, -min w, |z . w|)``; ``inf`` when anything is not finite. The
+    re-check of :mod:`mechmanip.lcp.complementarity`, independent of the pivots.
+
+    Examples
+    --------
+    >>> residuals(np.eye(1), np.array([-1.0]), np.array([1.0]))
+    (array([0.]), 0.0, 0.0)
+    """
+    n = q.shape[0]
+    w = np.empty(n)
+    top = 0.0
+    for j in range(n):
+        top = max(top, abs(z[j]))
+    relative = 0.0
+    absolute = 0.0
+    dot = 0.0
+    finite = top - top == 0.0
+    for i in range(n):
+        acc = q[i]
+        size = abs(q[i])
+        for j in range(n):
+            acc += m[i, j] * z[j]
+            size += abs(m[i, j]) * abs(z[j])
+        w[i] = acc
+        finite = finite and acc - acc == 0.0 and size - size == 0.0
+        zr = z[i] / top if top > 0.0 else z[i]
+        wr = acc / size if size > 0.0 else 0.0  # size 0: every term of w_i is 0
+        relative = max(relative, abs(min(zr, wr)))
+        absolute = max(absolute, -z[i], -acc)
+        dot += z[i] * acc
+    absolute = max(absolute, abs(dot))
+    if not (finite and relative - relative == 0.0):
+        return w, math.inf, math.inf
+    if absolute - absolute != 0.0:
+        absolute = math.inf
+    return w, relative, absolute
+
+
 _PURE = {f.__name__: f for f in (_exponent, _scales, _pivots, _lemke_python)}
 
 try:  # numba is optional: the same source runs as Python when it is missing
@@ -248,6 +296,7 @@ try:  # numba is optional: the same source runs as Python when it is missing
     _scales = njit(cache=True, nogil=True)(_scales)
     _pivots = njit(cache=True, nogil=True)(_pivots)
     _lemke_compiled: Any = njit(cache=True, nogil=True)(_lemke_python)
+    residuals = njit(cache=True, nogil=True)(residuals)
     HAVE_NUMBA = True
 except ImportError:  # pragma: no cover - exercised only without numba
     HAVE_NUMBA = False

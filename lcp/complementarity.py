@@ -72,6 +72,7 @@ from mechmanip.lcp._lemke_kernel import (
     CODE_SOLVED,
     HAVE_NUMBA,
     lemke_kernel,
+    residuals,
 )
 from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.solvers import solve_conic, solve_lp
@@ -269,17 +270,8 @@ def lcp_relative_residual(m: ArrayLike, q: ArrayLike, z: ArrayLike) -> float:
 
 
 def _relative_residual(m: FloatArray, q: FloatArray, z: FloatArray) -> tuple[FloatArray, float]:
-    with np.errstate(all="ignore"):
-        w = m @ z + q
-        size = np.abs(m) @ np.abs(z) + np.abs(q)
-        top = float(np.abs(z).max())
-        zr = z / top if top > 0.0 else z
-        # size_i = 0 means every term of w_i is 0, so w_i = 0
-        wr = np.divide(w, size, out=np.zeros_like(w), where=size > 0.0)
-        value = float(np.abs(np.minimum(zr, wr)).max())
-    if not (math.isfinite(value) and math.isfinite(top)):
-        return w, math.inf
-    return w, value
+    w, relative, _ = residuals(m, q, np.ascontiguousarray(z))
+    return w, relative
 
 
 def _farkas_holds(m: FloatArray, q: FloatArray, y: FloatArray, rtol: float) -> bool:
@@ -336,7 +328,7 @@ def _make(
     """The result, after the re-check: SOLVED only if ``z`` passes, INFEASIBLE only with a
     certificate that passes."""
     z = np.where(np.abs(z) <= 0.0, 0.0, z) + 0.0
-    w, relative = _relative_residual(m, q, z)
+    w, relative, absolute = residuals(m, q, z)
     word = stats.status
     if status is Status.SOLVED and not relative <= rtol:
         status, word = Status.INACCURATE, f"{word}; re-check failed (residual {relative:.2g})"
@@ -351,7 +343,7 @@ def _make(
     cert = None if infeasibility is None else frozen_copy(infeasibility / infeasibility.max())
     z.setflags(write=False)
     w.setflags(write=False)
-    return LCPResult(status, z, w, _absolute_residual(w, z), stats, relative, cert)
+    return LCPResult(status, z, w, absolute, stats, relative, cert)
 
 
 def _lemke_attempts(
