@@ -32,10 +32,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from mechmanip._values import ArrayValue
+from mechmanip._values import ArrayValue, array_protocol
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.tolerances import GEOMETRY_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
@@ -204,6 +205,16 @@ class Polygon(ArrayValue):
 
     vertices: FloatArray
 
+    def __array__(self, dtype: Any = None, copy: bool | None = None) -> FloatArray:
+        """The vertices, so that every function taking a vertex array takes a Polygon.
+
+        Examples
+        --------
+        >>> np.asarray(Polygon.rectangle(2.0, 2.0)).shape
+        (4, 2)
+        """
+        return array_protocol(self.vertices, dtype, copy)
+
     def __init__(self, vertices: ArrayLike, *, orient: bool = True) -> None:
         v = as_finite_array(vertices, name="vertices", shape=(None, 2))
         if v.shape[0] < 3:
@@ -308,11 +319,28 @@ class Polygon(ArrayValue):
     @property
     def is_convex(self) -> bool:
         """Whether every turn is a left turn (collinear vertices allowed)."""
+        return self.convexity(strict=False)
+
+    def convexity(self, *, strict: bool, atol: float = GEOMETRY_ATOL) -> bool:
+        """Whether every turn is a left turn; ``strict`` refuses collinear vertices.
+
+        Each turn ``e_i x e_{i+1}`` is compared with ``atol |e_i| |e_{i+1}|``, so
+        the test is the same at every scale.
+
+        Examples
+        --------
+        >>> square = Polygon([[0, 0], [1, 0], [2, 0], [2, 2], [0, 2]])
+        >>> square.convexity(strict=False), square.convexity(strict=True)
+        (True, False)
+        """
         p = self.vertices
         e = np.roll(p, -1, axis=0) - p
-        turns = cross2(e, np.roll(e, -1, axis=0))
-        scale = float(np.abs(e).max()) ** 2
-        return bool(np.all(turns >= -GEOMETRY_ATOL * scale))
+        f = np.roll(e, -1, axis=0)
+        turns = cross2(e, f)
+        size = np.linalg.norm(e, axis=1) * np.linalg.norm(f, axis=1)
+        if strict:
+            return bool(np.all(turns > atol * size))
+        return bool(np.all(turns >= -atol * size))
 
     @property
     def edges(self) -> FloatArray:

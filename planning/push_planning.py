@@ -52,7 +52,7 @@ from mechmanip.body import RigidBody
 from mechmanip.convex.push_simulation import as_slider_polygon
 from mechmanip.convex.stable_pushing import StablePushingRegion, stable_pushing_region
 from mechmanip.errors import CertificateError, ValidationError
-from mechmanip.geometry import Polygon, cross2, perp
+from mechmanip.geometry import Polygon, perp
 from mechmanip.planar import OrientedPoint
 from mechmanip.planning.cspace import Geometry, obstacle_geometry, place_polygon
 from mechmanip.planning.search import Action, collision_checker, nonholonomic_planner
@@ -440,9 +440,7 @@ def _compose(pose: FloatArray, offset: FloatArray) -> FloatArray:
 
 def _strictly_convex(poly: Polygon) -> None:
     """Refuse collinear consecutive edges: every edge of the slider must be a face."""
-    e = poly.edges
-    turns = cross2(e, np.roll(e, -1, axis=0))
-    if np.any(turns <= GEOMETRY_ATOL * np.maximum(1.0, np.linalg.norm(e, axis=1))):
+    if not poly.convexity(strict=True):
         raise ValidationError("Expected a strictly convex counter-clockwise slider polygon")
 
 

@@ -231,3 +231,21 @@ def test_shapes_are_frozen_values() -> None:
         p.vertices[0, 0] = 5.0
     assert p == Polygon.rectangle(1.0, 1.0)
     assert len({p, Polygon.rectangle(1.0, 1.0)}) == 1
+
+
+def test_a_polygon_is_accepted_wherever_vertices_are() -> None:
+    from mechmanip.convex.synthesis import polygon_boundary_contacts
+    from mechmanip.planning.orienting import plan_pushes
+
+    sq = Polygon.rectangle(4.0, 2.0)
+    np.testing.assert_array_equal(np.asarray(sq), sq.vertices)
+    assert plan_pushes(sq).holds == plan_pushes(sq.vertices).holds
+    assert len(polygon_boundary_contacts(sq)) == len(polygon_boundary_contacts(sq.vertices))
+
+
+@pytest.mark.parametrize("scale", [1e-9, 1.0, 1e9])
+def test_convexity_is_scale_free(scale: float) -> None:
+    with_collinear = Polygon(np.array([[0, 0], [1, 0], [2, 0], [2, 2], [0, 2]]) * scale)
+    assert with_collinear.is_convex and not with_collinear.convexity(strict=True)
+    assert Polygon.rectangle(2 * scale, scale).convexity(strict=True)
+    assert not Polygon(_star(np.random.default_rng(1)) * scale).is_convex
