@@ -14,6 +14,8 @@ True
 
 from __future__ import annotations
 
+import time
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -30,6 +32,7 @@ from mechmanip.cone_regions import (
 )
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.oriented_plane import OrientedPoint
+from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.tolerances import CONE_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_positive, as_vector, frozen_copy
@@ -128,31 +131,46 @@ def oriented_hull(
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class PlaneCover(ArrayValue):
+class PlaneCover(Decision, ArrayValue):
     """Whether the hull of oriented points is the whole oriented plane, with the proof.
 
     Attributes
     ----------
-    holds : bool
-        The hull is everything: the triples positively span R^3 (theorem 5.5).
+    status : Status
+        ``HOLDS``: the hull is everything, the triples positively span R^3
+        (theorem 5.5); ``FAILS``: it is not.
     multipliers : numpy.ndarray of shape (k,) or None
         When it holds: strictly positive ``k`` with ``sum k_i h_i = 0`` and
         ``sum k = 1`` (re-checked).
-    escape : numpy.ndarray of shape (3,) or None
+    separating_vector : numpy.ndarray of shape (3,) or None
         When not: a unit covector ``l`` with ``l . h_i >= 0`` for every point, a
         directed line with all the points on its non-negative side, so the
         pole ``-l`` is not in the hull (re-checked).
+    stats : SolverStats
+        ``"facets"`` (the cone's facets decided) or ``"nnls"`` (the multipliers).
 
     Examples
     --------
     >>> cover = covers_oriented_plane([[1, 0, 1], [0, 1, 1], [-1, -1, 1], [0, 0, -1]])
-    >>> cover.holds, bool(np.all(cover.multipliers > 0)), cover.escape
+    >>> cover.holds, bool(np.all(cover.multipliers > 0)), cover.separating_vector
     (True, True, None)
     """
 
-    holds: bool
+    status: Status
     multipliers: FloatArray | None
-    escape: FloatArray | None
+    separating_vector: FloatArray | None
+    stats: SolverStats
+
+    @property
+    def escape(self) -> FloatArray | None:
+        """Deprecated: use :attr:`separating_vector`."""
+        warnings.warn(
+            "PlaneCover.escape is deprecated; use .separating_vector "
+            "(the old name goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self.separating_vector
 
 
 def covers_oriented_plane(
@@ -195,9 +213,11 @@ def covers_oriented_plane(
     escaping line, so its pole is outside the hull.
 
     >>> cover = covers_oriented_plane([[1, 0, 1], [0, 1, 1], [-1, -1, 1]])
-    >>> cover.holds, bool(np.all(np.array([[1, 0, 1], [0, 1, 1], [-1, -1, 1]]) @ cover.escape >= 0))
+    >>> h = np.array([[1, 0, 1], [0, 1, 1], [-1, -1, 1]])
+    >>> cover.holds, bool(np.all(h @ cover.separating_vector >= 0))
     (False, True)
     """
+    start = time.perf_counter()
     tol = as_positive(atol, name="atol")
     h = unit_rows(_triples(points, "points"), tol)
     cone = triple_cone(h, tol)
@@ -205,17 +225,19 @@ def covers_oriented_plane(
         escape = cone.facets[0]
         if h.shape[0] and float((h @ escape).min()) < -10.0 * tol:
             raise CertificateError("oriented-plane cover: the escaping line failed its check")
-        return PlaneCover(False, None, frozen_copy(escape))
+        stats = SolverStats("facets", "separated", 0, time.perf_counter() - start)
+        return PlaneCover(Status.FAILS, None, frozen_copy(escape), stats)
     from scipy.optimize import nnls
 
     try:
-        x = nnls(h.T, -h.sum(axis=0))[0]
+        x, _ = nnls(h.T, -h.sum(axis=0))
     except RuntimeError as exc:  # scipy's iteration limit
         raise SolverError(f"oriented-plane cover: NNLS for the multipliers failed ({exc})") from exc
     k = (1.0 + x) / float(h.shape[0] + x.sum())
     if float(np.linalg.norm(h.T @ k)) > 1e3 * tol or float(k.min()) <= 0.0:
         raise CertificateError("oriented-plane cover: the positive multipliers failed their check")
-    return PlaneCover(True, frozen_copy(k), None)
+    stats = SolverStats("nnls", "solved", 0, time.perf_counter() - start)
+    return PlaneCover(Status.HOLDS, frozen_copy(k), None, stats)
 
 
 # Irreducible arrangements yielding closure (figure 5.19)

@@ -323,12 +323,12 @@ def test_cover_certificates_check() -> None:
         assert cover.holds == cone_is_full_space(pts).holds
         unit = pts / np.linalg.norm(pts, axis=1)[:, None]
         if cover.holds:
-            assert cover.multipliers is not None and cover.escape is None
+            assert cover.multipliers is not None and cover.separating_vector is None
             assert np.all(cover.multipliers > 0)
             assert np.allclose(unit.T @ cover.multipliers, 0.0, atol=1e-9)
         else:
-            assert cover.escape is not None and cover.multipliers is None
-            assert np.all(unit @ cover.escape >= -1e-9)
+            assert cover.separating_vector is not None and cover.multipliers is None
+            assert np.all(unit @ cover.separating_vector >= -1e-9)
 
 
 # ---------------------------------------------------------------------------
@@ -774,3 +774,14 @@ def test_oriented_and_spatial_line_through_are_different_names() -> None:
     assert "line_through" not in graphical.__all__ and "line_through" in spatial.__all__
     assert oriented_line_through([0, 0, 1], [1, 0, 1]).direction.tolist() == [1.0, 0.0]
     assert spatial.line_through([0, 0, 0], [1, 0, 0]).moment.tolist() == [0.0, 0.0, 0.0]
+
+
+def test_plane_cover_follows_the_result_protocol() -> None:
+    from mechmanip.results import Status
+
+    yes = covers_oriented_plane([[1, 0, 1], [0, 1, 1], [-1, -1, 1], [0, 0, -1]])
+    no = covers_oriented_plane([[1, 0, 1], [0, 1, 1], [-1, -1, 1]])
+    assert yes.status is Status.HOLDS and no.status is Status.FAILS and no.decided
+    assert yes.stats.solver == "nnls" and no.stats.solver == "facets"
+    with pytest.warns(DeprecationWarning, match="separating_vector"):
+        assert no.escape is no.separating_vector
