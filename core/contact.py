@@ -35,18 +35,27 @@ import enum
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import overload
 
 import numpy as np
 
 from mechmanip._values import ArrayValue
-from mechmanip.errors import NormalError, ValidationError
+from mechmanip.errors import (
+    FrictionError,
+    NonFiniteError,
+    NormalError,
+    ShapeError,
+    ValidationError,
+)
 from mechmanip.geometry import cross2, perp
 from mechmanip.tolerances import PYRAMID_EDGES, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray, IntArray
 from mechmanip.validation import (
     as_edge_count,
+    as_finite_array,
     as_friction,
     as_unit_vector,
+    as_unit_vector_stack,
     as_vector,
     as_vector_of_size,
     frozen_copy,
@@ -55,6 +64,7 @@ from mechmanip.validation import (
 __all__ = [
     "Contact",
     "ContactModel",
+    "ContactSet",
     "FrictionConeData",
     "planar_cross",
     "stacked_wrench_matrix",
@@ -409,6 +419,9 @@ def _generators(contact: Contact, edges: int, inscribed: bool) -> FloatArray:
 def validate_contacts(contacts: Sequence[Contact]) -> list[Contact]:
     """Check a non-empty sequence of contacts, all planar or all spatial; return it as a list.
 
+    A :class:`ContactSet` (checked when it was built) is accepted as it is and
+    returned as its list of contacts.
+
     Raises
     ------
     ValidationError
@@ -423,6 +436,10 @@ def validate_contacts(contacts: Sequence[Contact]) -> list[Contact]:
     ...
     mechmanip.errors.ValidationError: Expected at least one contact, got an empty contact list
     """
+    if isinstance(contacts, ContactSet):
+        if len(contacts) == 0:
+            raise ValidationError("Expected at least one contact, got an empty contact set")
+        return contacts.to_contacts()
     items = list(contacts)
     if not items:
         raise ValidationError("Expected at least one contact, got an empty contact list")
@@ -495,10 +512,17 @@ def _stacked_generators(
     items: list[Contact], edges: int, inscribed: bool
 ) -> tuple[FloatArray, IntArray]:
     """Vectorised generators of frictionless and Coulomb contacts (the closure hot path)."""
-    n_c = len(items)
     p = np.array([c.point for c in items])
     n = np.array([c.normal for c in items])
     mu = np.array([0.0 if c.model is ContactModel.FRICTIONLESS else c.mu for c in items])
+    return _array_generators(p, n, mu, edges, inscribed)
+
+
+def _array_generators(
+    p: FloatArray, n: FloatArray, mu: FloatArray, edges: int, inscribed: bool
+) -> tuple[FloatArray, IntArray]:
+    """Generators (columns) and owners of checked arrays of points, unit normals and mu."""
+    n_c = p.shape[0]
     frictional = mu > 0.0
     index = np.arange(n_c)
     if p.shape[1] == 2:
@@ -526,3 +550,180 @@ def _stacked_generators(
         order = np.argsort(owner, kind="stable")
         w, owner = w[:, order], owner[order]
     return np.ascontiguousarray(w), owner.astype(np.int64)
+
+
+def _friction_array(value: float | ArrayLike, n: int, name: str) -> FloatArray:
+    if np.ndim(value) == 0:
+        return np.full(n, as_friction(value, name=name))  # type: ignore[arg-type]
+    try:
+        arr = as_vector(value, n, name=name)
+    except NonFiniteError:
+        raise FrictionError(f"Expected {name} to be finite friction coefficients >= 0") from None
+    if np.any(arr < 0.0):
+        i = int(np.argmax(arr < 0.0))
+        raise FrictionError(
+            f"Expected {name} to be friction coefficients >= 0, got {name}[{i}] = {arr[i]!r}"
+        )
+    return arr
+
+
+@dataclass(frozen=True, slots=True, init=False, eq=False)
+class ContactSet(ArrayValue, Sequence[Contact]):
+    """Many contacts of one model as arrays: points ``(n, d)``, normals ``(n, d)``, ``mu (n,)``.
+
+    The arrays are checked once (shapes, finiteness, unit normals, ``mu >= 0``)
+    with the rules of :class:`Contact`; the set is a sequence of
+    :class:`Contact` (indexing and iteration build them), accepted by
+    :func:`validate_contacts` and so by every statics entry point that takes a
+    contact list. :meth:`wrench_matrix` computes the generators from the
+    arrays directly.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 2) or (n, 3)
+    normals : array_like, same shape
+        Unit normals along which the contacts push on the body (checked, not normalised).
+    mu : float or array_like, shape (n,)
+        Friction coefficients, one for all or one each.
+    model : ContactModel or str
+        One model for the whole set (default ``"coulomb"``).
+    torsion : float or array_like, shape (n,)
+        Soft-finger torsion coefficients (``model="soft_finger"`` only).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> s = ContactSet([[1, 0], [-1, 0]], [[-1, 0], [1, 0]], mu=0.5)
+    >>> len(s), s.dim, s[1].point
+    (2, 2, array([-1.,  0.]))
+    >>> ContactSet.from_contacts(s.to_contacts()) == s
+    True
+    """
+
+    points: FloatArray
+    normals: FloatArray
+    mu: FloatArray
+    model: ContactModel
+    torsion: FloatArray
+
+    def __init__(
+        self,
+        points: ArrayLike,
+        normals: ArrayLike,
+        mu: float | ArrayLike = 0.0,
+        model: ContactModel | str = ContactModel.COULOMB,
+        torsion: float | ArrayLike = 0.0,
+    ) -> None:
+        p = as_finite_array(points, name="points")
+        if p.ndim != 2 or p.shape[1] not in (2, 3):
+            raise ShapeError(
+                f"Expected points as an array of shape (n, 2) or (n, 3), got {p.shape}"
+            )
+        nrm = as_unit_vector_stack(normals, p.shape[1], name="normals")
+        if nrm.shape != p.shape:
+            raise ShapeError(
+                f"Expected normals of the points' shape {p.shape}, got an array of shape "
+                f"{nrm.shape}"
+            )
+        mus = _friction_array(mu, p.shape[0], "mu")
+        tor = _friction_array(torsion, p.shape[0], "torsion")
+        try:
+            kind = ContactModel(model)
+        except ValueError:
+            options = ", ".join(repr(m.value) for m in ContactModel)
+            raise ValidationError(f"Expected model to be one of {options}, got {model!r}") from None
+        if kind is ContactModel.FRICTIONLESS and np.any(mus != 0.0):
+            raise ValidationError("Expected mu = 0 for frictionless contacts")
+        if kind is ContactModel.SOFT_FINGER and p.shape[1] == 2:
+            raise ValidationError("Expected spatial points for soft-finger contacts")
+        if kind is not ContactModel.SOFT_FINGER and np.any(tor != 0.0):
+            raise ValidationError("Expected torsion = 0 unless model='soft_finger'")
+        for name, value in (("points", p), ("normals", nrm), ("mu", mus), ("torsion", tor)):
+            value.setflags(write=False)
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "model", kind)
+
+    @classmethod
+    def from_contacts(cls, contacts: Sequence[Contact]) -> ContactSet:
+        """The set of a non-empty list of contacts of one dimension and one model.
+
+        Examples
+        --------
+        >>> ContactSet.from_contacts([Contact([0, 0, 0], [0, 0, 1], mu=0.2)]).mu
+        array([0.2])
+        """
+        items = validate_contacts(contacts)
+        models = {c.model for c in items}
+        if len(models) != 1:
+            raise ValidationError("Expected contacts of one model, got a mixture")
+        return cls(
+            np.array([c.point for c in items]),
+            np.array([c.normal for c in items]),
+            np.array([c.mu for c in items]),
+            models.pop(),
+            np.array([c.torsion for c in items]),
+        )
+
+    @property
+    def dim(self) -> int:
+        """2 for planar contacts, 3 for spatial ones."""
+        return int(self.points.shape[1])
+
+    def __len__(self) -> int:
+        return int(self.points.shape[0])
+
+    def _item(self, i: int) -> Contact:
+        # the arrays were checked as a whole when the set was built: no second check per item
+        c = object.__new__(Contact)
+        for name, value in (
+            ("point", frozen_copy(self.points[i])),
+            ("normal", frozen_copy(self.normals[i])),
+            ("mu", float(self.mu[i])),
+            ("model", self.model),
+            ("torsion", float(self.torsion[i])),
+            ("_cache", {}),
+        ):
+            object.__setattr__(c, name, value)
+        return c
+
+    @overload
+    def __getitem__(self, index: int) -> Contact: ...
+
+    @overload
+    def __getitem__(self, index: slice) -> ContactSet: ...
+
+    def __getitem__(self, index: int | slice) -> Contact | ContactSet:
+        """The ``i``-th :class:`Contact`, or a :class:`ContactSet` of a slice."""
+        if isinstance(index, slice):
+            sl = slice(*index.indices(len(self)))
+            return ContactSet(
+                self.points[sl], self.normals[sl], self.mu[sl], self.model, self.torsion[sl]
+            )
+        return self._item(int(np.arange(len(self))[index]))
+
+    def to_contacts(self) -> list[Contact]:
+        """The contacts as a list of :class:`Contact`.
+
+        Examples
+        --------
+        >>> ContactSet([[0, 0]], [[0, 1]]).to_contacts()[0].normal
+        array([0., 1.])
+        """
+        return [self._item(i) for i in range(len(self))]
+
+    def wrench_matrix(
+        self, *, edges: int = PYRAMID_EDGES, inscribed: bool = True
+    ) -> tuple[FloatArray, IntArray]:
+        """The generators of all contacts as columns, with owners (as :func:`wrench_matrix`).
+
+        Examples
+        --------
+        >>> W, owner = ContactSet([[1, 0], [-1, 0]], [[-1, 0], [1, 0]]).wrench_matrix()
+        >>> W.shape, owner.tolist()
+        ((3, 2), [0, 1])
+        """
+        as_edge_count(edges)
+        if self.model is ContactModel.SOFT_FINGER or len(self) == 0:
+            return wrench_matrix(self.to_contacts(), edges=edges, inscribed=inscribed)
+        mu = self.mu if self.model is not ContactModel.FRICTIONLESS else 0.0 * self.mu
+        return _array_generators(self.points, self.normals, mu, int(edges), bool(inscribed))

@@ -596,3 +596,98 @@ def test_pyramid_edges_default_is_the_one_package_default() -> None:
     w, owner = wrench_matrix([c, Contact([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], mu=0.5)])
     assert w.shape == (6, 2 * PYRAMID_EDGES) and owner.tolist() == [0] * 8 + [1] * 8
     np.testing.assert_array_equal(c.wrench_generators(), c.wrench_generators(edges=8))
+
+
+# ----------------------------------------------------------------------------
+# ContactSet: contacts as arrays (issue 18)
+# ----------------------------------------------------------------------------
+
+
+def _random_set(n: int, dim: int, seed: int):  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    p = rng.standard_normal((n, dim))
+    nrm = rng.standard_normal((n, dim))
+    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+    return p, nrm, rng.uniform(0.0, 1.0, n)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_contact_set_round_trips_and_matches_the_contact_list(dim: int) -> None:
+    from mechmanip.contact import ContactSet, validate_contacts
+
+    p, nrm, mu = _random_set(500, dim, dim)
+    mu[::7] = 0.0
+    s = ContactSet(p, nrm, mu)
+    items = s.to_contacts()
+    assert len(s) == 500 and s.dim == dim and all(isinstance(c, Contact) for c in items)
+    for i in (0, 17, 499):
+        ref = Contact(p[i], nrm[i], mu[i])
+        np.testing.assert_allclose(items[i].normal, ref.normal, rtol=0, atol=1e-15)
+        assert items[i].mu == ref.mu and items[i].model is ref.model
+        np.testing.assert_array_equal(s[i].point, ref.point)
+    back = ContactSet.from_contacts(items)
+    np.testing.assert_array_equal(back.points, s.points)
+    np.testing.assert_allclose(back.normals, s.normals, rtol=0, atol=1e-15)
+    for edges in (3, 8):
+        w, owner = s.wrench_matrix(edges=edges)
+        w_ref, owner_ref = wrench_matrix(
+            [Contact(a, b, m) for a, b, m in zip(p, nrm, mu, strict=True)], edges=edges
+        )
+        np.testing.assert_allclose(w, w_ref, rtol=0, atol=1e-14)
+        np.testing.assert_array_equal(owner, owner_ref)
+    assert len(validate_contacts(s)) == 500
+    assert len(s[10:20]) == 10 and s[-1].point.tolist() == p[-1].tolist()
+
+
+def test_contact_set_models_and_statics_accept_it() -> None:
+    from mechmanip.contact import ContactSet
+    from mechmanip.convex import force_closure
+
+    square = ContactSet(
+        [[1, 0], [0, 1], [-1, 0], [0, -1]], [[-1, 0], [0, -1], [1, 0], [0, 1]], mu=0.3
+    )
+    r = force_closure(square)
+    r_list = force_closure(square.to_contacts())
+    assert r.holds == r_list.holds and r.status == r_list.status
+    soft = ContactSet(
+        [[0, 0, 1], [0, 0, -1]], [[0, 0, -1], [0, 0, 1]], mu=0.5, model="soft_finger", torsion=0.1
+    )
+    w, _ = soft.wrench_matrix(edges=4)
+    w_ref, _ = wrench_matrix(soft.to_contacts(), edges=4)
+    np.testing.assert_array_equal(w, w_ref)
+    frictionless = ContactSet([[0, 0]], [[0, 1]], model="frictionless")
+    assert frictionless.wrench_matrix()[0].shape == (3, 1)
+    with pytest.raises(ValidationError, match="one model"):
+        ContactSet.from_contacts([Contact([0, 0], [0, 1]), Contact.frictionless([1, 0], [0, 1])])
+
+
+def test_contact_set_validation() -> None:
+    from mechmanip.contact import ContactSet, validate_contacts
+    from mechmanip.errors import FrictionError, NonFiniteError, NormalError, ShapeError
+
+    with pytest.raises(ShapeError, match=r"\(n, 2\) or \(n, 3\)"):
+        ContactSet([[0, 0, 0, 0]], [[0, 0, 0, 1]])
+    with pytest.raises(ShapeError, match="normals"):
+        ContactSet([[0, 0]], [[0, 0, 1]])
+    with pytest.raises(NonFiniteError):
+        ContactSet([[np.nan, 0]], [[0, 1]])
+    with pytest.raises(NormalError, match=r"normals\[1\] to be a unit vector, got norm 2"):
+        ContactSet([[0, 0], [1, 0]], [[0, 1], [0, 2]])
+    with pytest.raises(NormalError, match=r"norm 1.00000099"):
+        ContactSet([[0, 0]], [[0, 1.000001]])  # .6g would print "norm 1"
+    with pytest.raises(FrictionError, match=r"mu\[1\]"):
+        ContactSet([[0, 0], [1, 0]], [[0, 1], [0, 1]], mu=[0.1, -0.2])
+    with pytest.raises(FrictionError):
+        ContactSet([[0, 0]], [[0, 1]], mu=np.nan)
+    with pytest.raises(FrictionError):
+        ContactSet([[0, 0]], [[0, 1]], mu="0.3")
+    with pytest.raises(ShapeError):
+        ContactSet([["0", "0"]], [[0, 1]])
+    with pytest.raises(ValidationError, match="frictionless"):
+        ContactSet([[0, 0]], [[0, 1]], mu=0.2, model="frictionless")
+    with pytest.raises(ValidationError, match="soft-finger"):
+        ContactSet([[0, 0]], [[0, 1]], model="soft_finger")
+    with pytest.raises(ValidationError, match="torsion"):
+        ContactSet([[0, 0, 0]], [[0, 0, 1]], torsion=0.1)
+    with pytest.raises(ValidationError, match="empty"):
+        validate_contacts(ContactSet(np.zeros((0, 2)), np.zeros((0, 2))))
