@@ -29,9 +29,21 @@ import sys
 import types
 import warnings
 from collections.abc import Callable, Mapping
-from typing import Any
+from typing import Any, TypeVar
 
-__all__ = ["MOVED_MODULES", "install_moved_modules", "module_getattr", "moved_module"]
+from mechmanip.errors import ValidationError
+
+_T = TypeVar("_T")
+
+__all__ = [
+    "MOVED_MODULES",
+    "install_moved_modules",
+    "module_getattr",
+    "moved_module",
+    "renamed_keyword",
+    "renamed_keywords",
+    "warn_deprecated",
+]
 
 #: Old module name -> new module name. Removed in the release after 0.2.
 MOVED_MODULES: dict[str, str] = {
@@ -150,3 +162,89 @@ def module_getattr(module_name: str, moved: Mapping[str, tuple[str, str]]) -> Ca
     # the table stays readable, so that a test can check every alias resolves
     __getattr__.moved = dict(moved)  # type: ignore[attr-defined]
     return __getattr__
+
+
+def warn_deprecated(old: str, new: str, *, stacklevel: int = 3) -> None:
+    """Warn, in the package's one wording, that ``old`` is deprecated in favour of ``new``.
+
+    ``stacklevel=3`` points at the caller of the function that calls this one
+    (a deprecated property or keyword).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     warn_deprecated("Result.solved", "Result.holds")
+    >>> str(caught[0].message)
+    'Result.solved is deprecated; use Result.holds (the old name goes in the next release)'
+    """
+    warnings.warn(
+        f"{old} is deprecated; use {new} (the old name goes in the next release)",
+        DeprecationWarning,
+        stacklevel=stacklevel,
+    )
+
+
+def renamed_keyword(
+    function: str, old: tuple[str, _T | None], new: tuple[str, _T | None], default: _T
+) -> _T:
+    """The value of a renamed keyword: the new one, else the old one (warning), else the default.
+
+    Parameters
+    ----------
+    function : str
+        Name of the function (for the messages).
+    old, new : (str, value or None)
+        The deprecated and the new keyword with the values passed (None: not passed).
+    default : object
+        The default of the new keyword.
+
+    Raises
+    ------
+    ValidationError
+        Both spellings were passed.
+
+    Examples
+    --------
+    >>> renamed_keyword("f", ("tol", None), ("atol", 0.5), 1.0)
+    0.5
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     value = renamed_keyword("f", ("tol", 0.25), ("atol", None), 1.0)
+    >>> value, caught[0].category.__name__
+    (0.25, 'DeprecationWarning')
+    """
+    (old_name, old_value), (new_name, new_value) = old, new
+    if old_value is None:
+        return default if new_value is None else new_value
+    if new_value is not None:
+        raise ValidationError(f"{function}: pass {new_name} only, not also {old_name}")
+    warn_deprecated(f"{function}({old_name}=...)", f"{new_name}=", stacklevel=4)
+    return old_value
+
+
+def renamed_keywords(
+    function: str, given: Mapping[str, Any], renamed: Mapping[str, str]
+) -> dict[str, Any]:
+    """Map old keyword spellings (``**deprecated`` of a function) to new ones, warning for each.
+
+    Raises
+    ------
+    TypeError
+        For a keyword that is neither current nor a known old spelling (as Python would).
+
+    Examples
+    --------
+    >>> with warnings.catch_warnings(record=True):
+    ...     warnings.simplefilter("always")
+    ...     renamed_keywords("lemke", {"max_iter": 10}, {"max_iter": "max_iterations"})
+    {'max_iterations': 10}
+    """
+    out: dict[str, Any] = {}
+    for old, value in given.items():
+        if old not in renamed:
+            raise TypeError(f"{function}() got an unexpected keyword argument {old!r}")
+        warn_deprecated(f"{function}(..., {old}=)", f"{renamed[old]}=", stacklevel=4)
+        out[renamed[old]] = value
+    return out

@@ -58,13 +58,12 @@ from __future__ import annotations
 import itertools
 import math
 import time
-import warnings
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from mechmanip._deprecation import module_getattr
+from mechmanip._deprecation import module_getattr, renamed_keywords, warn_deprecated
 from mechmanip._values import ArrayValue
 from mechmanip.errors import ValidationError
 from mechmanip.lcp._lemke_kernel import (
@@ -113,31 +112,8 @@ _LEMKE_RENAMED = {
 }
 
 
-def _renamed_keywords(
-    function: str, given: dict[str, Any], renamed: dict[str, str]
-) -> dict[str, Any]:
-    """Map old keyword spellings to new ones, warning once per old keyword used."""
-    out: dict[str, Any] = {}
-    for old, value in given.items():
-        if old not in renamed:
-            raise TypeError(f"{function}() got an unexpected keyword argument {old!r}")
-        warnings.warn(
-            f"{function}(..., {old}=) is deprecated; use {renamed[old]}= "
-            "(the old keyword goes in the next release)",
-            DeprecationWarning,
-            stacklevel=3,
-        )
-        out[renamed[old]] = value
-    return out
-
-
 def _warn_moved(old: str, new: str) -> None:
-    warnings.warn(
-        f"LCPResult.{old} is deprecated; use LCPResult.{new} "
-        "(the old name goes in the next release)",
-        DeprecationWarning,
-        stacklevel=3,
-    )
+    warn_deprecated(f"LCPResult.{old}", f"LCPResult.{new}", stacklevel=4)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -492,7 +468,7 @@ def lemke(
     """
     start = time.perf_counter()
     if deprecated:
-        renamed = _renamed_keywords("lemke", deprecated, _LEMKE_RENAMED)
+        renamed = renamed_keywords("lemke", deprecated, _LEMKE_RENAMED)
         max_iterations = renamed.get("max_iterations", max_iterations)
         pivot_atol = renamed.get("pivot_atol", pivot_atol)
         tie_atol = renamed.get("tie_atol", tie_atol)
@@ -661,7 +637,7 @@ def solve_lcp(
     """
     start = time.perf_counter()
     if deprecated:
-        rtol = _renamed_keywords("solve_lcp", deprecated, {"atol": "rtol"}).get("rtol", rtol)
+        rtol = renamed_keywords("solve_lcp", deprecated, {"atol": "rtol"}).get("rtol", rtol)
     mm, qq = _validate(m, q)
     if method == "lemke":
         return lemke(mm, qq, rtol=rtol)

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mechmanip._deprecation import warn_deprecated
 from mechmanip._values import ArrayValue
 from mechmanip.body import RigidBody
 from mechmanip.errors import CertificateError, SolverError
@@ -52,16 +53,6 @@ from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_vector, frozen_copy
 
 __all__ = ["ModeDynamics", "ModeSolution", "mode_dynamics", "solve_mode"]
-
-
-def _warn(old: str, new: str) -> None:
-    import warnings
-
-    warnings.warn(
-        f"{old} is deprecated; use {new} (the old name goes in the next release)",
-        DeprecationWarning,
-        stacklevel=3,
-    )
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -111,13 +102,13 @@ class ModeSolution(Decision, ArrayValue):
     @property
     def forces(self) -> FloatArray:
         """Deprecated: use :attr:`contact_forces`."""
-        _warn("ModeSolution.forces", "ModeSolution.contact_forces")
+        warn_deprecated("ModeSolution.forces", "ModeSolution.contact_forces")
         return self.contact_forces
 
     @property
     def iterations(self) -> int:
         """Deprecated: use ``stats.iterations``."""
-        _warn("ModeSolution.iterations", "ModeSolution.stats.iterations")
+        warn_deprecated("ModeSolution.iterations", "ModeSolution.stats.iterations")
         return self.stats.iterations
 
     @property

@@ -27,7 +27,6 @@ from __future__ import annotations
 import heapq
 import itertools
 import time
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TypeVar
@@ -35,6 +34,7 @@ from typing import TypeVar
 import numpy as np
 from scipy import ndimage
 
+from mechmanip._deprecation import renamed_keyword
 from mechmanip._values import ArrayValue
 from mechmanip.errors import CertificateError, ValidationError
 from mechmanip.planning.cobstacles import as_count
@@ -51,7 +51,6 @@ __all__ = [
     "BFPResult",
     "best_first_planner",
     "potential_field",
-    "renamed_keyword",
     "wrapped_difference",
 ]
 
@@ -72,50 +71,6 @@ STATUS_WORDS: dict[Status, str] = {
 }
 
 _T = TypeVar("_T")
-
-
-def renamed_keyword(
-    function: str, old: tuple[str, _T | None], new: tuple[str, _T | None], default: _T
-) -> _T:
-    """The value of a renamed keyword: the new one, else the old one (warning), else the default.
-
-    Parameters
-    ----------
-    function : str
-        Name of the function (for the messages).
-    old, new : (str, value or None)
-        The deprecated and the new keyword with the values passed (None: not passed).
-    default : object
-        The default of the new keyword.
-
-    Raises
-    ------
-    ValidationError
-        Both spellings were passed.
-
-    Examples
-    --------
-    >>> renamed_keyword("f", ("tol", None), ("atol", 0.5), 1.0)
-    0.5
-    >>> import warnings
-    >>> with warnings.catch_warnings(record=True) as caught:
-    ...     warnings.simplefilter("always")
-    ...     value = renamed_keyword("f", ("tol", 0.25), ("atol", None), 1.0)
-    >>> value, caught[0].category.__name__
-    (0.25, 'DeprecationWarning')
-    """
-    (old_name, old_value), (new_name, new_value) = old, new
-    if old_value is None:
-        return default if new_value is None else new_value
-    if new_value is not None:
-        raise ValidationError(f"{function}: pass {new_name} only, not also {old_name}")
-    warnings.warn(
-        f"{function}({old_name}=...) is deprecated; use {new_name}= "
-        "(the old name goes in the next release)",
-        DeprecationWarning,
-        stacklevel=3,
-    )
-    return old_value
 
 
 def wrapped_difference(a: FloatArray, b: FloatArray, periods: Sequence[float | None]) -> FloatArray:

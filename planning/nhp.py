@@ -33,9 +33,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mechmanip._deprecation import renamed_keyword
 from mechmanip._values import ArrayValue
 from mechmanip.errors import CertificateError, ShapeError, ValidationError
-from mechmanip.planning.bfp import NOT_RUN, STATUS_WORDS, renamed_keyword, wrapped_difference
+from mechmanip.planning.bfp import NOT_RUN, STATUS_WORDS, wrapped_difference
 from mechmanip.planning.cobstacles import as_count
 from mechmanip.results import Decision, SolverStats, Status
 from mechmanip.tolerances import PLANNING_MAX_ITERATIONS
