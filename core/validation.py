@@ -76,6 +76,11 @@ def _to_float_array(value: ArrayLike, name: str) -> FloatArray:
             )
     else:
         _refuse_non_real(value, name)
+        if isinstance(value, list | tuple) and _holds_non_real(value):
+            raise ShapeError(
+                f"Expected {name} as an array of real numbers, got a {type(value).__name__} "
+                "holding a bool, None, complex or string entry"
+            )
     try:
         raw = np.asarray(value)
     except (TypeError, ValueError) as exc:
@@ -94,6 +99,16 @@ def _to_float_array(value: ArrayLike, name: str) -> FloatArray:
             f"Expected {name} as an array of real numbers, got {type(value).__name__}: {exc}"
         ) from None
     return array
+
+
+def _holds_non_real(items: list[object] | tuple[object, ...]) -> bool:
+    """Whether a nested list holds a bool (which NumPy would take as 0 or 1) or another non-real."""
+    for item in items:
+        if item is None or isinstance(item, _NON_REAL):
+            return True
+        if isinstance(item, list | tuple) and _holds_non_real(item):
+            return True
+    return False
 
 
 def _all_real(raw: np.ndarray) -> bool:
