@@ -25,6 +25,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from mechmanip.tolerances import CLI_DISPLAY_RTOL
+
 if TYPE_CHECKING:  # pragma: no cover
     from mechmanip.app.scene_model import Scene
 
@@ -37,13 +39,17 @@ __all__ = [
     "EXIT_SOLVER",
     "EXIT_TERMINATED",
     "EXIT_USAGE",
+    "by_contact",
+    "certificate_text",
     "emit_json",
     "floats",
     "per_contact",
     "print_error",
+    "print_warning",
     "scene_header",
     "solver_fields",
     "vector_text",
+    "warn_unused_tables",
 ]
 
 #: Success: the answer was computed and printed, whether it is yes or no.
@@ -84,6 +90,38 @@ def vector_text(values: Any) -> str:
     '(1, 2.5, -0.333333)'
     """
     return "(" + ", ".join(f"{x:.6g}" for x in floats(values)) + ")"
+
+
+def certificate_text(values: Any, rtol: float = CLI_DISPLAY_RTOL) -> str:
+    """A certificate vector as text, with solver noise printed as 0.
+
+    Entries at most ``rtol`` times the largest entry's magnitude (default
+    :data:`mechmanip.tolerances.CLI_DISPLAY_RTOL`, below the 6 significant
+    digits of the text) print as exact zeros.
+
+    Examples
+    --------
+    >>> certificate_text([3.5856e-08, 0.0, -1.0])
+    '(0, 0, -1)'
+    >>> certificate_text([0.0, 2.4e-11, 1e-11])  # all of one scale: kept
+    '(0, 2.4e-11, 1e-11)'
+    """
+    v = np.asarray(values, dtype=np.float64).ravel()
+    top = float(np.max(np.abs(v))) if v.size else 0.0
+    return vector_text(np.where(np.abs(v) <= rtol * top, 0.0, v))
+
+
+def by_contact(values: Any, owner: Any, n: int) -> list[list[float]]:
+    """Per-generator values grouped into one list per contact (``owner[i]``: the contact of ``i``).
+
+    Examples
+    --------
+    >>> by_contact([1.0, 2.0, 3.0], [0, 0, 1], 3)
+    [[1.0, 2.0], [3.0], []]
+    """
+    v = np.asarray(values, dtype=np.float64).ravel()
+    owners = np.asarray(owner, dtype=np.int64).ravel()
+    return [floats(v[owners == i]) for i in range(n)]
 
 
 def emit_json(payload: dict[str, Any]) -> None:
@@ -140,6 +178,45 @@ def print_error(message: str) -> None:
     'mechmanip: error: bad.toml: contacts: expected a list\\n'
     """
     print(f"mechmanip: error: {' '.join(str(message).split())}", file=sys.stderr)
+
+
+def print_warning(message: str) -> None:
+    """Print ``mechmanip: warning: MESSAGE`` as one line on standard error.
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> err = io.StringIO()
+    >>> with contextlib.redirect_stderr(err):
+    ...     print_warning("s.toml: closure does not use [simulation]")
+    >>> err.getvalue()
+    'mechmanip: warning: s.toml: closure does not use [simulation]\\n'
+    """
+    print(f"mechmanip: warning: {' '.join(str(message).split())}", file=sys.stderr)
+
+
+def warn_unused_tables(scene: Scene, command: str, used: set[str]) -> list[str]:
+    """Warn (one line on standard error) about the scene's tables that ``command`` ignores.
+
+    Returns the unused tables (also for ``--json`` output).
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> from mechmanip.app.scene import parse_scene
+    >>> s = parse_scene('[[contacts]]\\npoint = [0, 0]\\nnormal = [0, 1]\\n[simulation]\\nh = 0.01',
+    ...                 source="s.toml")
+    >>> err = io.StringIO()
+    >>> with contextlib.redirect_stderr(err):
+    ...     warn_unused_tables(s, "closure", {"contacts"})
+    ['[simulation]']
+    >>> err.getvalue()
+    'mechmanip: warning: s.toml: closure does not use [simulation]\\n'
+    """
+    unused = scene.unused_tables(used)
+    if unused:
+        print_warning(f"{scene.source}: {command} does not use {', '.join(unused)}")
+    return unused
 
 
 def solver_fields(result: Any) -> dict[str, Any]:

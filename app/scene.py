@@ -33,7 +33,7 @@ Format (every table optional; each command says what it needs)::
     # or: wrench = [fx, fy, n] / [fx, fy, fz, nx, ny, nz]
     body = "wrench"              # simulate: the body it acts on (default: the first)
 
-    [[bodies]]                   # simulate
+    [[bodies]]                   # simulate; equilibrium (weights); closure (reference "com")
     name = "wrench"              # unique
     shape = "polygon"            # "box" (size = [w, h] or [a, b, c]), "disc" or
                                  # "sphere" (radius = r), "polygon" (planar, simple;
@@ -70,7 +70,16 @@ Format (every table optional; each command says what it needs)::
     [analysis]                   # closure and equilibrium settings
     friction = "pyramid"         # or "cone"
     edges = 8
-    torque_scale = 1.0
+    torque_scale = 1.0           # closure: moments divided by this (the decision is scale-free)
+    reference = "centroid"       # quality's reference point: "centroid" (of the contacts,
+                                 # default), "com" (the one movable body's) or [x, y(, z)]
+    length_scale = 1.0           # quality: moments divided by this (default: the grasp's
+                                 # radius, the largest distance from the reference to a contact)
+
+``equilibrium`` adds the weight ``m g`` of each movable ``[[bodies]]`` entry
+with a mass at its centre of mass when ``[simulation] gravity`` is given (then
+``[[loads]]`` is optional), and says so. A command that does not use a table
+of the file says so in one warning line on standard error.
 
 Each ``[[bodies]]`` entry becomes a :class:`mechmanip.RigidBody` (the model's
 one body type) named after it, with its shape from :mod:`mechmanip.geometry`

@@ -175,17 +175,24 @@ class SimulationSettings:
 
 @dataclass(frozen=True, slots=True)
 class AnalysisSettings:
-    """Friction model and pyramid settings of ``closure`` and ``equilibrium``.
+    """Friction model, pyramid, reference point and length scale of ``closure`` and ``equilibrium``.
+
+    ``reference`` is ``"centroid"`` (the contacts' centroid, default),
+    ``"com"`` (the centre of mass of the scene's one movable body) or a point;
+    ``length_scale`` divides the moments of the quality measure (``None``: the
+    grasp's radius about the reference).
 
     Examples
     --------
-    >>> AnalysisSettings().friction, AnalysisSettings().edges
-    ('pyramid', 8)
+    >>> AnalysisSettings().friction, AnalysisSettings().edges, AnalysisSettings().reference
+    ('pyramid', 8, 'centroid')
     """
 
     friction: str = "pyramid"
     edges: int = PYRAMID_EDGES
     torque_scale: float = 1.0
+    reference: str | tuple[float, ...] = "centroid"
+    length_scale: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -212,6 +219,9 @@ class Scene:
     fixed_bodies : tuple of str
         Names of the bodies held fixed (``fixed = true``): fixed geometry with
         faces that the other bodies touch.
+    tables : tuple of str
+        The top-level tables the file gives (``"contacts"``, ``"simulation"``,
+        ...), in file order, so that a command can say which it does not use.
 
     Examples
     --------
@@ -233,6 +243,7 @@ class Scene:
     simulation: SimulationSettings
     analysis: AnalysisSettings
     fixed_bodies: tuple[str, ...] = ()
+    tables: tuple[str, ...] = ()
 
     @property
     def wrench_dim(self) -> int:
@@ -279,6 +290,84 @@ class Scene:
         for load in self.loads:
             total += np.asarray(load.wrench, dtype=np.float64)
         return total
+
+    def weights(self) -> list[tuple[RigidBody, FloatArray]]:
+        """The weight wrench of each movable body with mass, when ``[simulation] gravity`` is set.
+
+        Each is ``m g`` applied at the body's centre of mass (moments about the
+        origin of the file frame); empty without gravity. Bodies held fixed
+        carry no weight.
+
+        Examples
+        --------
+        >>> from mechmanip.app.scene import parse_scene
+        >>> s = parse_scene('[[bodies]]\\nname = "box"\\nshape = "box"\\nsize = [2, 1]\\n'
+        ...                 'mass = 3.0\\n[simulation]\\ngravity = [0, -10]')
+        >>> [(b.name, w.tolist()) for b, w in s.weights()]
+        [('box', [0.0, -30.0, 0.0])]
+        """
+        g = self.simulation.gravity
+        if g is None:
+            return []
+        out = []
+        for body in self.bodies:
+            if body.name in self.fixed_bodies or not body.mass > 0.0:
+                continue
+            force = body.mass * np.asarray(g, dtype=np.float64)
+            com = np.asarray(body.com, dtype=np.float64)
+            if self.dim == 2:
+                moment = np.array([com[0] * force[1] - com[1] * force[0]])
+            else:
+                moment = np.cross(com, force)
+            out.append((body, np.concatenate((force, moment)) + 0.0))
+        return out
+
+    def reference_point(self) -> FloatArray | None:
+        """The ``[analysis] reference`` point: ``None`` for the contacts' centroid.
+
+        Raises
+        ------
+        SceneError
+            For ``"com"`` unless the scene has exactly one movable body.
+
+        Examples
+        --------
+        >>> from mechmanip.app.scene import parse_scene
+        >>> parse_scene('[analysis]\\nreference = [1, 2]').reference_point().tolist()
+        [1.0, 2.0]
+        >>> parse_scene('[analysis]\\nreference = "centroid"').reference_point() is None
+        True
+        """
+        ref = self.analysis.reference
+        if ref == "centroid":
+            return None
+        if ref == "com":
+            movable = [b for b in self.bodies if b.name not in self.fixed_bodies]
+            if len(movable) != 1:
+                raise SceneError(
+                    f"{self.source}: analysis.reference: expected one movable [[bodies]] entry "
+                    f'for "com", got {len(movable)}'
+                )
+            return np.asarray(movable[0].com, dtype=np.float64)
+        return np.asarray(ref, dtype=np.float64)
+
+    def unused_tables(self, used: set[str]) -> list[str]:
+        """The file's tables not in ``used`` (``[[contacts]]``-style names, in file order).
+
+        Examples
+        --------
+        >>> from mechmanip.app.scene import parse_scene
+        >>> s = parse_scene('[[contacts]]\\npoint = [0, 0]\\nnormal = [0, 1]\\n'
+        ...                 '[simulation]\\nh = 0.01')
+        >>> s.unused_tables({"contacts"})
+        ['[simulation]']
+        """
+        arrays = {"contacts", "loads", "bodies", "fixed", "initial"}
+        return [
+            f"[[{t}]]" if t in arrays else f"[{t}]"
+            for t in self.tables
+            if t not in used and t != "scene"
+        ]
 
     def body_index(self, name: str) -> int:
         """Index of the body called ``name``.

@@ -370,7 +370,7 @@ class _Reader:
             self.initial(x, f"initial[{i}]", dim)
             for i, x in enumerate(self.items(top.get("initial", []), "initial", max_items=1000))
         )
-        analysis = self.analysis(top.get("analysis", {}))
+        analysis = self.analysis(top.get("analysis", {}), dims)
         names = [b.name for b in bodies]
         for i, b in enumerate(bodies):
             if b.name in names[:i]:
@@ -393,7 +393,7 @@ class _Reader:
         held = tuple(b.name for b, fixed_body in read if fixed_body)
         return Scene(
             self.source, dim, info, contacts, loads, bodies, fixed, initial, simulation, analysis,
-            held,
+            held, tuple(str(k) for k in top),
         )  # fmt: skip
 
     def dimension(self, dims: dict[str, int], path: str, dim: int) -> None:
@@ -617,15 +617,31 @@ class _Reader:
         impact = self.real(t.get("impact_speed", d.impact_speed), "simulation.impact_speed", lo=0.0)
         return SimulationSettings(h, duration, gravity, method, edges, activation, impact)
 
-    def analysis(self, value: Any) -> AnalysisSettings:
-        t = self.table(value, "analysis", (), ("friction", "edges", "torque_scale"))
+    def analysis(self, value: Any, dims: dict[str, int]) -> AnalysisSettings:
+        t = self.table(
+            value,
+            "analysis",
+            (),
+            ("friction", "edges", "torque_scale", "reference", "length_scale"),
+        )
         d = AnalysisSettings()
+        reference: str | tuple[float, ...] = d.reference
+        if isinstance(t.get("reference"), str):
+            reference = self.choice(t["reference"], "analysis.reference", ("centroid", "com"))
+        elif "reference" in t:
+            reference = self.vector(t["reference"], "analysis.reference", (2, 3))
+            self.dimension(dims, "analysis.reference", len(reference))
+        length = t.get("length_scale")
         return AnalysisSettings(
             self.choice(t.get("friction", d.friction), "analysis.friction", ("pyramid", "cone")),
             self.integer(t.get("edges", d.edges), "analysis.edges", lo=3, hi=64),
             self.real(
                 t.get("torque_scale", d.torque_scale), "analysis.torque_scale", lo=0.0, lo_open=True
             ),
+            reference,
+            None
+            if length is None
+            else self.real(length, "analysis.length_scale", lo=0.0, lo_open=True),
         )
 
 

@@ -18,9 +18,9 @@ Examples
 ...     args = build_parser().parse_args(["equilibrium", str(f)])
 ...     code = equilibrium_command(args)  # doctest: +ELLIPSIS
 /.../rest.toml: rest.toml
-  load (0, -1, 0) on 1 contacts, friction model: pyramid
+  load (0, -1, 0) on 1 contacts, friction model: pyramid (file frame, moments about its origin)
   equilibrium: yes
-    contact 0 force (0, 1)
+    contact 0 force (0, 1) (file frame)
     residual |W k + load| = ... (one balancing choice)
 >>> code
 0
@@ -37,6 +37,8 @@ from mechmanip.app.cli_common import (
     EXIT_CHECK_FAILED,
     EXIT_OK,
     EXIT_SOLVER,
+    by_contact,
+    certificate_text,
     emit_json,
     floats,
     per_contact,
@@ -44,7 +46,9 @@ from mechmanip.app.cli_common import (
     scene_header,
     solver_fields,
     vector_text,
+    warn_unused_tables,
 )
+from mechmanip.app.scene_model import SceneError
 from mechmanip.errors import SolverError
 
 __all__ = ["closure_command", "closure_json", "equilibrium_command"]
@@ -79,6 +83,10 @@ def closure_json(result: Any, n: int) -> dict[str, Any]:
         "multipliers_per_contact": None
         if multipliers is None
         else per_contact(multipliers, result.owner, n),
+        # one list per contact: the multipliers of its generators (owner maps them back)
+        "multipliers_by_contact": None
+        if multipliers is None
+        else by_contact(multipliers, result.owner, n),
         "owner": [int(i) for i in result.owner],
         # the columns of W, so that scripts can re-check W k = 0 or W^T t >= 0 themselves
         "wrenches": [floats(w) for w in np.asarray(result.wrenches).T],
@@ -122,13 +130,18 @@ def closure_command(args: argparse.Namespace) -> int:
     contacts = scene.engine_contacts()
     a = scene.analysis
     n = len(contacts)
+    origin = scene.reference_point()
+    used = {"contacts", "analysis"} | ({"bodies"} if a.reference == "com" else set())
+    unused = warn_unused_tables(scene, "closure", used)
     form = form_closure(contacts, torque_scale=a.torque_scale)
     force = force_closure(contacts, friction=a.friction, edges=a.edges, torque_scale=a.torque_scale)
     quality = None
     quality_failure = None  # the closure answers stand even when the quality solve fails
     if not args.no_quality:
         try:
-            quality = ferrari_canny(contacts, norm=args.norm, edges=a.edges)
+            quality = ferrari_canny(
+                contacts, norm=args.norm, edges=a.edges, origin=origin, length_scale=a.length_scale
+            )
         except SolverError as exc:
             quality_failure = f"solver failure: quality: {exc}"
     twist_names = "(vx, vy, omega)" if scene.dim == 2 else "(omega, v0)"
@@ -149,6 +162,7 @@ def closure_command(args: argparse.Namespace) -> int:
             "form_closure": closure_json(form, n),
             "force_closure": closure_json(force, n),
             "quality": None,
+            "unused_tables": unused,
         }
         if quality is not None:
             payload["quality"] = {
@@ -159,6 +173,10 @@ def closure_command(args: argparse.Namespace) -> int:
                 "status": quality.status.value,
                 "worst_direction": floats(quality.worst_direction),
                 "gap": float(quality.gap),
+                # the moments are about this point, divided by this length
+                "reference_point": floats(quality.reference),
+                "reference_kind": a.reference if isinstance(a.reference, str) else "point",
+                "length_scale": float(quality.length_scale),
             }
             payload["quality"].update(solver_fields(quality))
         elif quality_failure is not None:
@@ -175,13 +193,21 @@ def closure_command(args: argparse.Namespace) -> int:
                 k = per_contact(r.multipliers, r.owner, n)
                 print(f"    certificate: k > 0 with W k = 0, per contact {vector_text(k)}")
             else:
-                t = vector_text(r.escape_twist)
-                print(f"    certificate: escape twist {twist_names} = {t}")
+                t = certificate_text(r.escape_twist)
+                print(f"    certificate: escape twist {twist_names} = {t} (file frame)")
         if quality is not None:
+            kind = {"centroid": "the contacts' centroid", "com": "the centre of mass"}.get(
+                a.reference if isinstance(a.reference, str) else "", "the given point"
+            )
+            scale = "given" if a.length_scale is not None else "the grasp's radius"
             print(
                 f"  quality: Ferrari-Canny epsilon ({quality.norm}{pyramid}) = "
                 f"{quality.epsilon:.6g}, "
-                f"worst wrench direction {vector_text(quality.worst_direction)}"
+                f"worst wrench direction {certificate_text(quality.worst_direction)}"
+            )
+            print(
+                f"    moments about {vector_text(quality.reference)} ({kind}), "
+                f"divided by the length scale {quality.length_scale:.6g} ({scale})"
             )
     if quality_failure is not None:
         print_error(quality_failure)
@@ -216,8 +242,17 @@ def equilibrium_command(args: argparse.Namespace) -> int:
 
     scene = load_scene(args.file)
     contacts = scene.engine_contacts()
-    load = scene.load_wrench()
+    weights = scene.weights()
+    if not scene.loads and not weights:
+        raise SceneError(
+            f"{scene.source}: loads: expected at least one [[loads]] entry, or [[bodies]] with "
+            "a mass and a [simulation] gravity (their weight is the load)"
+        )
+    given = scene.load_wrench() if scene.loads else np.zeros(scene.wrench_dim)
+    load = given + sum((w for _, w in weights), np.zeros(scene.wrench_dim))
     a = scene.analysis
+    used = {"contacts", "loads", "analysis"} | ({"bodies", "simulation"} if weights else set())
+    unused = warn_unused_tables(scene, "equilibrium", used)
     r = equilibrium(contacts, load, friction=a.friction, edges=a.edges)
     twist_names = "(vx, vy, omega)" if scene.dim == 2 else "(omega, v0)"
     twist, forces = r.escape_twist, r.contact_forces
@@ -234,8 +269,23 @@ def equilibrium_command(args: argparse.Namespace) -> int:
                 "reference": scene.info.reference,
                 "dim": scene.dim,
                 "load": floats(load),
+                "loads_given": floats(given) if scene.loads else None,
+                "weights": [
+                    {
+                        "body": body.name,
+                        "mass": float(body.mass),
+                        "centre_of_mass": floats(body.com),
+                        "wrench": floats(w),
+                    }
+                    for body, w in weights
+                ],
+                # forces and wrenches in the file's frame, moments about its origin
+                "frame": "file",
                 "holds": r.holds,
                 "contact_forces": None if forces is None else [floats(f) for f in forces],
+                "multipliers_by_contact": None
+                if r.multipliers is None
+                else by_contact(r.multipliers, r.owner, len(contacts)),
                 "contact_wrenches": None
                 if r.contact_wrenches is None
                 else [floats(w) for w in r.contact_wrenches],
@@ -244,23 +294,31 @@ def equilibrium_command(args: argparse.Namespace) -> int:
                 "load_power": power,
                 "residual": float(r.residual),
                 **solver_fields(r),
+                "unused_tables": unused,
             }
         )
     else:
         print(scene_header(scene))
+        for body, w in weights:
+            print(
+                f"  weight of body {body.name!r}: m g = {vector_text(w[: scene.dim])} at its "
+                f"centre of mass {vector_text(body.com)}, added to the load"
+            )
         print(
             f"  load {vector_text(load)} on {len(contacts)} contacts, friction model: {a.friction}"
+            " (file frame, moments about its origin)"
         )
         if r.holds:
             print("  equilibrium: yes")
             assert forces is not None
             for i, f in enumerate(forces):
-                print(f"    contact {i} force {vector_text(f)}")
+                print(f"    contact {i} force {certificate_text(f)} (file frame)")
             print(f"    residual |W k + load| = {r.residual:.2g} (one balancing choice)")
         else:
             print("  equilibrium: no")
             print(
-                f"    certificate: twist {twist_names} = {vector_text(twist)}: every contact does "
+                f"    certificate: twist {twist_names} = {certificate_text(twist)} (file frame): "
+                "every contact does "
                 f"non-negative power on it, the load does {power:.6g} > 0"
             )
     return EXIT_CHECK_FAILED if args.check and not r.holds else EXIT_OK

@@ -211,6 +211,8 @@ def test_random_grasps_agree_with_an_independent_lp(
         ("pipe_clamp_slips.toml", False),
         ("block_on_incline_holds.toml", True),
         ("block_on_incline_slides.toml", False),
+        ("box_on_incline_weight_holds.toml", True),
+        ("box_on_incline_weight_slides.toml", False),
     ],
 )
 def test_equilibrium_examples(capsys: pytest.CaptureFixture[str], name: str, holds: bool) -> None:
@@ -737,7 +739,9 @@ def test_tour_exit_code_and_output(
 
 
 def _command(doc: dict[str, Any]) -> str:
-    return "simulate" if "bodies" in doc else "equilibrium" if "loads" in doc else "closure"
+    if "loads" in doc or ("bodies" in doc and "contacts" in doc):  # a weight from the bodies
+        return "equilibrium"
+    return "simulate" if "bodies" in doc else "closure"
 
 
 def _leaves(node: Any, path: tuple[Any, ...] = ()) -> list[tuple[tuple[Any, ...], Any]]:
@@ -924,7 +928,7 @@ def test_fuzz_byte_truncation_and_wrong_scalars(
     rng = np.random.default_rng(20261213)
     files = sorted(EXAMPLES.glob("*.toml"))
     counts = {"valid": 0, "rejected": 0}
-    for trial in range(120):
+    for trial in range(15 * len(files)):
         f = files[trial % len(files)]
         raw = f.read_bytes()
         cut = raw[: int(rng.integers(0, len(raw)))]
@@ -932,7 +936,7 @@ def test_fuzz_byte_truncation_and_wrong_scalars(
         target.write_bytes(cut)
         doc = tomllib.loads(raw.decode())
         argv = [_command(doc), target]
-        if "bodies" in doc:
+        if argv[0] == "simulate":
             argv += ["--duration", "0.004"]  # a couple of steps when the cut still simulates
         try:
             load_scene(target)
