@@ -14,7 +14,7 @@ keyword             meaning
                     (``|M|``, ``|q|``, a length scale, the largest singular
                     value); the default kind wherever a problem has a scale
 ``<what>_atol``,    a second tolerance of one routine, named for what it
-``<what>_rtol``     bounds (``pivot_rtol``, ``unit_atol``, ``cone_atol``,
+``<what>_rtol``     bounds (``pivot_atol``, ``unit_atol``, ``cone_atol``,
                     ``goal_atol``); never ``tol``, ``tolerance`` or ``eps``
 ``max_iterations``  an iteration, pivot or expansion cap
 ``edges``           pyramid edges of a linearised friction cone; default
@@ -92,6 +92,9 @@ RECIPROCAL_RTOL: float = 1e-9
 PLOT_RTOL: float = 1e-9
 
 # --- symbolic engine -------------------------------------------------------------
+#: Fraction of the natural time scale |w0| / |dw/dt| during which the return-to-start
+#: event of a torque-free motion is held off (its trivial zero at t = 0).
+EVENT_HOLD_FRACTION: float = 1e-3
 #: Relative tolerance of the symbolic engine's ODE integrations (scipy ``solve_ivp``,
 #: DOP853): torque-free motion and polhodes (symbolic.euler), bracket manoeuvres
 #: (symbolic.nonholonomic); conserved momentum and energy drift stay near it.
@@ -176,6 +179,9 @@ SCALE_FLOOR: float = 1e-300
 #: Statics, cvxpy backend: certificate tolerance, relative to the data scale (conic
 #: solvers behind cvxpy are accurate to about 1e-8).
 CVXPY_ATOL: float = 1e-7
+#: Statics, cvxpy backend: Clarabel is asked for ``CVXPY_ATOL`` times this, then times its
+#: square when the answer does not re-check.
+CVXPY_ACCURACY_STEP: float = 0.01
 #: NNLS: relative tolerance of the KKT check of a non-negative least-squares solution.
 NNLS_KKT_RTOL: float = 1e-9
 #: NNLS: stopping tolerance of the bounded-variable least-squares fallback (BVLS).
@@ -191,21 +197,24 @@ SYNTHESIS_MIN_INSET: float = 1e-6
 QUALITY_NEAREST_RTOL: float = 1e-14
 
 # --- lcp engine ------------------------------------------------------------------
-#: LCPs (lcp.complementarity): complementarity re-check of a solution, relative to
-#: ``max(1, |M|, |q|)`` and to ``max(1, |z|)``.
+#: LCPs (lcp.complementarity.all_lcp_solutions): tolerance of the basis enumeration,
+#: relative to ``max(1, |M|, |q|)`` and to ``max(1, |z|)``.
 LCP_ATOL: float = 1e-9
-#: Lemke's method: tableau entries at or below this are not pivots (absolute).
+#: LCPs (lemke, solve_lcp): the scale-free re-check of a solution,
+#: ``max_i |min(z_i / |z|, w_i / (|M| |z| + |q|)_i)|``, and of an infeasibility
+#: certificate (``M' y <= rtol |M|' y``, ``q . y < -rtol |q| . y``).
+LCP_RTOL: float = 1e-9
+#: Lemke's method: entries of the equilibrated tableau (data scaled to magnitude ~1 by
+#: powers of two) at or below this are not pivots, i.e. relative to the data's scale.
 LEMKE_PIVOT_ATOL: float = 1e-12
-#: Lemke's method: ratio-test values within this are ties, broken lexicographically.
+#: Lemke's method: ratio-test values within this (times ``max(1, |ratio|)``, in the
+#: equilibrated tableau) are ties, broken lexicographically.
 LEMKE_TIE_ATOL: float = 1e-12
-#: LCP as a QP (method="qp"): Clarabel's feasibility and gap tolerances.
+#: LCP as a QP (method="qp"): Clarabel's feasibility and gap tolerances (on the QP
+#: normalised to ``max|M| = max|q| = 1``).
 LCP_QP_SOLVER_ATOL: float = 1e-10
-#: LCP as a QP: the re-check accepts this many times ``atol`` (interior-point accuracy).
-LCP_QP_CHECK_FACTOR: float = 1e3
 #: LCP by CasADi/IPOPT (method="casadi-nlp"): IPOPT's convergence tolerance.
 LCP_NLP_SOLVER_ATOL: float = 1e-12
-#: LCP by CasADi (QP and NLP routes): the re-check accepts this many times ``atol``.
-LCP_NLP_CHECK_FACTOR: float = 1e4
 #: Time stepping (lcp.dynamics.Simulator): default activation distance (m); contacts with
 #: a smaller gap (plus the distance covered in the step) enter the step.
 STEP_ACTIVATION: float = 1e-3
@@ -226,6 +235,9 @@ STEP_LCP_RTOL: float = 1e-9
 #: Time stepping: the regularised fallback solves ``M + eps I`` with ``eps`` this
 #: fraction of the equilibrated ``M``'s largest entry.
 STEP_REGULARISATION_RTOL: float = 1e-10
+#: Time stepping: block principal pivoting steps that polish Lemke's near-solution of a
+#: step's LCP (each solves one basis exactly).
+STEP_POLISH_MAX_ITERATIONS: int = 20
 #: Time stepping, contacts between bodies (lcp.contact_detection): two candidate faces
 #: whose separations differ by at most this fraction of the pair's size are a tie (the
 #: previous step's face is kept); also the margin, as a fraction of a face's extent, by
@@ -300,6 +312,9 @@ SCENE_SYMMETRY_RTOL: float = 1e-9
 SCENE_DEFINITE_RTOL: float = 1e-12
 #: Scene simulator: deepest initial penetration into fixed geometry, relative to body size.
 SCENE_PENETRATION_RTOL: float = 1e-6
+#: Command line: certificate entries below this fraction of the vector's largest entry print
+#: as 0 (solver noise below the text's 6 significant digits; ``--json`` keeps the values).
+CLI_DISPLAY_RTOL: float = 1e-6
 #: Tour: quantities in closed form agree with the book to rounding.
 TOUR_EXACT_ATOL: float = 1e-12
 #: Tour: a quantity that must vanish exactly up to the last bits.
