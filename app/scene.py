@@ -70,11 +70,12 @@ Format (every table optional; each command says what it needs)::
     [analysis]                   # closure and equilibrium settings
     friction = "pyramid"         # or "cone"
     edges = 8
-    torque_scale = 1.0           # closure: moments divided by this (the decision is scale-free)
-    reference = "centroid"       # quality's reference point: "centroid" (of the contacts,
-                                 # default), "com" (the one movable body's) or [x, y(, z)]
-    length_scale = 1.0           # quality: moments divided by this (default: the grasp's
-                                 # radius, the largest distance from the reference to a contact)
+    reference = "centroid"       # moments about: "centroid" (of the contacts, default),
+                                 # "com" (the one movable body's) or [x, y(, z)]
+    length_scale = 1.0           # moments divided by this (default: the grasp's radius, the
+                                 # largest distance from the reference to a contact); the
+                                 # decisions do not depend on either, the quality's scale does
+    # torque_scale = 1.0         # former name of length_scale
 
 ``equilibrium`` adds the weight ``m g`` of each movable ``[[bodies]]`` entry
 with a mass at its centre of mass when ``[simulation] gravity`` is given (then

@@ -179,8 +179,9 @@ class AnalysisSettings:
 
     ``reference`` is ``"centroid"`` (the contacts' centroid, default),
     ``"com"`` (the centre of mass of the scene's one movable body) or a point;
-    ``length_scale`` divides the moments of the quality measure (``None``: the
-    grasp's radius about the reference).
+    ``length_scale`` (former name ``torque_scale``) divides the moments of
+    closure, equilibrium and quality (``None``: the grasp's radius about the
+    reference).
 
     Examples
     --------
@@ -190,9 +191,21 @@ class AnalysisSettings:
 
     friction: str = "pyramid"
     edges: int = PYRAMID_EDGES
-    torque_scale: float = 1.0
+    torque_scale: float | None = None
     reference: str | tuple[float, ...] = "centroid"
     length_scale: float | None = None
+
+    @property
+    def scale(self) -> float | None:
+        """The length dividing the moments: ``length_scale``, else ``torque_scale`` (its
+        former name), else ``None`` (the grasp's radius about the reference point).
+
+        Examples
+        --------
+        >>> AnalysisSettings(torque_scale=2.0).scale, AnalysisSettings().scale
+        (2.0, None)
+        """
+        return self.length_scale if self.length_scale is not None else self.torque_scale
 
 
 @dataclass(frozen=True, slots=True)

@@ -631,13 +631,13 @@ class _Reader:
         elif "reference" in t:
             reference = self.vector(t["reference"], "analysis.reference", (2, 3))
             self.dimension(dims, "analysis.reference", len(reference))
-        length = t.get("length_scale")
+        length, torque = t.get("length_scale"), t.get("torque_scale")
         return AnalysisSettings(
             self.choice(t.get("friction", d.friction), "analysis.friction", ("pyramid", "cone")),
             self.integer(t.get("edges", d.edges), "analysis.edges", lo=3, hi=64),
-            self.real(
-                t.get("torque_scale", d.torque_scale), "analysis.torque_scale", lo=0.0, lo_open=True
-            ),
+            None
+            if torque is None
+            else self.real(torque, "analysis.torque_scale", lo=0.0, lo_open=True),
             reference,
             None
             if length is None

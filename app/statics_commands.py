@@ -133,14 +133,17 @@ def closure_command(args: argparse.Namespace) -> int:
     origin = scene.reference_point()
     used = {"contacts", "analysis"} | ({"bodies"} if a.reference == "com" else set())
     unused = warn_unused_tables(scene, "closure", used)
-    form = form_closure(contacts, torque_scale=a.torque_scale)
-    force = force_closure(contacts, friction=a.friction, edges=a.edges, torque_scale=a.torque_scale)
+    # decided about the reference point, moments over the length scale (frame-free)
+    form = form_closure(contacts, origin=origin, length_scale=a.scale)
+    force = force_closure(
+        contacts, friction=a.friction, edges=a.edges, origin=origin, length_scale=a.scale
+    )
     quality = None
     quality_failure = None  # the closure answers stand even when the quality solve fails
     if not args.no_quality:
         try:
             quality = ferrari_canny(
-                contacts, norm=args.norm, edges=a.edges, origin=origin, length_scale=a.length_scale
+                contacts, norm=args.norm, edges=a.edges, origin=origin, length_scale=a.scale
             )
         except SolverError as exc:
             quality_failure = f"solver failure: quality: {exc}"
@@ -199,7 +202,7 @@ def closure_command(args: argparse.Namespace) -> int:
             kind = {"centroid": "the contacts' centroid", "com": "the centre of mass"}.get(
                 a.reference if isinstance(a.reference, str) else "", "the given point"
             )
-            scale = "given" if a.length_scale is not None else "the grasp's radius"
+            scale = "given" if a.scale is not None else "the grasp's radius"
             print(
                 f"  quality: Ferrari-Canny epsilon ({quality.norm}{pyramid}) = "
                 f"{quality.epsilon:.6g}, "
@@ -252,8 +255,13 @@ def equilibrium_command(args: argparse.Namespace) -> int:
     load = given + sum((w for _, w in weights), np.zeros(scene.wrench_dim))
     a = scene.analysis
     used = {"contacts", "loads", "analysis"} | ({"bodies", "simulation"} if weights else set())
+    origin = scene.reference_point()
+    if a.reference == "com":
+        used.add("bodies")
     unused = warn_unused_tables(scene, "equilibrium", used)
-    r = equilibrium(contacts, load, friction=a.friction, edges=a.edges)
+    r = equilibrium(
+        contacts, load, friction=a.friction, edges=a.edges, origin=origin, length_scale=a.scale
+    )
     twist_names = "(vx, vy, omega)" if scene.dim == 2 else "(omega, v0)"
     twist, forces = r.escape_twist, r.contact_forces
     power = None

@@ -80,6 +80,31 @@ def test_incline_without_loads_matches_the_angle_of_repose(
     assert min(seen.values()) > 30
 
 
+def test_incline_far_from_the_origin_keeps_its_answer(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    # the box and its contacts moved by 1e6 (the weight's moment about the origin is then
+    # 1e7): the decision is taken about the contacts' centroid, or the centre of mass
+    for alpha, mu in ((0.40, 0.45), (0.44, 0.45), (0.46, 0.45), (0.6, 0.45)):
+        for reference in ("centroid", "com"):
+            text = incline(alpha, mu)
+            moved = (
+                text.replace(
+                    'shape = "box"\nsize = [2.0, 0.2]',
+                    'shape = "polygon"\nvertices = '
+                    "[[999999.0, 999999.9], [1000001.0, 999999.9], [1000001.0, 1000000.1], "
+                    "[999999.0, 1000000.1]]",
+                )
+                .replace("[-1.0, -0.1]", "[999999.0, 999999.9]")
+                .replace("[1.0, -0.1]", "[1000001.0, 999999.9]")
+            )
+            assert "999999.0, 999999.9]\nnormal" in moved
+            moved += f'[analysis]\nreference = "{reference}"\n'
+            data = run_json(capsys, "equilibrium", write(tmp_path, moved))
+            assert data["holds"] is (math.tan(alpha) <= mu), (alpha, reference)
+            np.testing.assert_allclose(data["weights"][0]["centre_of_mass"], [1e6, 1e6])
+
+
 def test_the_weight_is_said_and_added_to_given_loads(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
