@@ -723,20 +723,20 @@ def ferrari_canny(
     if norm == "Linf":
         blocks = [g[owner == i] for i in range(len(items))]
         if l1.status is Status.HOLDS and near is not None:
-            # closure by less than the tolerance: h_inf along the L1 direction bounds epsilon
-            # above, the L1 set's lower bound (P_1 is inside P_inf) below
-            height = float(_linf_support(blocks, l1.direction[None, :])[0][0])
-            lower = l1.epsilon - l1.gap
-            result = replace(l1, epsilon=height, gap=max(height - lower, 0.0))
-            exact = False
+            # closure by less than the tolerance: bounds from the L1 set
+            result, exact = _linf_bounds(l1, blocks), False
         elif l1.status is not Status.HOLDS:
             # the origin is in P_inf and on its boundary: h(a) = 0 along the L1 direction
             height = float(_linf_support(blocks, l1.direction[None, :])[0][0])
             result = _Hull(l1.status, 0.0, l1.direction, height, l1.points, l1.normals, l1.offsets)
             exact = False
         elif method == "support":
-            result = _linf_expand(blocks, g, tol=tol, rtol=rtol, batch=2 * g.shape[1])
             exact, solver = False, "support-expansion"
+            try:
+                result = _linf_expand(blocks, g, tol=tol, rtol=rtol, batch=2 * g.shape[1])
+            except SolverError as exc:  # (joggled qhull near the boundary): the bounds answer
+                attempts = (*(attempts or ("qhull",)), f"support-expansion:{exc}", "l1-bounds")
+                result, solver = _linf_bounds(l1, blocks), "l1-bounds"
         else:
             result = _linf_minkowski(blocks, tol=tol, rtol=rtol)
     return FerrariCannyResult(
@@ -756,6 +756,21 @@ def ferrari_canny(
         scale_length,
         SolverStats(solver, "ok", result.iterations, time.perf_counter() - start, attempts),
     )
+
+
+def _linf_bounds(l1: _Hull, blocks: list[FloatArray]) -> _Hull:
+    """L-infinity epsilon bounded by the L1 set: ``P_1`` is inside ``P_inf``, so the L1
+    lower bound holds, and ``h_inf`` along every L1 facet normal bounds it above."""
+    candidates = (
+        np.vstack((l1.direction[None, :], l1.normals))
+        if l1.normals.size
+        else (l1.direction[None, :])
+    )
+    heights = _linf_support(blocks, candidates)[0]
+    best = int(np.argmin(heights))
+    lower = l1.epsilon - l1.gap
+    height = float(heights[best])
+    return replace(l1, epsilon=height, direction=candidates[best], gap=max(height - lower, 0.0))
 
 
 def _closure_decides(

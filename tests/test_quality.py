@@ -535,3 +535,23 @@ def test_pipe_clamp_with_mu_above_one_is_in_force_closure() -> None:
         contacts, _ = pipe_clamp(0.0, mu)
         assert force_closure(contacts).holds is closed
         assert (ferrari_canny(contacts).epsilon > 0) is closed
+
+
+def test_linf_falls_back_to_certified_bounds_when_expansion_fails(
+    rng: np.random.Generator, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import mechmanip.convex.quality as module
+    from mechmanip.errors import SolverError
+
+    grasp = _closure_grasp(rng, _planar_grasp, 4)
+    reference = _brute_linf(_blocks(ferrari_canny(grasp, norm="Linf")))
+
+    def failing(*args: object, **kwargs: object) -> None:
+        raise SolverError("qhull returned an inconsistent inner hull twice")
+
+    monkeypatch.setattr(module, "_linf_expand", failing)
+    r = ferrari_canny(grasp, norm="Linf")
+    assert r.holds and r.stats.solver == "l1-bounds" and r.stats.attempts[-1] == "l1-bounds"
+    assert "inconsistent inner hull" in r.stats.attempts[1]
+    assert r.epsilon - r.gap - 1e-12 <= reference <= r.epsilon + 1e-12
+    assert r.epsilon == pytest.approx(_support(r, r.worst_direction), abs=1e-12)
