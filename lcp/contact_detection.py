@@ -42,6 +42,7 @@ import numpy as np
 from mechmanip._values import ArrayValue
 from mechmanip.geometry import Faces
 from mechmanip.lcp.contact_geometry import ContactFrame, HalfSpace, contact_frame, cross3
+from mechmanip.tolerances import STEP_FACE_TIE_RTOL
 from mechmanip.typing import FloatArray
 
 __all__ = ["ActiveContacts", "face_contacts", "halfspace_contacts", "jacobian_rows"]
@@ -257,6 +258,116 @@ def halfspace_contacts(
     return ActiveContacts.concatenate(parts, dim, size)
 
 
+def _contact_part(
+    size: int, incident: int, reference: int, key: int, point: FloatArray, normal: FloatArray,
+    gap: float, positions: FloatArray, mu: float, edges: int, h: float,
+) -> ActiveContacts:  # fmt: skip
+    """One contact at world ``point`` pushing body ``incident`` along ``normal`` (away from
+    body ``reference``, which takes the reaction)."""
+    frame = contact_frame(normal, edges)
+    r_i = (point - positions[incident])[None, :]
+    r_r = (point - positions[reference])[None, :]
+    rows = jacobian_rows(size, incident, r_i, frame.stacked) - jacobian_rows(
+        size, reference, r_r, frame.stacked
+    )
+    nt = frame.basis.shape[0]
+    return ActiveContacts(
+        np.array([[incident, key, -1 - reference]]), rows[:, 0, :], rows[:, 1 : 1 + nt, :],
+        frame.basis[None, :, :], rows[:, 1 + nt :, :], frame.pyramid[None, :, :],
+        np.array([mu]), np.array([gap / h]),
+    )  # fmt: skip
+
+
+class _WorldFaces:
+    """One body's faces in the world frame: normals, plane offsets ``n . x = c``, tangent
+    axes (origin at the centre of mass) with their ranges, and extents."""
+
+    __slots__ = ("axes", "count", "extent", "lower", "normal", "offset", "upper")
+
+    def __init__(self, faces: Faces, position: FloatArray, rotation: FloatArray) -> None:
+        d = position.shape[0]
+        self.count = faces.count
+        self.normal = faces.normal @ rotation.T
+        self.offset = faces.offset + self.normal @ position  # world planes
+        t1 = faces.tangent @ rotation.T
+        self.axes = [t1] if d == 2 else [t1, cross3(self.normal, t1)]
+        self.lower, self.upper = faces.lower, faces.upper
+        self.extent = np.prod(faces.upper - faces.lower, axis=1)
+
+    def corners(self, f: int, position: FloatArray) -> FloatArray:
+        """The corners of face ``f`` in the world frame, in order around the face."""
+        centre = position + self.normal[f] * (self.offset[f] - self.normal[f] @ position)
+        lo, hi = self.lower[f], self.upper[f]
+        if len(self.axes) == 1:
+            t = self.axes[0][f]
+            return np.array([centre + lo[0] * t, centre + hi[0] * t])
+        t1, t2 = self.axes[0][f], self.axes[1][f]
+        ab = [(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])]
+        return np.array([centre + u * t1 + v * t2 for u, v in ab])
+
+
+def _clip(polygon: FloatArray, axis: FloatArray, origin: float, lo: float, hi: float) -> FloatArray:
+    """Sutherland-Hodgman: the part of a polygon (a segment in 2-D: two points, not closed)
+    with ``lo <= axis . p - origin <= hi``."""
+    closed = polygon.shape[0] > 2
+    for bound, sign in ((lo, 1.0), (hi, -1.0)):
+        if polygon.shape[0] == 0:
+            return polygon
+        s = sign * (polygon @ axis - origin - bound)  # >= 0 inside
+        out: list[FloatArray] = []
+        count = polygon.shape[0]
+        for i in range(count if closed else count - 1):
+            j = (i + 1) % count
+            p, q, sp, sq = polygon[i], polygon[j], s[i], s[j]
+            if sp >= 0.0:
+                out.append(p)
+            if (sp >= 0.0) != (sq >= 0.0):
+                out.append(p + (q - p) * (sp / (sp - sq)))
+        if not closed and s[-1] >= 0.0:
+            out.append(polygon[-1])
+        polygon = np.array(out).reshape(-1, polygon.shape[1])
+    return polygon
+
+
+def _manifold(
+    a: int, b: int, world: Sequence[_WorldFaces], points: Sequence[FloatArray],
+    positions: FloatArray, tie: float, choices: dict[tuple[int, ...], int] | None,
+) -> tuple[int, int, int, FloatArray, FloatArray] | None:  # fmt: skip
+    """The reference face of a pair of polytopes by least penetration, and the clipped
+    incident face: ``(reference, incident, face, points, gaps)``."""
+    sep_b = (points[a] @ world[b].normal.T - world[b].offset).min(axis=0)  # faces of b
+    sep_a = (points[b] @ world[a].normal.T - world[a].offset).min(axis=0)
+    seps = np.concatenate((sep_b, sep_a))
+    best = float(seps.max())
+    previous = None if choices is None else choices.get((a, b))
+    if previous is not None and seps[previous] >= best - tie:
+        pick = previous  # a tie (or near one) keeps the previous step's face
+    else:
+        extent = np.concatenate((world[b].extent, world[a].extent))
+        near = np.nonzero(seps >= best - tie)[0]
+        pick = int(near[np.argmax(extent[near])])  # among ties, the larger face
+    if choices is not None:
+        choices[(a, b)] = pick
+    fb = world[b].count
+    ref, inc, face = (b, a, pick) if pick < fb else (a, b, pick - fb)
+    rw, iw = world[ref], world[inc]
+    n = rw.normal[face]
+    g = int(np.argmin(iw.normal @ n))  # the incident face: the most anti-parallel
+    poly = iw.corners(g, positions[inc])
+    for axis, lo, hi in zip(
+        (x[face] for x in rw.axes), rw.lower[face], rw.upper[face], strict=True
+    ):
+        margin = STEP_FACE_TIE_RTOL * (hi - lo)
+        poly = _clip(poly, axis, float(axis @ positions[ref]), lo - margin, hi + margin)
+    if poly.shape[0] > 1:  # drop repeated vertices (a corner on a clip line)
+        keep = np.ones(poly.shape[0], dtype=bool)
+        for i in range(1, poly.shape[0]):
+            keep[i] = bool(np.min(np.abs(poly[:i][keep[:i]] - poly[i]).max(axis=1)) > tie)
+        poly = poly[keep]
+    gaps = poly @ n - rw.offset[face]
+    return ref, inc, face, poly, gaps
+
+
 def face_contacts(
     positions: FloatArray,
     rotations: Sequence[FloatArray],
@@ -268,14 +379,28 @@ def face_contacts(
     edges: int,
     h: float,
     activation: float,
+    choices: dict[tuple[int, ...], int] | None = None,
 ) -> ActiveContacts:
-    """Contacts between one body's points and another body's faces.
+    """Contacts between bodies: polytope against polytope, and points against faces.
 
-    Each point takes the face of the other body with the largest gap among
-    those whose extent it projects onto (the nearest face for a convex body);
-    it is a contact when that gap is below ``activation``. The third key column
-    is ``-1 - b`` for the body ``b`` whose face is touched; the contact's
-    friction is the geometric mean ``sqrt(mu_a mu_b)``.
+    * Two bodies with faces (boxes, polygons): the contact normal is the normal
+      of the *reference face*, the face of either body of least penetration
+      (largest separation of the other body's points, as in the separating-axis
+      test); separations within ``STEP_FACE_TIE_RTOL`` of the pair's size are
+      ties, decided for the face chosen at the previous step (``choices``),
+      else for the larger face. The other body's face most opposed to it (the
+      incident face) is clipped to the reference face's extent; the clipped
+      corners within ``activation`` are the contacts (so a box on a box
+      with aligned or offset corners has its whole overlap as support: the
+      corners of both boxes and, in 3-D, the crossings of their edges).
+    * A body without faces (a disc, a sphere, points with a radius) against a
+      body with faces: each point takes the face of least penetration among
+      those whose extent it projects onto (ties as above, per point).
+
+    The key of a contact is ``(incident body, point, -1 - reference body)``;
+    ``point`` is the index of the incident body's point at the contact, or
+    ``-1`` for a clipped point that is not one of them. The contact's friction
+    is the geometric mean ``sqrt(mu_a mu_b)``.
 
     Parameters
     ----------
@@ -290,6 +415,9 @@ def face_contacts(
     radii, mus : sequence of float
     edges, h, activation
         Pyramid edges (spatial), step length, activation distance.
+    choices : dict, optional
+        The faces chosen at the previous step, updated in place (pass the same
+        dict every step to keep choices on ties).
 
     Returns
     -------
@@ -306,56 +434,99 @@ def face_contacts(
     ...                       [0.0, 0.1], [0.5, 0.5], edges=8, h=0.01, activation=1e-3)
     >>> found.keys.tolist(), (found.jn.round(12) + 0.0).tolist()
     ([[1, 0, -1]], [[0.0, -1.0, 0.0, 0.0, 1.0, 0.0]])
+
+    Two equal boxes stacked with aligned corners: the normal is vertical (the
+    side faces touch only at the corners, with the whole width penetrating):
+
+    >>> a = RigidBody.planar_box(1.0, 1.0)
+    >>> found = face_contacts(np.array([[0.0, 0.5], [0.0, 1.5]]), [np.eye(2)] * 2,
+    ...                       [a.points, a.points], [a.faces(), a.faces()],
+    ...                       [0.0, 0.0], [0.5, 0.5], edges=8, h=0.01, activation=1e-3)
+    >>> found.count, (found.jn[:, :2].round(12) + 0.0).tolist()
+    (2, [[0.0, -1.0], [0.0, -1.0]])
     """
-    d = positions.shape[1]
+    nbodies, d = positions.shape
     dof = 3 if d == 2 else 6
-    size = dof * positions.shape[0]
+    size = dof * nbodies
+    world = [_WorldFaces(f, positions[i], rotations[i]) for i, f in enumerate(faces)]
+    points = [offsets[i] + positions[i] for i in range(nbodies)]
+    reach = [
+        float(np.max(np.linalg.norm(offsets[i], axis=1), initial=0.0)) + radii[i]
+        for i in range(nbodies)
+    ]
+    if any(f.count for f in faces):  # faces reach past the points only for odd shapes
+        for i, f in enumerate(faces):
+            if f.count:
+                reach[i] = max(reach[i], float(np.abs(f.offset).max()))
     parts: list[ActiveContacts] = []
-    for b, (face_set, rot_b) in enumerate(zip(faces, rotations, strict=True)):
-        if face_set.count == 0:
-            continue
-        normals = face_set.normal @ rot_b.T  # world normals
-        if d == 2:
-            axes = [np.column_stack((-normals[:, 1], normals[:, 0]))]
-        else:
-            t1 = face_set.tangent @ rot_b.T
-            axes = [t1, cross3(normals, t1)]
-        ranges = [
-            np.column_stack((face_set.lower[:, k], face_set.upper[:, k])) for k in range(d - 1)
-        ]
-        for a, (offset, radius) in enumerate(zip(offsets, radii, strict=True)):
-            if a == b:
+    for a in range(nbodies):
+        for b in range(a + 1, nbodies):
+            gap_centres = float(np.linalg.norm(positions[a] - positions[b]))
+            if gap_centres > reach[a] + reach[b] + activation:
+                continue  # bounding spheres apart
+            mu = math.sqrt(mus[a] * mus[b])
+            scale = max(reach[a], reach[b])
+            tie = STEP_FACE_TIE_RTOL * scale
+            if world[a].count and world[b].count:
+                found = _manifold(a, b, world, points, positions, tie, choices)
+                if found is None:
+                    continue
+                ref, inc, face, poly, gaps = found
+                n = world[ref].normal[face]
+                radius = radii[a] + radii[b]
+                for p, g in zip(poly, gaps - radius, strict=True):
+                    if g > activation:
+                        continue
+                    dist = np.abs(points[inc] - p).max(axis=1)
+                    k = int(np.argmin(dist)) if dist.size else -1
+                    key = k if k >= 0 and dist[k] <= tie else -1
+                    parts.append(
+                        _contact_part(size, inc, ref, key, p, n, float(g), positions, mu,
+                                      edges, h)
+                    )  # fmt: skip
                 continue
-            p = offset + positions[a]
-            rel = p - positions[b]
-            gap = rel @ normals.T - face_set.offset - radius  # (k, f)
-            inside = np.ones(gap.shape, dtype=bool)
-            for axis, limits in zip(axes, ranges, strict=True):
-                along = rel @ axis.T
-                inside &= (along >= limits[:, 0]) & (along <= limits[:, 1])
-            gap = np.where(inside, gap, -np.inf)
-            face = np.argmax(gap, axis=1)
-            best = gap[np.arange(p.shape[0]), face]
-            for k in np.nonzero(np.isfinite(best) & (best <= activation))[0]:
-                frame = contact_frame(normals[face[k]], edges)
-                n = frame.normal
-                contact = p[k] - radius * n
-                r_a = (contact - positions[a])[None, :]
-                r_b = (contact - positions[b])[None, :]
-                rows = jacobian_rows(size, a, r_a, frame.stacked) - jacobian_rows(
-                    size, b, r_b, frame.stacked
-                )
-                nt = frame.basis.shape[0]
-                parts.append(
-                    ActiveContacts(
-                        np.array([[a, k, -1 - b]]),
-                        rows[:, 0, :],
-                        rows[:, 1 : 1 + nt, :],
-                        frame.basis[None, :, :],
-                        rows[:, 1 + nt :, :],
-                        frame.pyramid[None, :, :],
-                        np.array([math.sqrt(mus[a] * mus[b])]),
-                        np.array([best[k] / h]),
-                    )
-                )
+            for inc, ref in ((a, b), (b, a)):
+                if world[ref].count == 0 or world[inc].count:
+                    continue
+                parts.extend(
+                    _point_contacts(inc, ref, world, points, positions, radii[inc], tie,
+                                    choices, size, mu, edges, h, activation)
+                )  # fmt: skip
     return ActiveContacts.concatenate(parts, d, size)
+
+
+def _point_contacts(
+    inc: int, ref: int, world: Sequence[_WorldFaces], points: Sequence[FloatArray],
+    positions: FloatArray, radius: float, tie: float,
+    choices: dict[tuple[int, ...], int] | None, size: int, mu: float, edges: int, h: float,
+    activation: float,
+) -> list[ActiveContacts]:  # fmt: skip
+    """Points of a body without faces (discs, spheres) against another body's faces."""
+    rw = world[ref]
+    p = points[inc]
+    rel = p - positions[ref]
+    gap = p @ rw.normal.T - rw.offset - radius  # (k, f)
+    inside = np.ones(gap.shape, dtype=bool)
+    for k, axis in enumerate(rw.axes):
+        along = rel @ axis.T
+        margin = STEP_FACE_TIE_RTOL * (rw.upper[:, k] - rw.lower[:, k])
+        inside &= (along >= rw.lower[:, k] - margin) & (along <= rw.upper[:, k] + margin)
+    gap = np.where(inside, gap, -np.inf)
+    out: list[ActiveContacts] = []
+    for k in range(p.shape[0]):
+        best = float(gap[k].max())
+        if not math.isfinite(best) or best > activation:
+            continue
+        previous = None if choices is None else choices.get((inc, ref, k))
+        if previous is not None and gap[k, previous] >= best - tie:
+            face = previous
+        else:
+            near = np.nonzero(gap[k] >= best - tie)[0]
+            face = int(near[np.argmax(rw.extent[near])])
+        if choices is not None:
+            choices[(inc, ref, k)] = face
+        n = rw.normal[face]
+        g = float(gap[k, face])
+        out.append(_contact_part(size, inc, ref, k, p[k] - radius * n, n, g, positions, mu,
+                                 edges, h))  # fmt: skip
+    return out

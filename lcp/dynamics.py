@@ -298,6 +298,7 @@ class Simulator:
         self.velocity = np.zeros((nb, self.dof))
         self.time = 0.0
         self._steps = 0
+        self._face_choices: dict[tuple[int, ...], int] = {}  # kept on ties
         self.fixed = np.zeros(nb, dtype=bool)
         self.applied = np.zeros((nb, self.dof))
 
@@ -461,7 +462,7 @@ class Simulator:
             between = face_contacts(
                 self.position, [self._rotation(i) for i in range(len(self.bodies))], offsets,
                 self._faces, self._radii, self._mus, edges=self.edges, h=self.h,
-                activation=self.activation,
+                activation=self.activation, choices=self._face_choices,
             )  # fmt: skip
             if between.count:
                 contacts = type(contacts).concatenate(

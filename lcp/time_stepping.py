@@ -57,7 +57,11 @@ from mechmanip.lcp.complementarity import lemke
 from mechmanip.lcp.contact_detection import ActiveContacts
 from mechmanip.results import SolverStats, Status
 from mechmanip.solvers import solve_conic
-from mechmanip.tolerances import STEP_LCP_RTOL, STEP_REGULARISATION_RTOL
+from mechmanip.tolerances import (
+    STEP_LCP_RTOL,
+    STEP_POLISH_MAX_ITERATIONS,
+    STEP_REGULARISATION_RTOL,
+)
 from mechmanip.typing import FloatArray
 
 __all__ = [
@@ -217,15 +221,40 @@ def _reason(error: BaseException) -> str:
 
 def _lemke_attempt(
     m: FloatArray, q: FloatArray
-) -> tuple[FloatArray | None, SolverStats | None, str]:
-    """One Lemke solve: (z, stats, "") or (None, stats or None, why it gave no answer)."""
+) -> tuple[FloatArray | None, FloatArray | None, SolverStats, str]:
+    """One Lemke solve: ``(z, last, stats, why)``: ``z`` when Lemke says solved, else
+    ``None`` with Lemke's last point ``last`` (if any) and why it gave no answer."""
     try:
         sol = lemke(m, q)
     except SolverError as error:  # a failed re-check (CertificateError) or a kernel failure
-        return None, None, _reason(error)
+        return None, None, SolverStats("lemke", "error"), _reason(error)
+    z = np.asarray(sol.z, dtype=np.float64)
     if sol.status is not Status.SOLVED:
-        return None, sol.stats, f"{sol.status.value} ({sol.stats.status})"
-    return np.asarray(sol.z, dtype=np.float64), sol.stats, ""
+        return None, z, sol.stats, f"{sol.status.value} ({sol.stats.status})"
+    return z, None, sol.stats, ""
+
+
+def _polish(
+    m: FloatArray, q: FloatArray, guess: FloatArray, blocks: Sequence[int], rtol: float
+) -> tuple[FloatArray, int] | None:
+    """Block principal pivoting (Judice and Pires 1994) from a near-solution: the basis
+    ``S = {z_i > w_i}`` is solved exactly (least squares for the singular blocks of
+    redundant contacts) and the infeasible indices flipped, a few times."""
+    w = m @ guess + q
+    basic = guess > w
+    for iteration in range(1, STEP_POLISH_MAX_ITERATIONS + 1):
+        z = np.zeros_like(q)
+        if basic.any():
+            sub = m[np.ix_(basic, basic)]
+            z[basic] = np.linalg.lstsq(sub, -q[basic], rcond=None)[0]
+        if step_lcp_residual(m, q, z, blocks=blocks) <= rtol:
+            return z, iteration
+        w = m @ z + q
+        drop, add = basic & (z < 0.0), ~basic & (w < 0.0)
+        if not (drop.any() or add.any()):
+            return None
+        basic = (basic & ~drop) | add
+    return None
 
 
 def _equilibration(m: FloatArray, q: FloatArray) -> tuple[FloatArray, float]:
@@ -329,35 +358,32 @@ def stewart_trinkle_step(
         )  # fmt: skip
         return StepImpulses(new_v, cn, ft, out)
 
-    z, stats, why = _lemke_attempt(m, q)
-    if z is not None and stats is not None:
-        residual = step_lcp_residual(m, q, z, blocks=blocks)
-        if residual <= rtol:
-            return finish(z, stats, stats.solver, False)
-        why = f"residual {residual:.3g} > {rtol:g}"
-    name = "lemke" if stats is None else stats.solver
-    tried.append(f"{name}: {why}")
-
     d, t = _equilibration(m, q)
     ms, qs = d[:, None] * m * d[None, :], d * q / t
-    z, stats, why = _lemke_attempt(ms, qs)
-    if z is not None and stats is not None:
-        z = d * z * t
-        residual = step_lcp_residual(m, q, z, blocks=blocks)
-        if residual <= rtol:
-            return finish(z, stats, f"{stats.solver} (rescaled)", False)
-        why = f"residual {residual:.3g} > {rtol:g}"
-    tried.append(f"{name} (rescaled): {why}")
-
     eps = regularisation_rtol * float(np.abs(ms).max())
-    z, stats, why = _lemke_attempt(ms + eps * np.eye(ms.shape[0]), qs)
-    if z is not None and stats is not None:
-        z = d * z * t
-        residual = step_lcp_residual(m, q, z, blocks=blocks)
-        if residual <= math.sqrt(rtol):
-            return finish(z, stats, f"{stats.solver} (regularised)", residual > rtol)
-        why = f"residual {residual:.3g} > {math.sqrt(rtol):g}"
-    tried.append(f"{name} (regularised): {why}")
+    # (label, LCP to solve, back to the original z, accepted residual)
+    forms = (
+        ("", m, q, 1.0, np.ones_like(q), rtol),
+        (" (rescaled)", ms, qs, t, d, rtol),
+        (" (regularised)", ms + eps * np.eye(ms.shape[0]), qs, t, d, math.sqrt(rtol)),
+    )
+    for suffix, mm, qq, scale, diag, accept in forms:
+        z, last, lemke_stats, why = _lemke_attempt(mm, qq)
+        name = lemke_stats.solver + suffix
+        if z is not None:
+            z = diag * z * scale
+            residual = step_lcp_residual(m, q, z, blocks=blocks)
+            if residual <= accept:
+                return finish(z, lemke_stats, name, residual > rtol)
+            why = f"residual {residual:.3g} > {accept:g}"
+        tried.append(f"{name}: {why}")
+        guess = z if z is not None else None if last is None else diag * last * scale
+        if guess is not None:
+            polished = _polish(m, q, guess, blocks, rtol)
+            label = f"{name} + principal pivoting"
+            if polished is not None:
+                return finish(polished[0], SolverStats(label, "solved", polished[1]), label, False)
+            tried.append(f"{label}: no basis within {rtol:g}")
 
     if mass is not None:
         try:
@@ -365,6 +391,20 @@ def stewart_trinkle_step(
         except SolverError as error:
             tried.append(f"clarabel (anitescu-qp): {_reason(error)}")
         else:
+            # the relaxation's impulses as a basis guess for the LCP itself
+            kk = contacts.jd.shape[1]
+            along = np.einsum("ckd,cmd,cm->ck", contacts.dirs, contacts.basis,
+                              answer.friction_impulses)  # fmt: skip
+            slip = -np.einsum("ckn,n->ck", contacts.jd, answer.velocity).min(axis=1)
+            guess = np.concatenate((
+                answer.normal_impulses, np.maximum(along, 0.0).reshape(nc * kk),
+                np.maximum(slip, 0.0),
+            ))  # fmt: skip
+            polished = _polish(m, q, guess, blocks, rtol)
+            if polished is not None:
+                label = "clarabel (anitescu-qp) + principal pivoting"
+                return finish(polished[0], SolverStats(label, "solved", polished[1]), label, False)
+            tried.append("clarabel (anitescu-qp) + principal pivoting: no basis within rtol")
             s = answer.stats
             label = f"{s.solver} (anitescu-qp)"
             out = SolverStats(
