@@ -27,9 +27,11 @@ array([[ 0.,  1.,  0.],
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 
+from mechmanip._spatial_kernels import run
 from mechmanip.errors import ValidationError
 from mechmanip.tolerances import GEOMETRY_ATOL, ROTATION_ATOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
@@ -189,15 +191,24 @@ def quaternion_rotate(q: ArrayLike, point: ArrayLike, *, atol: float = UNIT_ATOL
     u = _unit_stack(q, "q", atol)
     x = as_vector_stack(point, 3, name="point")
     if u.ndim > 1 or x.ndim > 1:
+        fast = run("quaternion_rotate", (u, 1), (x, 1))
+        if fast is not None:
+            return cast(FloatArray, fast)
         q0, v = u[..., :1], u[..., 1:]
         t2 = 2.0 * np.cross(v, x)
         stacked: FloatArray = x + q0 * t2 + np.cross(v, t2)
         return stacked
-    q0, v = u[0], u[1:]
+    q0, a, b, c = u
+    x0, x1, x2 = x
     # Expanded product: x + 2 q0 (v x x) + 2 v x (v x x).
-    t = 2.0 * np.cross(v, x)
-    out: FloatArray = x + q0 * t + np.cross(v, t)
-    return out
+    t0, t1, t2 = 2.0 * (b * x2 - c * x1), 2.0 * (c * x0 - a * x2), 2.0 * (a * x1 - b * x0)
+    return np.array(
+        [
+            x0 + q0 * t0 + (b * t2 - c * t1),
+            x1 + q0 * t1 + (c * t0 - a * t2),
+            x2 + q0 * t2 + (a * t1 - b * t0),
+        ]
+    )
 
 
 def rotation_from_quaternion(q: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatArray:
@@ -212,31 +223,56 @@ def rotation_from_quaternion(q: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatA
            [ 0.,  0., -1.]])
     """
     u = _unit_stack(q, "q", atol)
-    q0, q1, q2, q3 = np.moveaxis(u, -1, 0)
-    out = np.empty((*u.shape[:-1], 3, 3))
-    out[..., 0, 0] = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3
-    out[..., 0, 1] = 2 * (q1 * q2 - q0 * q3)
-    out[..., 0, 2] = 2 * (q1 * q3 + q0 * q2)
-    out[..., 1, 0] = 2 * (q1 * q2 + q0 * q3)
-    out[..., 1, 1] = q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3
-    out[..., 1, 2] = 2 * (q2 * q3 - q0 * q1)
-    out[..., 2, 0] = 2 * (q1 * q3 - q0 * q2)
-    out[..., 2, 1] = 2 * (q2 * q3 + q0 * q1)
-    out[..., 2, 2] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
-    return out
+    if u.ndim == 1:
+        q0, q1, q2, q3 = u
+        return np.array(
+            [
+                [
+                    q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3,
+                    2 * (q1 * q2 - q0 * q3),
+                    2 * (q1 * q3 + q0 * q2),
+                ],
+                [
+                    2 * (q1 * q2 + q0 * q3),
+                    q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3,
+                    2 * (q2 * q3 - q0 * q1),
+                ],
+                [
+                    2 * (q1 * q3 - q0 * q2),
+                    2 * (q2 * q3 + q0 * q1),
+                    q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
+                ],
+            ]
+        )
+    fast = run("quaternion_matrix", (u, 1))
+    if fast is not None:
+        return cast(FloatArray, fast)
+    q0, q1, q2, q3 = (np.ascontiguousarray(u[..., i]) for i in range(4))
+    s00, s11, s22, s33 = q0 * q0, q1 * q1, q2 * q2, q3 * q3
+    x01, x02, x03 = q0 * q1, q0 * q2, q0 * q3
+    x12, x13, x23 = q1 * q2, q1 * q3, q2 * q3
+    entries = (
+        s00 + s11 - s22 - s33,
+        2 * (x12 - x03),
+        2 * (x13 + x02),
+        2 * (x12 + x03),
+        s00 - s11 + s22 - s33,
+        2 * (x23 - x01),
+        2 * (x13 - x02),
+        2 * (x23 + x01),
+        s00 - s11 - s22 + s33,
+    )
+    return np.stack(entries, axis=-1).reshape((*u.shape[:-1], 3, 3))
 
 
 def _quaternions_of_matrices(r: FloatArray) -> FloatArray:
     """The largest-component method on a stack ``(..., 3, 3)`` of checked rotations."""
     r00, r11, r22 = r[..., 0, 0], r[..., 1, 1], r[..., 2, 2]
-    sq = np.stack(
-        (
-            1.0 + r00 + r11 + r22,
-            1.0 + r00 - r11 - r22,
-            1.0 - r00 + r11 - r22,
-            1.0 - r00 - r11 + r22,
-        ),
-        axis=-1,
+    sq = (
+        1.0 + r00 + r11 + r22,
+        1.0 + r00 - r11 - r22,
+        1.0 - r00 + r11 - r22,
+        1.0 - r00 - r11 + r22,
     )
     d0 = r[..., 2, 1] - r[..., 1, 2]
     d1 = r[..., 0, 2] - r[..., 2, 0]
@@ -244,20 +280,23 @@ def _quaternions_of_matrices(r: FloatArray) -> FloatArray:
     s01 = r[..., 0, 1] + r[..., 1, 0]
     s02 = r[..., 0, 2] + r[..., 2, 0]
     s12 = r[..., 1, 2] + r[..., 2, 1]
-    # row k holds 4 qk q_i: the diagonal term is sq[k] = 4 qk^2
-    rows = np.stack(
+    k = np.argmax(np.stack(sq), axis=0)
+    # with k the largest, 4 qk q_i is sq[k] for i = k and a sum or difference otherwise
+    f = 0.5 / np.sqrt(np.choose(k, sq))
+    q0 = np.choose(k, (sq[0], d0, d1, d2)) * f
+    sign = np.where(q0 < 0.0, -1.0, 1.0)
+    f = f * sign
+    q = np.stack(
         (
-            np.stack((sq[..., 0], d0, d1, d2), axis=-1),
-            np.stack((d0, sq[..., 1], s01, s02), axis=-1),
-            np.stack((d1, s01, sq[..., 2], s12), axis=-1),
-            np.stack((d2, s02, s12, sq[..., 3]), axis=-1),
+            q0 * sign,
+            np.choose(k, (d0, sq[1], s01, s02)) * f,
+            np.choose(k, (d1, s01, sq[2], s12)) * f,
+            np.choose(k, (d2, s02, s12, sq[3])) * f,
         ),
-        axis=-2,
+        axis=-1,
     )
-    k = np.argmax(sq, axis=-1)
-    q = np.take_along_axis(rows, k[..., None, None], axis=-2)[..., 0, :]
-    q = _positive_scalar(q)
-    out: FloatArray = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    norm = np.sqrt(np.einsum("...i,...i->...", q, q))
+    out: FloatArray = q / norm[..., None]
     return out
 
 
@@ -361,10 +400,14 @@ def axis_angle_from_quaternion(
     (array([ 0., -1.,  0.]), 3.14159265359)
     """
     u = _unit_stack(q, "q", unit_atol)
-    axis, angle = _axis_angle_of_units(u, atol)
     if u.ndim == 1:
-        return axis, float(angle)
-    return axis, angle
+        v = u[1:]
+        s = math.sqrt(float(v @ v))
+        if s <= atol:
+            return np.array([0.0, 0.0, 1.0]), 0.0
+        angle = 2.0 * math.atan2(s, abs(float(u[0])))
+        return (v / s if u[0] >= 0.0 else -v / s), angle
+    return _axis_angle_of_units(u, atol)
 
 
 def quaternion_angle(q: ArrayLike, *, atol: float = UNIT_ATOL) -> float | FloatArray:

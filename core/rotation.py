@@ -33,9 +33,11 @@ array([0., 1., 0.])
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 
+from mechmanip._spatial_kernels import run
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.quaternions import (
     axis_angle_from_quaternion,
@@ -234,15 +236,71 @@ def rotation_from_axis_angle(
     (3, 3, 3)
     """
     if np.ndim(axis) == 1 and np.ndim(angle) == 0:
-        n = as_unit_vector(axis, 3, name="axis", atol=atol)
+        x, y, z = as_unit_vector(axis, 3, name="axis", atol=atol).tolist()
         theta = as_real(angle, name="angle")
-        big_n = cross_matrix(n)
-        return np.eye(3) + math.sin(theta) * big_n + (1.0 - math.cos(theta)) * (big_n @ big_n)
+        # I + s N + c N^2 with N = [n]x written out (N^2 = n n^T - I)
+        s, c = math.sin(theta), 1.0 - math.cos(theta)
+        return np.array(
+            [
+                [1.0 + c * (-z * z - y * y), -s * z + c * (y * x), s * y + c * (z * x)],
+                [s * z + c * (x * y), 1.0 + c * (-z * z - x * x), -s * x + c * (z * y)],
+                [-s * y + c * (x * z), s * x + c * (y * z), 1.0 + c * (-y * y - x * x)],
+            ]
+        )
     ns = as_unit_vector_stack(axis, 3, name="axis", atol=atol)
-    theta_s = as_finite_array(angle, name="angle")[..., None, None]
-    big = cross_matrix(ns)
-    out: FloatArray = np.eye(3) + np.sin(theta_s) * big + (1.0 - np.cos(theta_s)) * (big @ big)
-    return out
+    theta_s = as_finite_array(angle, name="angle")
+    return _rodrigues(ns, np.sin(theta_s), 1.0 - np.cos(theta_s))
+
+
+def _rodrigues(w: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
+    """``I + a [w] + b [w]^2`` entry by entry, for stacks ``w (..., 3)`` and ``a, b (...)``."""
+    fast = run("rodrigues", (w, 1), (np.asarray(a), 0), (np.asarray(b), 0))
+    if fast is not None:
+        return cast(FloatArray, fast)
+    x, y, z = w[..., 0], w[..., 1], w[..., 2]
+    bx, by, bz = b * x, b * y, b * z
+    ax, ay, az = a * x, a * y, a * z
+    entries = np.broadcast_arrays(
+        1.0 - (by * y + bz * z),
+        bx * y - az,
+        bx * z + ay,
+        bx * y + az,
+        1.0 - (bx * x + bz * z),
+        by * z - ax,
+        bx * z - ay,
+        by * z + ax,
+        1.0 - (bx * x + by * y),
+    )
+    return np.stack(entries, axis=-1).reshape((*entries[0].shape, 3, 3))
+
+
+def _mul33(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Stacked 3x3 products entry by entry (NumPy's stacked matmul is slow for 3x3)."""
+    fast = run("mul33", (a, 2), (b, 2))
+    if fast is not None:
+        return cast(FloatArray, fast)
+    entries = np.broadcast_arrays(
+        *(
+            a[..., i, 0] * b[..., 0, j] + a[..., i, 1] * b[..., 1, j] + a[..., i, 2] * b[..., 2, j]
+            for i in range(3)
+            for j in range(3)
+        )
+    )
+    return np.stack(entries, axis=-1).reshape((*entries[0].shape, 3, 3))
+
+
+def _mul3(a: FloatArray, v: FloatArray) -> FloatArray:
+    """Stacked ``A v`` for ``A (..., 3, 3)`` and ``v (..., 3)``, entry by entry."""
+    fast = run("mul3", (a, 2), (v, 1))
+    if fast is not None:
+        return cast(FloatArray, fast)
+    entries = np.broadcast_arrays(
+        *(
+            a[..., i, 0] * v[..., 0] + a[..., i, 1] * v[..., 1] + a[..., i, 2] * v[..., 2]
+            for i in range(3)
+        )
+    )
+    return np.stack(entries, axis=-1)
 
 
 def axis_angle_from_rotation(
@@ -591,7 +649,7 @@ def invert_transform(t: ArrayLike) -> FloatArray:
         out[:3, 3] = -r.T @ d
         return out
     rt = np.swapaxes(r, -1, -2)
-    return _assemble(rt, -np.einsum("...ij,...j->...i", rt, d))
+    return _assemble(rt, -_mul3(rt, d))
 
 
 def compose_transforms(t2: ArrayLike, t1: ArrayLike) -> FloatArray:
@@ -611,7 +669,7 @@ def compose_transforms(t2: ArrayLike, t1: ArrayLike) -> FloatArray:
         out[:3, :3] = r2 @ r1
         out[:3, 3] = r2 @ d1 + d2
         return out
-    return _assemble(r2 @ r1, np.einsum("...ij,...j->...i", r2, d1) + d2)
+    return _assemble(_mul33(r2, r1), _mul3(r2, d1) + d2)
 
 
 def transform_point(t: ArrayLike, point: ArrayLike) -> FloatArray:
@@ -636,5 +694,5 @@ def transform_point(t: ArrayLike, point: ArrayLike) -> FloatArray:
             return r @ p + d
         out: FloatArray = p @ r.T + d
         return out
-    stacked: FloatArray = np.einsum("...ij,...j->...i", r, p) + d
+    stacked: FloatArray = _mul3(r, p) + d
     return stacked

@@ -41,8 +41,12 @@ True
 
 from __future__ import annotations
 
+import math
+from typing import cast
+
 import numpy as np
 
+from mechmanip._spatial_kernels import run
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.quaternions import axis_angle_from_quaternion, quaternion_from_rotation
 from mechmanip.rotation import cross_matrix, invert_transform, transform_parts
@@ -84,8 +88,19 @@ def _assemble(r: FloatArray, d: FloatArray) -> FloatArray:
 
 
 def _apply(m: FloatArray, v: FloatArray) -> FloatArray:
-    out: FloatArray = np.einsum("...ij,...j->...i", m, v)
-    return out
+    """``M v`` for stacks, entry by entry."""
+    fast = run("mul3", (m, 2), (v, 1))
+    if fast is not None:
+        return cast(FloatArray, fast)
+    return np.stack(
+        np.broadcast_arrays(
+            *(
+                m[..., i, 0] * v[..., 0] + m[..., i, 1] * v[..., 1] + m[..., i, 2] * v[..., 2]
+                for i in range(3)
+            )
+        ),
+        axis=-1,
+    )
 
 
 def twist_hat(xi: ArrayLike) -> FloatArray:
@@ -214,11 +229,63 @@ def rotation_from_rotation_vector(v: ArrayLike) -> FloatArray:
     array([0., 1., 0.])
     """
     w = as_vector_stack(v, 3, name="rotation vector")
-    theta = np.linalg.norm(w, axis=-1)[..., None, None]
-    a, b, _ = _exp_coefficients(theta)
-    big = cross_matrix(w)
-    out: FloatArray = np.eye(3) + a * big + b * (big @ big)
+    if w.ndim == 1:
+        x, y, z = (float(c) for c in w)
+        t = math.sqrt(x * x + y * y + z * z)
+        a, b = (
+            (1.0, 0.5)
+            if t == 0.0
+            else (math.sin(t) / t, 0.5 * (math.sin(0.5 * t) / (0.5 * t)) ** 2)
+        )
+        bx, by, bz, ax, ay, az = b * x, b * y, b * z, a * x, a * y, a * z
+        return np.array(
+            [
+                [1.0 - (by * y + bz * z), bx * y - az, bx * z + ay],
+                [bx * y + az, 1.0 - (bx * x + bz * z), by * z - ax],
+                [bx * z - ay, by * z + ax, 1.0 - (bx * x + by * y)],
+            ]
+        )
+    a_s, b_s, _ = _exp_coefficients(_norm3(w))
+    return _rodrigues(w, a_s, b_s)
+
+
+def _norm3(w: FloatArray) -> FloatArray:
+    out: FloatArray = np.sqrt(w[..., 0] * w[..., 0] + w[..., 1] * w[..., 1] + w[..., 2] * w[..., 2])
     return out
+
+
+def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """``a x b`` for stacks, entry by entry."""
+    return np.stack(
+        np.broadcast_arrays(
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ),
+        axis=-1,
+    )
+
+
+def _rodrigues(w: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
+    """``I + a [w] + b [w]^2`` entry by entry, for stacks ``w (..., 3)`` and ``a, b (...)``."""
+    fast = run("rodrigues", (w, 1), (np.asarray(a), 0), (np.asarray(b), 0))
+    if fast is not None:
+        return cast(FloatArray, fast)
+    x, y, z = w[..., 0], w[..., 1], w[..., 2]
+    bx, by, bz = b * x, b * y, b * z
+    ax, ay, az = a * x, a * y, a * z
+    entries = np.broadcast_arrays(
+        1.0 - (by * y + bz * z),
+        bx * y - az,
+        bx * z + ay,
+        bx * y + az,
+        1.0 - (bx * x + bz * z),
+        by * z - ax,
+        bx * z - ay,
+        by * z + ax,
+        1.0 - (bx * x + by * y),
+    )
+    return np.stack(entries, axis=-1).reshape((*entries[0].shape, 3, 3))
 
 
 def rotation_vector_from_rotation(
@@ -267,13 +334,10 @@ def transform_from_twist(xi: ArrayLike, theta: float | ArrayLike = 1.0) -> Float
     """
     v = _twists(xi) * as_finite_array(theta, name="theta")[..., None]
     w, v0 = v[..., :3], v[..., 3:]
-    t = np.linalg.norm(w, axis=-1)[..., None, None]
-    a, b, c = _exp_coefficients(t)
-    big = cross_matrix(w)
-    big2 = big @ big
-    r = np.eye(3) + a * big + b * big2
-    d = _apply(np.eye(3) + b * big + c * big2, v0)
-    return _assemble(r, d)
+    a, b, c = _exp_coefficients(_norm3(w))
+    wv = _cross(w, v0)
+    d = v0 + b[..., None] * wv + c[..., None] * _cross(w, wv)
+    return _assemble(_rodrigues(w, a, b), d)
 
 
 def twist_from_transform(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> FloatArray:
@@ -294,15 +358,15 @@ def twist_from_transform(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> FloatA
     """
     r, d = transform_parts(t, atol=atol)
     w = rotation_vector_from_rotation(r, atol=atol)
-    theta = np.linalg.norm(w, axis=-1)[..., None, None]
+    theta = _norm3(w)
     t2 = theta * theta
     small = theta < SERIES_ANGLE
     safe = np.where(small, 1.0, theta)
     closed = (1.0 - 0.5 * safe / np.tan(0.5 * safe)) / (safe * safe)
     series = 1.0 / 12.0 + t2 / 720.0 * (1.0 + t2 / 42.0 * (1.0 + t2 / 40.0 * (1.0 + t2 / 39.6)))
     coefficient = np.where(small, series, closed)
-    big = cross_matrix(w)
-    v0 = _apply(np.eye(3) - 0.5 * big + coefficient * (big @ big), d)
+    wd = _cross(w, d)
+    v0 = d - 0.5 * wd + coefficient[..., None] * _cross(w, wd)
     return np.concatenate((w, v0), axis=-1)
 
 
@@ -323,7 +387,7 @@ def transform_twists(t: ArrayLike, xi: ArrayLike) -> FloatArray:
     r, d = transform_parts(t)
     v = _twists(xi)
     w = _apply(r, v[..., :3])
-    return np.concatenate((w, _apply(r, v[..., 3:]) + np.cross(d, w)), axis=-1)
+    return np.concatenate((w, _apply(r, v[..., 3:]) + _cross(d, w)), axis=-1)
 
 
 def transform_wrenches(t: ArrayLike, wrench: ArrayLike) -> FloatArray:

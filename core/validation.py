@@ -25,9 +25,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import cast
 
 import numpy as np
 
+from mechmanip._spatial_kernels import kernel, run
 from mechmanip.errors import (
     FrictionError,
     NonFiniteError,
@@ -378,8 +380,8 @@ def as_rotation_matrix(
     array([ 0., -1.,  0.])
     """
     r = as_matrix(value, 3, 3, name=name)
-    err = float(np.max(np.abs(r.T @ r - np.eye(3))))
-    det = float(np.linalg.det(r))
+    errs, dets = _rotation_defects(r)
+    err, det = float(errs), float(dets)
     if err > atol or abs(det - 1.0) > atol:
         raise ValidationError(
             f"Expected {name} to be a rotation matrix (R^T R = I, det R = 1), "
@@ -473,6 +475,12 @@ def as_unit_vector_stack(
     array([0., 1., 0.])
     """
     array = as_vector_stack(value, n, name=name)
+    k = kernel("unit_rows") if array.ndim > 1 and array.size else None
+    if k is not None:
+        rows, first = k(array.reshape(-1, n), np.array([atol]))
+        if first[0] < 0.0:
+            unit: FloatArray = rows.reshape(array.shape)
+            return unit
     norm = np.sqrt(np.einsum("...i,...i->...", array, array))
     bad = np.abs(norm - 1.0) > atol
     if np.any(bad):
@@ -483,6 +491,26 @@ def as_unit_vector_stack(
         raise NormalError(f"Expected {where} to be a unit vector, got {detail}")
     out: FloatArray = array / norm[..., None]
     return out
+
+
+def _rotation_defects(r: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """``max|R^T R - I|`` and ``det R`` of a stack, entry by entry (no stacked matmul or LU)."""
+    if r.ndim > 2:
+        fast = run("rotation_defects", (r, 2))
+        if fast is not None:
+            return cast(tuple[FloatArray, FloatArray], fast)
+    (a, b, c), (d, e, f), (g, h, k) = ((r[..., i, 0], r[..., i, 1], r[..., i, 2]) for i in range(3))
+    err = np.abs(a * a + d * d + g * g - 1.0)
+    for value in (
+        b * b + e * e + h * h - 1.0,
+        c * c + f * f + k * k - 1.0,
+        a * b + d * e + g * h,
+        a * c + d * f + g * k,
+        b * c + e * f + h * k,
+    ):
+        err = np.maximum(err, np.abs(value))
+    det = a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g)
+    return err, det
 
 
 def as_rotation_stack(
@@ -509,9 +537,7 @@ def as_rotation_stack(
             f"got an array of shape {r.shape}"
         )
     _check_finite(r, name)
-    gram = np.einsum("...ki,...kj->...ij", r, r) - np.eye(3)
-    err = np.max(np.abs(gram), axis=(-2, -1))
-    det = np.linalg.det(r)
+    err, det = _rotation_defects(r)
     bad = (err > atol) | (np.abs(det - 1.0) > atol)
     if np.any(bad):
         index = tuple(int(i) for i in np.argwhere(bad)[0])
