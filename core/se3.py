@@ -22,6 +22,11 @@ Robotics* (2017, "LP"), chapter 3, whose twists are also ``(omega, v)``:
 * ``project_to_so3`` / ``project_to_se3``: the nearest rotation in the
   Frobenius norm, ``U diag(1, 1, det U V^T) V^T`` from the SVD (Higham 1989).
 
+A 3-D pose has one form on input and output: the 6-vector ``(x, y, z, rx, ry, rz)``,
+the position then the rotation vector (axis times angle, angle in ``[0, pi]`` on
+output), as scene files and :class:`mechmanip.lcp.Simulator` take it
+(``transform_from_pose`` / ``pose_from_transform``).
+
 Every function takes one item or a stack (``(..., 6)``, ``(..., 4, 4)``,
 ``(..., 3)``) and checks the whole array once. The small-angle coefficients
 are evaluated by their series below ``SERIES_ANGLE``, so 0, 1e-12, pi - 1e-9
@@ -57,11 +62,13 @@ from mechmanip.validation import as_finite_array, as_vector_stack
 __all__ = [
     "ad",
     "adjoint",
+    "pose_from_transform",
     "project_to_se3",
     "project_to_so3",
     "rotation_from_rotation_vector",
     "rotation_vector_from_rotation",
     "screw_interpolation",
+    "transform_from_pose",
     "transform_from_twist",
     "transform_twists",
     "transform_wrenches",
@@ -479,3 +486,35 @@ def project_to_se3(t: ArrayLike) -> FloatArray:
     if a.ndim < 2 or a.shape[-2:] != (4, 4):
         raise ShapeError(f"Expected transform as an array of shape (..., 4, 4), got {a.shape}")
     return _assemble(project_to_so3(a[..., :3, :3]), a[..., :3, 3])
+
+
+def transform_from_pose(pose: ArrayLike) -> FloatArray:
+    """The 4x4 transforms of 3-D poses ``(x, y, z, rx, ry, rz)``: position, rotation vector.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> T = transform_from_pose([1, 2, 3, 0, 0, np.pi / 2])
+    >>> np.round(T[:3, :], 12) + 0.0
+    array([[ 0., -1.,  0.,  1.],
+           [ 1.,  0.,  0.,  2.],
+           [ 0.,  0.,  1.,  3.]])
+    """
+    p = as_vector_stack(pose, 6, name="pose")
+    return _assemble(rotation_from_rotation_vector(p[..., 3:]), p[..., :3])
+
+
+def pose_from_transform(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> FloatArray:
+    """The poses ``(x, y, z, rx, ry, rz)`` of 4x4 transforms (rotation angle in ``[0, pi]``).
+
+    The inverse of :func:`transform_from_pose` (for rotation vectors of norm
+    below pi; a half turn comes back as one of its two equal vectors).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(pose_from_transform(transform_from_pose([1, 2, 3, 0.1, 0.2, 0.3])), 12)
+    array([1. , 2. , 3. , 0.1, 0.2, 0.3])
+    """
+    r, d = transform_parts(t, atol=atol)
+    return np.concatenate((d, rotation_vector_from_rotation(r, atol=atol)), axis=-1)

@@ -229,3 +229,25 @@ def test_projection_onto_so3_and_se3() -> None:
     assert np.array_equal(fixed_t[3], [0.0, 0.0, 0.0, 1.0])
     assert fixed_t[0, 3] == 1e6
     invert_transform(fixed_t)  # accepted by the checked functions
+
+
+def test_poses_have_one_form_in_and_out() -> None:
+    from mechmanip.se3 import pose_from_transform, transform_from_pose
+
+    rng = np.random.default_rng(30)
+    v = _axes(1000, 31) * rng.uniform(0, PI - 1e-6, 1000)[:, None]
+    poses = np.concatenate((1e6 + rng.standard_normal((1000, 3)), v), axis=1)
+    t = transform_from_pose(poses)
+    np.testing.assert_allclose(pose_from_transform(t), poses, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(
+        t[:, :3, :3], Rotation.from_rotvec(v).as_matrix(), rtol=0, atol=1e-15
+    )
+    # the simulator's reading of a pose is the same transform
+    for i in range(0, 1000, 100):
+        angle = np.linalg.norm(v[i])
+        np.testing.assert_allclose(
+            t[i, :3, :3], rotation_from_axis_angle(v[i] / angle, angle), atol=1e-15
+        )
+    np.testing.assert_array_equal(transform_from_pose(np.zeros(6)), np.eye(4))
+    with pytest.raises(ShapeError):
+        transform_from_pose([0, 0, 0, 1, 2])
