@@ -141,9 +141,58 @@ def unit_rows(x: np.ndarray, atol: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return out, bad
 
 
+def compose(t2: np.ndarray, t1: np.ndarray) -> np.ndarray:
+    """``T2 T1`` for rows of rigid 4x4 transforms (the last rows taken as (0, 0, 0, 1))."""
+    n = t1.shape[0]
+    out = np.zeros((n, 4, 4))
+    for i in range(n):
+        for r in range(3):
+            for c in range(4):
+                out[i, r, c] = (
+                    t2[i, r, 0] * t1[i, 0, c]
+                    + t2[i, r, 1] * t1[i, 1, c]
+                    + t2[i, r, 2] * t1[i, 2, c]
+                )
+            out[i, r, 3] += t2[i, r, 3]
+        out[i, 3, 3] = 1.0
+    return out
+
+
+def transform_defects(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per row of 4x4 matrices: ``max|last row - (0, 0, 0, 1)|``, ``max|R^T R - I|``, ``det R``."""
+    n = t.shape[0]
+    row = np.empty(n)
+    err = np.empty(n)
+    det = np.empty(n)
+    for i in range(n):
+        row[i] = max(abs(t[i, 3, 0]), abs(t[i, 3, 1]), abs(t[i, 3, 2]), abs(t[i, 3, 3] - 1.0))
+        a, b, c = t[i, 0, 0], t[i, 0, 1], t[i, 0, 2]
+        d, e, f = t[i, 1, 0], t[i, 1, 1], t[i, 1, 2]
+        g, h, k = t[i, 2, 0], t[i, 2, 1], t[i, 2, 2]
+        m = abs(a * a + d * d + g * g - 1.0)
+        m = max(m, abs(b * b + e * e + h * h - 1.0))
+        m = max(m, abs(c * c + f * f + k * k - 1.0))
+        m = max(m, abs(a * b + d * e + g * h))
+        m = max(m, abs(a * c + d * f + g * k))
+        m = max(m, abs(b * c + e * f + h * k))
+        err[i] = m
+        det[i] = a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g)
+    return row, err, det
+
+
 _SOURCES: dict[str, Callable[..., Any]] = {
     f.__name__: f
-    for f in (rodrigues, quaternion_matrix, quaternion_rotate, mul33, mul3, rotation_defects)
+    for f in (
+        rodrigues,
+        quaternion_matrix,
+        quaternion_rotate,
+        mul33,
+        mul3,
+        rotation_defects,
+        unit_rows,
+        compose,
+        transform_defects,
+    )
 }
 _COMPILED: dict[str, Callable[..., Any] | None] = {}
 

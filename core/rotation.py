@@ -607,6 +607,11 @@ def transform_parts(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> tuple[Float
                 f"Expected transform as an array of shape (..., 4, 4), got an array of shape "
                 f"{m.shape}"
             )
+        fast = run("transform_defects", (m, 2)) if m.size else None
+        if fast is not None and float(np.max(fast[0])) <= atol:
+            bad = (fast[1] > atol) | (np.abs(fast[2] - 1.0) > atol)
+            if not np.any(bad):
+                return m[..., :3, :3].copy(), m[..., :3, 3].copy()
         row = float(np.max(np.abs(m[..., 3, :] - [0.0, 0.0, 0.0, 1.0]))) if m.size else 0.0
         if row > atol:
             raise ValidationError(
@@ -622,6 +627,13 @@ def transform_parts(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> tuple[Float
     return as_rotation_matrix(m[:3, :3], name="transform rotation block", atol=atol), m[
         :3, 3
     ].copy()
+
+
+def _checked_transforms(t: ArrayLike) -> FloatArray:
+    """``t`` as a float array of transforms, checked by :func:`transform_parts`."""
+    m = as_finite_array(t, name="transform")
+    transform_parts(m)
+    return m
 
 
 def _assemble(r: FloatArray, d: FloatArray) -> FloatArray:
@@ -662,6 +674,11 @@ def compose_transforms(t2: ArrayLike, t1: ArrayLike) -> FloatArray:
     >>> T[:3, 3]
     array([1., 1., 0.])
     """
+    if np.ndim(t2) > 2 or np.ndim(t1) > 2:
+        a, b = _checked_transforms(t2), _checked_transforms(t1)
+        fast = run("compose", (a, 2), (b, 2))
+        if fast is not None:
+            return cast(FloatArray, fast)
     r2, d2 = transform_parts(t2)
     r1, d1 = transform_parts(t1)
     if r1.ndim == 2 and r2.ndim == 2:

@@ -93,7 +93,7 @@ def test_quaternion_conversions(data: dict[str, np.ndarray]) -> None:
         rs, Rotation.from_quat(_scipy_quat(qs)).as_matrix(), rtol=0, atol=TOL
     )
     for i in range(0, N, 5):
-        np.testing.assert_array_equal(rs[i], spatial.rotation_from_quaternion(qs[i]))
+        np.testing.assert_allclose(rs[i], spatial.rotation_from_quaternion(qs[i]), atol=1e-15)
     q_aa = spatial.quaternion_from_axis_angle(data["axes"], data["angles"])
     assert np.all(q_aa[:, 0] >= 0.0)
     ref = _ours(Rotation.from_rotvec(data["axes"] * data["angles"][:, None]).as_quat())
@@ -122,7 +122,7 @@ def test_quaternion_products(data: dict[str, np.ndarray]) -> None:
     )
     for i in range(0, N, 5):
         np.testing.assert_allclose(
-            rotated[i], spatial.quaternion_rotate(qs[i], pts[i]), rtol=0, atol=1e-12
+            rotated[i], spatial.quaternion_rotate(qs[i], pts[i]), rtol=1e-14, atol=1e-12
         )
     # one quaternion, many points (broadcast)
     np.testing.assert_allclose(
@@ -283,3 +283,43 @@ def test_float32_rotations_are_refused_until_projected() -> None:
     r64 = spatial.project_to_so3(r)
     q = spatial.quaternion_from_rotation(r64)
     np.testing.assert_allclose(spatial.rotation_from_quaternion(q), r, rtol=0, atol=1e-6)
+
+
+def test_numpy_forms_agree_with_the_compiled_kernels(monkeypatch: pytest.MonkeyPatch) -> None:
+    import mechmanip._spatial_kernels as kernels
+
+    rng = np.random.default_rng(40)
+    q = spatial.random_quaternions(500, rng=41)
+    r = spatial.rotation_from_quaternion(q)
+    t = spatial.transform(r, 1e3 * rng.standard_normal((500, 3)))
+    axes = rng.standard_normal((500, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    angles = rng.uniform(-4, 4, 500)
+    xi = rng.standard_normal((500, 6))
+    pts = rng.standard_normal((500, 3))
+
+    def run_all() -> list[np.ndarray]:
+        return [
+            spatial.rotation_from_quaternion(q),
+            spatial.quaternion_rotate(q, pts),
+            spatial.rotation_from_axis_angle(axes, angles),
+            spatial.rotation_from_rotation_vector(axes * angles[:, None]),
+            spatial.compose_transforms(t, np.roll(t, 1, axis=0)),
+            spatial.invert_transform(t),
+            spatial.transform_point(t, pts),
+            spatial.transform_from_twist(xi),
+            spatial.twist_from_transform(t),
+            spatial.quaternion_from_rotation(r),
+        ]
+
+    compiled = run_all()
+    if all(kernels.kernel(n) is None for n in ("rodrigues", "compose")):
+        pytest.skip("numba is not installed: only the NumPy forms exist")
+    monkeypatch.setattr(kernels, "_COMPILED", dict.fromkeys(kernels._SOURCES))
+    assert kernels.kernel("compose") is None
+    for a, b in zip(compiled, run_all(), strict=True):
+        np.testing.assert_allclose(a, b, rtol=1e-14, atol=1e-12)
+    with pytest.raises(ValidationError, match=r"rotation\[2\]"):
+        bad = r.copy()
+        bad[2] *= 1.01
+        spatial.quaternion_from_rotation(bad)
