@@ -259,22 +259,21 @@ def halfspace_contacts(
 
 
 def _contact_part(
-    size: int, incident: int, reference: int, key: int, point: FloatArray, normal: FloatArray,
-    gap: float, positions: FloatArray, mu: float, edges: int, h: float,
+    size: int, incident: int, reference: int, keys: np.ndarray, points: FloatArray,
+    normal: FloatArray, gaps: FloatArray, positions: FloatArray, mu: float, edges: int,
+    h: float,
 ) -> ActiveContacts:  # fmt: skip
-    """One contact at world ``point`` pushing body ``incident`` along ``normal`` (away from
-    body ``reference``, which takes the reaction)."""
+    """Contacts at world ``points`` (one normal) pushing body ``incident`` along ``normal``
+    (away from body ``reference``, which takes the reaction)."""
     frame = contact_frame(normal, edges)
-    r_i = (point - positions[incident])[None, :]
-    r_r = (point - positions[reference])[None, :]
-    rows = jacobian_rows(size, incident, r_i, frame.stacked) - jacobian_rows(
-        size, reference, r_r, frame.stacked
-    )
-    nt = frame.basis.shape[0]
+    rows = jacobian_rows(size, incident, points - positions[incident], frame.stacked)
+    rows -= jacobian_rows(size, reference, points - positions[reference], frame.stacked)
+    nt, c = frame.basis.shape[0], points.shape[0]
     return ActiveContacts(
-        np.array([[incident, key, -1 - reference]]), rows[:, 0, :], rows[:, 1 : 1 + nt, :],
-        frame.basis[None, :, :], rows[:, 1 + nt :, :], frame.pyramid[None, :, :],
-        np.array([mu]), np.array([gap / h]),
+        np.column_stack((np.full(c, incident), keys, np.full(c, -1 - reference))),
+        rows[:, 0, :], rows[:, 1 : 1 + nt, :],
+        np.broadcast_to(frame.basis, (c, *frame.basis.shape)), rows[:, 1 + nt :, :],
+        np.broadcast_to(frame.pyramid, (c, *frame.pyramid.shape)), np.full(c, mu), gaps / h,
     )  # fmt: skip
 
 
@@ -474,16 +473,18 @@ def face_contacts(
                 ref, inc, face, poly, gaps = found
                 n = world[ref].normal[face]
                 radius = radii[a] + radii[b]
-                for p, g in zip(poly, gaps - radius, strict=True):
-                    if g > activation:
-                        continue
-                    dist = np.abs(points[inc] - p).max(axis=1)
-                    k = int(np.argmin(dist)) if dist.size else -1
-                    key = k if k >= 0 and dist[k] <= tie else -1
-                    parts.append(
-                        _contact_part(size, inc, ref, key, p, n, float(g), positions, mu,
-                                      edges, h)
-                    )  # fmt: skip
+                gaps = gaps - radius
+                near = gaps <= activation
+                if not near.any():
+                    continue
+                poly, gaps = poly[near], gaps[near]
+                # the incident body's point at each contact, or -1 for a clipped point
+                dist = np.abs(points[inc][None, :, :] - poly[:, None, :]).max(axis=2)
+                k = np.argmin(dist, axis=1)
+                keys = np.where(dist[np.arange(k.shape[0]), k] <= tie, k, -1)
+                parts.append(
+                    _contact_part(size, inc, ref, keys, poly, n, gaps, positions, mu, edges, h)
+                )
                 continue
             for inc, ref in ((a, b), (b, a)):
                 if world[ref].count == 0 or world[inc].count:
@@ -527,6 +528,8 @@ def _point_contacts(
             choices[(inc, ref, k)] = face
         n = rw.normal[face]
         g = float(gap[k, face])
-        out.append(_contact_part(size, inc, ref, k, p[k] - radius * n, n, g, positions, mu,
-                                 edges, h))  # fmt: skip
+        out.append(
+            _contact_part(size, inc, ref, np.array([k]), (p[k] - radius * n)[None, :], n,
+                          np.array([g]), positions, mu, edges, h)
+        )  # fmt: skip
     return out

@@ -47,7 +47,7 @@ import enum
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -151,13 +151,36 @@ def stewart_trinkle_lcp(
     a = np.vstack((jn, jd))
     size = nc + nc * k + nc
     m = np.zeros((size, size))
-    m[: nc + nc * k, : nc + nc * k] = a @ minv @ a.T
+    m[: nc + nc * k, : nc + nc * k] = _delassus(a, minv, 3 if contacts.jt.shape[1] == 1 else 6)
     e = np.repeat(np.eye(nc), k, axis=0)  # (nc k, nc): contact of each pyramid edge
     m[nc : nc + nc * k, nc + nc * k :] = e
     m[nc + nc * k :, :nc] = np.diag(contacts.mu)
     m[nc + nc * k :, nc : nc + nc * k] = -e.T
     q = np.concatenate((jn @ v_star + contacts.target, jd @ v_star, np.zeros(nc)))
     return m, q
+
+
+def _delassus(a: FloatArray, minv: FloatArray, dof: int) -> FloatArray:
+    """``A M^-1 A^T``, body by body when ``M^-1`` is block diagonal (each contact row
+    touches at most two bodies: small products instead of one large one)."""
+    n = minv.shape[0]
+    blocks = [slice(k, k + dof) for k in range(0, n, dof)]
+    if n % dof or len(blocks) == 1:
+        return np.asarray(a @ minv @ a.T)
+    diagonal = np.zeros_like(minv)
+    for blk in blocks:
+        diagonal[blk, blk] = minv[blk, blk]
+    if not np.array_equal(diagonal, minv):
+        return np.asarray(a @ minv @ a.T)
+    out = np.zeros((a.shape[0], a.shape[0]))
+    for blk in blocks:
+        rows = np.nonzero(np.any(a[:, blk] != 0.0, axis=1))[0]
+        mb = minv[blk, blk]
+        if rows.size == 0 or not mb.any():
+            continue  # untouched or fixed
+        ab = a[rows, blk]
+        out[np.ix_(rows, rows)] += ab @ mb @ ab.T
+    return out
 
 
 def step_lcp_residual(
@@ -370,12 +393,18 @@ def stewart_trinkle_step(
     for suffix, mm, qq, scale, diag, accept in forms:
         z, last, lemke_stats, why = _lemke_attempt(mm, qq)
         name = lemke_stats.solver + suffix
+        if z is None and last is not None and lemke_stats.status == "solved":
+            # Lemke's own check refused a pivoting solution (e.g. a row whose terms are
+            # all at rounding level): the step's block residual decides
+            z, why = last, f"{why}, "
         if z is not None:
             z = diag * z * scale
             residual = step_lcp_residual(m, q, z, blocks=blocks)
             if residual <= accept:
+                if why:
+                    lemke_stats = replace(lemke_stats, status=f"{why}step residual {residual:.2g}")
                 return finish(z, lemke_stats, name, residual > rtol)
-            why = f"residual {residual:.3g} > {accept:g}"
+            why = f"{why}residual {residual:.3g} > {accept:g}"
         tried.append(f"{name}: {why}")
         guess = z if z is not None else None if last is None else diag * last * scale
         if guess is not None:

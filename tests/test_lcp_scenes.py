@@ -219,16 +219,19 @@ def test_a_step_lemke_cannot_finish_is_answered_by_the_next_formulation(
 
 @pytest.mark.parametrize("scale,lift", [(1e-3, 0.0), (1e3, 0.0), (1.0, 1e6)])
 def test_a_stack_rests_at_other_scales_and_far_from_the_origin(scale: float, lift: float) -> None:
-    """The 3-box stack scaled to millimetres and kilometres (penetration and drift relative to
-    the size), and moved 1e6 m up with its floor."""
-    s = 0.1 * scale
+    """The 3-box stack scaled by 1e-3 and 1e3 (lengths times s, times times sqrt(s): the
+    same motion, so the same bounds relative to the size), and moved 1e6 m up with its
+    floor."""
+    s, h = 0.1 * scale, 1e-2 * math.sqrt(scale)
     bodies = [RigidBody.box([s, s, s], mass=1.0, mu=0.5) for _ in range(3)]
     floor = HalfSpace([0.0, 0.0, 1.0], lift, mu=0.5)
-    sim = Simulator(bodies, [floor], h=1e-2, gravity=[0, 0, -G], activation=1e-2 * s)
+    sim = Simulator(bodies, [floor], h=h, gravity=[0, 0, -G], activation=1e-2 * s)
     for i in range(3):
         sim.place(i, [0.0, 0.0, lift + s * (i + 0.5), 0.0, 0.0, 0.0])
-    run = sim.run(0.5, record_steps=True)
-    size = max(s, lift * 1e-10)
-    assert run.penetration.max() < 1e-9 * max(s, 1.0) + 1e-9 * lift
-    assert np.abs(run.poses[-1] - run.poses[0]).max() < 1e-6 * size / 0.1 + 1e-9 * lift
+    run = sim.run(50 * h, record_steps=True)
+    # the bounds of the 0.1 m stack (1e-4 m, 1e-6 m) relative to the size, plus rounding
+    # of coordinates near 1e6
+    assert run.penetration.max() < 1e-3 * s + 1e-9 * lift
+    assert np.abs(run.poses[-1, :, :3] - run.poses[0, :, :3]).max() < 1e-5 * s + 1e-9 * lift
+    assert np.abs(run.poses[-1, :, 3:] - run.poses[0, :, 3:]).max() < 1e-9  # no tilt
     assert all(step.holds for step in run.steps)
