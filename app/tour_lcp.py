@@ -38,6 +38,7 @@ __all__ = [
     "EXAMPLES",
     "allen_wrench_contact_modes",
     "ball_bounce_height",
+    "box_bounce_height",
     "lemke_nonunique_lcp",
     "rsrs_not_by_tilting",
     "sliding_block_on_incline",
@@ -144,6 +145,33 @@ def ball_bounce_height() -> TourResult:
         "ball bouncing with restitution e = 0.7",
         "section 9.1 (Newton restitution)",
         f"rebound height ratio {ratio:.4f}",
+        f"e^2 = {e * e:.4f}",
+        abs(ratio - e * e) < 0.02 * e * e,
+    )
+
+
+def box_bounce_height() -> TourResult:
+    """A box dropped flat with restitution e = 0.5 (four corners hitting at once, the
+    Stewart-Trinkle LCP that used to fail mid-run) rebounds to e^2 of its height.
+
+    Examples
+    --------
+    >>> box_bounce_height().agrees
+    True
+    """
+    e, h0 = 0.5, 0.5
+    box = RigidBody.box([0.2, 0.2, 0.1], mass=1.0, mu=0.5)
+    floor = HalfSpace([0.0, 0.0, 1.0], 0.0, mu=0.5, restitution=e)
+    sim = Simulator([box], [floor], h=10 * TOUR_TIME_STEP, gravity=[0, 0, -G])
+    sim.place(0, [0.0, 0.0, h0 + 0.05, 0.0, 0.0, 0.0])
+    run = sim.run(1.0, record_steps=True)
+    after = run.poses[run.times > math.sqrt(2 * h0 / G) + 0.02, 0, 2] - 0.05
+    ratio = float(after.max()) / h0
+    answered = {s.stats.solver for s in run.steps if s.stats.solver != "free"}
+    return TourResult(
+        "box (4 corners) dropped flat with restitution e = 0.5",
+        "section 9.1 (Newton restitution), Stewart-Trinkle time stepping",
+        f"rebound height ratio {ratio:.4f}; steps answered by {sorted(answered)}",
         f"e^2 = {e * e:.4f}",
         abs(ratio - e * e) < 0.02 * e * e,
     )
@@ -290,6 +318,7 @@ EXAMPLES: list[TourExample] = [
     sliding_block_on_incline,
     sliding_box_stopping_distance,
     ball_bounce_height,
+    box_bounce_height,
     sliding_rod_inconsistency,
     standing_rod_indeterminacy,
     allen_wrench_contact_modes,
