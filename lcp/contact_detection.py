@@ -8,10 +8,12 @@ before it penetrates). Two kinds of contact are found:
 * :func:`halfspace_contacts`: a body's candidate points against the fixed
   half-spaces (the gap of a point ``p`` with surface offset ``r`` is
   ``n . p - c - r``);
-* :func:`face_contacts`: one body's points against another body's faces
-  (:meth:`mechmanip.RigidBody.faces`); each point takes the face with the
-  largest gap among those whose extent it projects onto (the nearest face
-  for a convex body).
+* :func:`face_contacts`: contacts between bodies. Two bodies with faces
+  (:meth:`mechmanip.RigidBody.faces`) touch along the face of least
+  penetration (the separating-axis choice; ties keep the previous step's
+  face, never rounding), at the corners of its overlap with the other body's
+  opposed face (clipping); a body without faces (disc, sphere) touches with
+  each point the face of least penetration among those it projects onto.
 
 Each contact contributes rows of the normal Jacobian ``J_n``, of its tangent
 basis ``J_t`` and of its friction-pyramid edges ``J_d``

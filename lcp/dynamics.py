@@ -8,7 +8,11 @@ with the surface offset ``body.radius`` (0 for polygon/box corners; a disc or
 sphere is one point with a radius). Contacts are against fixed half-spaces
 ``n . x >= c`` (:class:`HalfSpace`; the gap of a point ``p`` is
 ``n . p - c - radius``) and between one body's points and another body's faces
-(``body.faces()``: a planar box has four, a box six); :meth:`Simulator.fix`
+(``body.faces()``: a planar box has four, a box six): between two bodies with
+faces the normal is that of the face of least penetration (ties keep the
+previous step's face) and the contacts are the corners of the overlap of the
+two touching faces (:func:`~mechmanip.lcp.contact_detection.face_contacts`), so
+stacked boxes with coincident corners get vertical normals; :meth:`Simulator.fix`
 turns a body into fixed geometry (a polygon or box), and
 :meth:`Simulator.apply` adds a constant applied wrench.
 
@@ -123,12 +127,20 @@ class StepResult(Decision, ArrayValue):
         :mod:`mechmanip.symbolic.contact_dynamics`; spatial ``r`` is sliding with a
         positive component along the first tangent of the contact basis.
     status : Status
-        ``SOLVED`` (alias of ``HOLDS``): the step was taken (a step whose
-        contact problem fails raises :class:`~mechmanip.errors.SolverError`).
+        ``SOLVED`` (alias of ``HOLDS``): the step was taken. A step whose first
+        formulation fails is retried by the next (for Stewart-Trinkle: Lemke
+        rescaled, regularised, polished by principal pivoting, then Anitescu's
+        QP; for the relaxations: the other relaxation, then Stewart-Trinkle);
+        only when none answers does the step raise
+        :class:`~mechmanip.errors.SolverError`, naming the step, its time, its
+        contacts and each formulation's reason.
     stats : SolverStats
-        The contact solver's statistics (``"lemke/numba"``, ``"clarabel"``, or
-        ``"free"`` for a step without contacts); ``stats.inaccurate`` when
-        Clarabel flagged its answer as reduced-accuracy. The old
+        The statistics of the formulation that answered: ``stats.solver`` names
+        it (``"lemke/numba"``, ``"lemke/numba (rescaled)"``,
+        ``"clarabel (anitescu-qp)"``, ``"clarabel"``, or ``"free"`` for a step
+        without contacts), ``stats.attempts`` lists the earlier ones with their
+        reasons (empty when the first answered); ``stats.inaccurate`` when the
+        answer is a regularised one or Clarabel flagged it. The old
         ``solver_status`` string is a deprecated property.
 
     Examples
