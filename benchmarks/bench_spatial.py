@@ -20,6 +20,9 @@ from collections.abc import Callable
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # the targets are for one core
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+import ctypes
+import sys
+
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
@@ -32,8 +35,27 @@ except ImportError:  # pragma: no cover - depends on the machine
     mr = None
 
 
+def steady_allocator() -> bool:
+    """Keep freed memory in the process (glibc): a fresh 10,000 x 3 x 3 result otherwise comes
+    from new pages on every call, and the page faults (not the arithmetic) dominate the time of
+    whichever side happens to allocate last. Applied to both sides alike."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:
+        return False
+    m_trim_threshold, m_mmap_threshold = -1, -3
+    big = 1 << 28
+    return bool(libc.mallopt(m_trim_threshold, big)) and bool(
+        libc.mallopt(m_mmap_threshold, 1 << 24)
+    )
+
+
 def best(fn: Callable[[], object], repeat: int, number: int) -> float:
     """The best of ``repeat`` runs of ``number`` calls, in seconds per call."""
+    for _ in range(min(number, 50)):  # warm up: compiled kernels, caches, the allocator
+        fn()
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
@@ -262,6 +284,7 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=10_000)
     parser.add_argument("--repeat", type=int, default=7)
     args = parser.parse_args()
+    print(f"glibc allocator kept steady (mallopt): {steady_allocator()}")
     print(f"{'items':>8}  {'operation':<26} {'mechmanip':>12} {'peer':>12}  ratio  peer")
     for items, name, ours, theirs, peer in cases(args.n):
         number = 2000 if items == "single" else 5
@@ -290,7 +313,10 @@ def main() -> None:
     loops = [
         (
             "axis-angle -> R",
-            lambda: [spatial.rotation_from_axis_angle(a, float(t)) for a, t in zip(s.normals, mu)],
+            lambda: [
+                spatial.rotation_from_axis_angle(a, float(t))
+                for a, t in zip(s.normals, mu, strict=True)
+            ],
             lambda: spatial.rotation_from_axis_angle(s.normals, mu),
         ),
         (
