@@ -39,7 +39,7 @@ import numpy as np
 
 from mechmanip._deprecation import module_getattr
 from mechmanip._values import ArrayValue, array_protocol
-from mechmanip.errors import ValidationError
+from mechmanip.errors import NonFiniteError, ShapeError, ValidationError
 from mechmanip.lines import (
     Line,
     line_angle,
@@ -335,9 +335,11 @@ def screw_from_line(line: Line, pitch: float) -> FloatArray:
     >>> screw_from_line(line_through([0, 0, 0], [0, 0, 1]), 0.5)
     array([0. , 0. , 1. , 0. , 0. , 0.5])
     """
+    if pitch is None or isinstance(pitch, str | bytes | bool | complex) or np.ndim(pitch) != 0:
+        raise ShapeError(f"Expected a pitch that is a real number or inf, got {pitch!r}")
     h = float(pitch)
     if math.isnan(h):
-        raise ValidationError("Expected a pitch that is a number or inf, got NaN")
+        raise NonFiniteError("Expected a pitch that is a number or inf, got NaN")
     if math.isinf(h):
         return np.concatenate((np.zeros(3), line.direction))
     return np.concatenate((line.direction, line.moment + h * line.direction))

@@ -1021,3 +1021,16 @@ def test_line_transformed_agrees_with_moving_its_points() -> None:
         np.testing.assert_allclose(moved.vector, adjoint(t) @ line_through(p, q).vector, atol=1e-12)
         assert moved.contains(r @ (p + 3 * q) + t[:3, 3])
         assert moved.anchor is not None
+
+
+def test_screw_from_line_refuses_non_numbers_with_package_errors() -> None:
+    from mechmanip.lines import line_through
+    from mechmanip.screws import screw_from_line
+
+    line = line_through([0, 0, 0], [0, 0, 1])
+    with pytest.raises(NonFiniteError):
+        screw_from_line(line, float("nan"))
+    for bad in ("0.3", None, True, 1j, [0.1, 0.2]):
+        with pytest.raises(ShapeError):
+            screw_from_line(line, bad)  # type: ignore[arg-type]
+    assert screw_from_line(line, math.inf)[5] == 1.0
