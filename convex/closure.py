@@ -40,12 +40,13 @@ True
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Sequence
 
 import numpy as np
 
-from mechmanip._deprecation import module_getattr
+from mechmanip._deprecation import module_getattr, renamed_keyword
 from mechmanip.contact import Contact, stacked_wrench_matrix, validate_contacts
 from mechmanip.convex.cones import full_space_test
 from mechmanip.convex.statics_results import (
@@ -87,6 +88,10 @@ __getattr__ = module_getattr(
 )
 
 
+#: Rounding allowance of a caller-frame re-check, in units in the last place of its terms.
+_ROUNDING_ULPS = 64.0
+
+
 def _elapsed(stats: SolverStats, start: float) -> SolverStats:
     """``stats`` with the wall time of the whole decision."""
     return SolverStats(
@@ -110,12 +115,15 @@ def _pyramid_closure(
     wn = frame.normalise(w, owner, contacts)
     test = full_space_test(wn.T, atol=atol, rtol=rtol, start=start)
     w.setflags(write=False)  # freshly built here: freeze in place instead of copying
-    k_cols = max(1.0, float(w.shape[1]))
+    norms = np.sqrt(np.einsum("ij,ij->j", wn, wn))
+    band = atol * float(norms.max())
     escape = None
     if test.separating_vector is not None:
-        escape = caller_escape(frame, test.separating_vector, w, wn, 10.0 * atol * k_cols)
+        # the normalised check allows band = atol max|g|; caller_escape allows tol |g_j|
+        ratio = float(norms.max()) / max(float(norms.min()), SCALE_FLOOR)
+        escape = caller_escape(frame, test.separating_vector, w, wn, 2.0 * atol * ratio)
     if test.multipliers is not None:
-        check_balance(w, test.multipliers, 10.0 * atol * k_cols, "closure")
+        _check_caller_balance(frame, w, test.multipliers, band, float(norms.max()))
     return ClosureResult(
         test.status,
         test.margin,
@@ -128,6 +136,25 @@ def _pyramid_closure(
         frame.point,
         frame.length,
     )
+
+
+def _check_caller_balance(
+    frame: StaticsFrame, w: FloatArray, k: FloatArray, band: float, size: float
+) -> None:
+    """Re-check closure multipliers in the caller's frame: ``|(W k)_i|`` within the
+    normalised check's ``band`` carried over by the frame's map (``|T_i| band``: 1 for a
+    force row, ``sqrt(L^2 + |r|^2)`` for a moment row) plus the rounding of the terms
+    (``size`` is the largest normalised generator norm)."""
+    dim = frame.dim
+    r = frame.point
+    lever = math.sqrt(frame.length * frame.length + float(r @ r))
+    e = np.abs(w @ k)
+    terms = np.abs(w) @ np.abs(k)
+    ulp = _ROUNDING_ULPS * float(np.finfo(np.float64).eps)
+    force_ok = e[:dim] <= 2.0 * band + ulp * (terms[:dim] + size)
+    moment_ok = e[dim:] <= 2.0 * band * lever + ulp * (terms[dim:] + lever * size)
+    if not (force_ok.all() and moment_ok.all()):
+        raise CertificateError("closure: the multipliers do not balance in the caller's frame")
 
 
 def _check_cone_closure(
@@ -243,7 +270,7 @@ def force_closure(
         The length dividing moments (default: the largest distance from the
         reference point to a contact). It changes the margin, never the decision.
     torque_scale : float, optional
-        The former name of ``length_scale`` (still accepted).
+        The former name of ``length_scale``: deprecated (warns), goes in the next release.
     atol, rtol : float
         Certificate tolerance (relative to the normalised data, whose
         generators have unit normal force) and rank tolerance.
@@ -285,7 +312,9 @@ def force_closure(
     """
     start = time.perf_counter()
     items = validate_contacts(contacts)
-    frame = statics_frame(items, origin=origin, length_scale=_length(length_scale, torque_scale))
+    frame = statics_frame(
+        items, origin=origin, length_scale=_length("force_closure", length_scale, torque_scale)
+    )
     if backend == "cvxpy":
         from mechmanip.convex.modeling import solve_closure_cvxpy
 
@@ -323,7 +352,7 @@ def form_closure(
 
     Friction coefficients are ignored. In the plane at least 4 contacts are
     needed, in space at least 7 (theorem 5.6). ``origin``, ``length_scale``
-    (alias ``torque_scale``), ``atol`` and ``rtol`` are those of
+    (former name ``torque_scale``, deprecated), ``atol`` and ``rtol`` are those of
     :func:`force_closure`: the decision is formed about the contacts' centroid
     (or ``origin``) and does not depend on the caller's frame.
 
@@ -336,19 +365,23 @@ def form_closure(
     """
     start = time.perf_counter()
     items = [Contact.frictionless(c.point, c.normal) for c in validate_contacts(contacts)]
-    frame = statics_frame(items, origin=origin, length_scale=_length(length_scale, torque_scale))
+    frame = statics_frame(
+        items, origin=origin, length_scale=_length("form_closure", length_scale, torque_scale)
+    )
     return _pyramid_closure(
         items, edges=4, inscribed=True, frame=frame, atol=atol, rtol=rtol, start=start
     )
 
 
-def _length(length_scale: float | None, torque_scale: float | None) -> float | None:
-    """The one length scale of ``length_scale=`` and its former name ``torque_scale=``."""
+def _length(function: str, length_scale: float | None, torque_scale: float | None) -> float | None:
+    """The one length scale of ``length_scale=`` and its former name ``torque_scale=``
+    (which warns)."""
     if torque_scale is None:
         return length_scale
-    if length_scale is not None and length_scale != torque_scale:
-        raise ValidationError("Expected one of length_scale and torque_scale, got both")
-    return as_positive(torque_scale, name="torque_scale")
+    value: float = renamed_keyword(
+        function, ("torque_scale", torque_scale), ("length_scale", length_scale), torque_scale
+    )
+    return as_positive(value, name="torque_scale")
 
 
 # ----------------------------------------------------------------------------

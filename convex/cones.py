@@ -389,6 +389,41 @@ def _too_few_generators(g: FloatArray, *, rtol: float, start: float) -> FullSpac
     return FullSpaceTest(Status.FAILS, None, frozen_copy(t), -1.0, rank, stats)
 
 
+def _escape_checks(g: FloatArray, t: FloatArray, band: float) -> bool:
+    """``t`` (unit) is an escape at ``band``: every generator's power ``g . t >= -band``."""
+    return float((g @ t).min()) >= -band
+
+
+def _multipliers_check(g: FloatArray, m: FloatArray, band: float) -> bool:
+    """``m`` (summing to 1) is strictly positive with ``|G^T m| <= band``."""
+    if not float(m.min()) > 0.0:
+        return False
+    e = g.T @ m
+    return math.sqrt(float(e @ e)) <= band
+
+
+def _polished(g: FloatArray, m: FloatArray) -> FloatArray:
+    """``m`` with its balance residual removed by the least-norm correction, summing to 1."""
+    e = g.T @ m
+    delta = np.linalg.lstsq(g.T, -e, rcond=None)[0]
+    out = m + delta
+    total = float(out.sum())
+    return out / total if total > 0.0 else m
+
+
+def _null_twist(
+    g: FloatArray, rank: int, rtol: float, band: float, stats: SolverStats
+) -> FullSpaceTest:
+    """A twist reciprocal to every generator of a rank-deficient ``g`` (``t`` and ``-t``
+    both escape)."""
+    sv = np.linalg.svd(g, compute_uv=False)
+    vt = np.linalg.svd(g, full_matrices=True)[2]
+    t = vt[-1] / float(np.linalg.norm(vt[-1]))
+    if float(np.max(np.abs(g @ t))) > 2.0 * rtol * float(sv[0]) + band:
+        raise CertificateError("full-space test: the null twist failed its check")
+    return FullSpaceTest(Status.FAILS, None, frozen_copy(t), -1.0, rank, stats)
+
+
 def full_space_test(
     g: FloatArray, *, atol: float = CERTIFICATE_ATOL, rtol: float = RANK_RTOL, start: float
 ) -> FullSpaceTest:
@@ -399,7 +434,19 @@ def full_space_test(
     ``start`` the :func:`time.perf_counter` value the reported time counts
     from. SciPy's NNLS is used directly; if its answer fails the certificate
     check (it is then not a KKT point), the slower reference BVLS solver is
-    used instead, and near the boundary of closure an LP (HiGHS).
+    used instead, and near the boundary LPs (HiGHS at tight tolerances: the
+    escape LP, the multiplier LP, the boundary LP, then all three again on
+    generators scaled to unit length).
+
+    Both certificates are checked strictly at ``band = atol * max|g_i|``: an
+    escape is a unit ``t`` with ``g_i . t >= -band`` for every ``i``;
+    multipliers are ``k > 0``, ``sum k = 1``, with ``|G^T k| <= band``. An
+    escape that checks proves that ``0`` lies within ``band`` of the boundary
+    of ``conv{g_i}`` (or outside it); multipliers that check, that ``0`` is
+    within ``band`` of a point strictly inside. So the decision agrees with
+    the exact one whenever the signed distance of ``0`` to the boundary of
+    ``conv{g_i}`` exceeds ``band``; closer than that, either answer may be
+    given, and its certificate still checks at ``band``.
 
     Examples
     --------
@@ -412,74 +459,65 @@ def full_space_test(
     if k <= d:
         return _too_few_generators(g, rtol=rtol, start=start)
     wt = g.T
-    scale = max(float(g.max()), -float(g.min()), SCALE_FLOOR)  # max-norm scale of the data
-    tol = atol * scale * max(1.0, float(k))
+    size = math.sqrt(float(np.max(np.einsum("ij,ij->i", g, g))))
+    band = atol * max(size, SCALE_FLOOR)
     c = wt.sum(axis=1)
     for attempt in range(2):
         x = _scipy_nnls(wt, -c)[0] if attempt == 0 else reference_nnls(wt, -c)
         solver, attempts = ("nnls", ()) if attempt == 0 else ("bvls", ("nnls", "bvls"))
         r = wt @ x + c
         res = math.sqrt(float(r @ r))
-        if res > tol:
-            # -c is outside pos(G): the KKT residual is an escape direction, G r >= 0.
+        if res > band:
+            # -c is outside pos(G) (a KKT point has G r >= 0): the residual escapes
             t = r / res + 0.0
-            if float((g @ t).min()) >= -tol:
+            if _escape_checks(g, t, band):
                 c_norm = math.sqrt(float(c @ c))
                 margin = -res / c_norm if c_norm > 0.0 else -1.0
-                rank = _rank(g, rtol)
                 stats = _nnls_stats(start, solver, attempts)
-                return FullSpaceTest(Status.FAILS, None, frozen_copy(t), margin, rank, stats)
-            continue  # not a KKT point: retry with the reference solver
-        rank = _rank(g, rtol)
-        if rank < d:
-            # a twist reciprocal to every generator: both it and its negative escape
-            sv = np.linalg.svd(g, compute_uv=False)
-            vt = np.linalg.svd(g, full_matrices=True)[2]
-            t = vt[-1] / float(np.linalg.norm(vt[-1]))
-            if float(np.max(np.abs(g @ t))) > 2.0 * rtol * float(sv[0]) + atol * scale:
-                raise CertificateError("full-space test: the null twist failed its check")
-            stats = _nnls_stats(start, solver, attempts)
-            return FullSpaceTest(Status.FAILS, None, frozen_copy(t), -1.0, rank, stats)
+                return FullSpaceTest(
+                    Status.FAILS, None, frozen_copy(t), margin, _rank(g, rtol), stats
+                )
         multipliers = (1.0 + x) / float(k + x.sum())
-        e = wt @ multipliers
-        err = math.sqrt(float(e @ e))
-        if err <= 10.0 * tol / k:
-            margin = float(multipliers.min()) * k
+        if _multipliers_check(g, multipliers, band):
+            rank = _rank(g, rtol)
             stats = _nnls_stats(start, solver, attempts)
+            if rank < d:
+                return _null_twist(g, rank, rtol, band, stats)
+            margin = float(multipliers.min()) * k
             return FullSpaceTest(Status.HOLDS, frozen_copy(multipliers), None, margin, rank, stats)
-    return _full_space_lp(g, tol=tol, rtol=rtol, start=start)
+    return _full_space_lp(g, band=band, rtol=rtol, start=start)
 
 
-def _full_space_lp(g: FloatArray, *, tol: float, rtol: float, start: float) -> FullSpaceTest:
-    """Fallback near the boundary of closure, where NNLS residuals are too small to give a
-    usable escape direction: decide by the LP ``max s : G t >= s, |t|_inf <= 1``
-    (HiGHS). ``s > -tol`` gives an escape ``t`` (``G t >= -tol``); otherwise the
-    dual LP ``max s : G^T k = 0, k >= s, sum k = 1`` gives the positive multipliers.
-    """
+def _escape_lp(g: FloatArray, c: FloatArray | None) -> FloatArray | None:
+    """``max s : G t >= s`` over ``|t|_inf <= 1`` (``c`` None) or over ``c . t = 1``
+    (HiGHS, tight); the unit ``t`` of the optimum, or None."""
     k, d = g.shape
-    attempts = ("nnls", "bvls", "highs")
-    sv = np.linalg.svd(g, compute_uv=False)
-    rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
     cost = np.zeros(d + 1)
     cost[-1] = -1.0
-    primal = solve_lp(
-        cost,
-        a_ub=np.hstack([-g, np.ones((k, 1))]),
-        b_ub=np.zeros(k),
-        bounds=[(-1.0, 1.0)] * d + [(None, None)],
-        options=HIGHS_TIGHT,
-    )
-    if primal.status is not Status.OPTIMAL or primal.x is None:
-        raise SolverError(f"full-space test: HiGHS failed on the escape LP ({primal.stats.status})")
-    t = np.asarray(primal.x[:d], dtype=np.float64)
-    if -primal.objective > -tol and np.any(t):
-        t = t / float(np.linalg.norm(t)) + 0.0
-        if float((g @ t).min()) >= -tol * math.sqrt(d):
-            stats = _lp_stats(primal, start, attempts)
-            return FullSpaceTest(Status.FAILS, None, frozen_copy(t), 0.0, rank, stats)
+    if c is None:
+        lp = solve_lp(
+            cost, a_ub=np.hstack([-g, np.ones((k, 1))]), b_ub=np.zeros(k),
+            bounds=[(-1.0, 1.0)] * d + [(None, None)], options=HIGHS_TIGHT,
+        )  # fmt: skip
+    else:
+        lp = solve_lp(
+            cost, a_ub=np.hstack([-g, np.ones((k, 1))]), b_ub=np.zeros(k),
+            a_eq=np.concatenate([c, [0.0]])[None, :], b_eq=np.ones(1),
+            bounds=[(None, None)] * (d + 1), options=HIGHS_TIGHT,
+        )  # fmt: skip
+    if lp.status is not Status.OPTIMAL or lp.x is None:
+        return None
+    t = np.asarray(lp.x[:d], dtype=np.float64)
+    size = float(np.linalg.norm(t))
+    return t / size + 0.0 if size > 0.0 else None
+
+
+def _multiplier_lp(g: FloatArray) -> FloatArray | None:
+    """``max s : G^T k = 0, k >= s, sum k = 1`` (HiGHS, tight); the optimal ``k``, or None."""
+    k, d = g.shape
     cost = np.zeros(k + 1)
     cost[-1] = -1.0
-    dual = solve_lp(
+    lp = solve_lp(
         cost,
         a_ub=np.hstack([-np.eye(k), np.ones((k, 1))]),
         b_ub=np.zeros(k),
@@ -488,47 +526,61 @@ def _full_space_lp(g: FloatArray, *, tol: float, rtol: float, start: float) -> F
         bounds=[(0.0, None)] * k + [(None, None)],
         options=HIGHS_TIGHT,
     )
-    multipliers = None if dual.x is None else np.asarray(dual.x[:k], dtype=np.float64)
-    if (
-        dual.status is not Status.OPTIMAL
-        or multipliers is None
-        or rank < d
-        or not float(multipliers.min()) > 0.0
-        or float(np.linalg.norm(g.T @ multipliers)) > 10.0 * tol
-    ):
-        # on the boundary itself: neither LP's optimum is a certificate; an escape of
-        # positive total power, G t >= s with sum(G t) = 1, is (s >= -tol |t|)
-        return _boundary_escape(g, tol=tol, rank=rank, start=start)
-    margin = float(multipliers.min()) * k
-    stats = _lp_stats(dual, start, attempts)
-    return FullSpaceTest(Status.HOLDS, frozen_copy(multipliers), None, margin, rank, stats)
+    if lp.status is not Status.OPTIMAL or lp.x is None:
+        return None
+    return np.asarray(lp.x[:k], dtype=np.float64)
 
 
-def _boundary_escape(g: FloatArray, *, tol: float, rank: int, start: float) -> FullSpaceTest:
-    """The last resort on the boundary of ``pos(G) = R^d``: ``max s : G t >= s, c . t = 1``
-    (``c`` the sum of the generators; HiGHS). Any ``t`` with ``G t >= 0`` and ``G t != 0``
-    has ``c . t > 0``, so an optimum ``s >= -tol |t|`` is an escape at the stated tolerance;
-    a clearly negative one, with the dual multipliers failing, leaves no certificate."""
+def _full_space_lp(g: FloatArray, *, band: float, rtol: float, start: float) -> FullSpaceTest:
+    """Fallback near the boundary of closure, where NNLS residuals are too small to give a
+    usable certificate. Tried in turn, each answer checked at ``band`` against ``g``
+    itself: the escape LP ``max s : G t >= s, |t|_inf <= 1``; the multiplier LP ``max s :
+    G^T k = 0, k >= s, sum k = 1`` (its optimum polished by the least-norm correction of
+    the balance); the boundary LP ``max s : G t >= s, c . t = 1`` (``c`` the sum of the
+    generators: any ``t`` with ``G t >= 0``, ``G t != 0`` has ``c . t > 0``); then the
+    three again on the generators scaled to unit length (the same cone, differently
+    conditioned: multipliers ``k_i / |g_i|``).
+    """
     k, d = g.shape
-    c = g.sum(axis=0)
-    cost = np.zeros(d + 1)
-    cost[-1] = -1.0
-    lp = solve_lp(
-        cost,
-        a_ub=np.hstack([-g, np.ones((k, 1))]),
-        b_ub=np.zeros(k),
-        a_eq=np.concatenate([c, [0.0]])[None, :],
-        b_eq=np.ones(1),
-        bounds=[(None, None)] * (d + 1),
-        options=HIGHS_TIGHT,
-    )
-    if lp.status is Status.OPTIMAL and lp.x is not None:
-        t = np.asarray(lp.x[:d], dtype=np.float64)
-        size = float(np.linalg.norm(t))
-        if size > 0.0 and float((g @ t).min()) >= -tol * size * math.sqrt(d):
-            stats = _lp_stats(lp, start, ("nnls", "bvls", "highs", "highs-boundary"))
-            return FullSpaceTest(Status.FAILS, None, frozen_copy(t / size + 0.0), 0.0, rank, stats)
+    sv = np.linalg.svd(g, compute_uv=False)
+    rank = int(np.count_nonzero(sv > rtol * float(sv[0])))
+    attempts: list[str] = ["nnls", "bvls"]
+
+    def stats(name: str) -> SolverStats:
+        attempts.append(name)
+        return SolverStats("highs", "optimal", 0, time.perf_counter() - start, tuple(attempts))
+
+    if rank < d:
+        return _null_twist(g, rank, rtol, band, stats("svd"))
+    norms = np.linalg.norm(g, axis=1)
+    for suffix, h in (("", g), ("-unit", g / np.where(norms > 0.0, norms, 1.0)[:, None])):
+        t = _escape_lp(h, None)
+        if t is not None and _escape_checks(g, t, band):
+            margin = -max(float((g @ t).min()), 0.0) / max(float(norms.max()), SCALE_FLOOR)
+            return FullSpaceTest(
+                Status.FAILS, None, frozen_copy(t), margin, rank, stats("highs" + suffix)
+            )
+        attempts.append("highs" + suffix)
+        m = _multiplier_lp(h)
+        if m is not None:
+            if suffix:
+                m = m / np.where(norms > 0.0, norms, 1.0)
+                m = m / float(m.sum())
+            for candidate in (m, _polished(g, m)):
+                if _multipliers_check(g, candidate, band):
+                    margin = float(candidate.min()) * k
+                    return FullSpaceTest(
+                        Status.HOLDS, frozen_copy(candidate), None, margin, rank,
+                        stats("highs-multipliers" + suffix),
+                    )  # fmt: skip
+        attempts.append("highs-multipliers" + suffix)
+        t = _escape_lp(h, h.sum(axis=0))
+        if t is not None and _escape_checks(g, t, band):
+            return FullSpaceTest(
+                Status.FAILS, None, frozen_copy(t), 0.0, rank, stats("highs-boundary" + suffix)
+            )
+        attempts.append("highs-boundary" + suffix)
     raise CertificateError(
-        "full-space test: no solver (NNLS, BVLS, HiGHS escape, dual and boundary LPs) "
-        "produced a certificate that checks"
+        "full-space test: no solver (NNLS, BVLS, HiGHS escape, multiplier and boundary LPs, "
+        f"also on unit generators) produced a certificate that checks at {band:.3g}"
     )

@@ -242,7 +242,7 @@ def grasp_synthesis(
         tests += 1
         return force_closure(
             [items[i] for i in indices], friction=friction, edges=edges, inscribed=inscribed,
-            torque_scale=scale, atol=atol, rtol=rtol,
+            length_scale=scale, atol=atol, rtol=rtol,
         )  # fmt: skip
 
     d = items[0].wrench_dim

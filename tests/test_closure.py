@@ -165,7 +165,7 @@ def test_closure_is_invariant_under_rigid_motion_and_scaling(rng) -> None:
         shift, scale = rng.normal(size=2) * 3, rng.uniform(0.1, 10)
         moved = [Contact(scale * rot @ c.point + shift, rot @ c.normal, mu=c.mu) for c in contacts]
         assert force_closure(moved).holds == base
-        assert force_closure(contacts, torque_scale=7.0).holds == base
+        assert force_closure(contacts, length_scale=7.0).holds == base
 
 
 def test_degenerate_and_bad_input() -> None:
