@@ -88,8 +88,11 @@ __getattr__ = module_getattr(
 )
 
 
-#: Rounding allowance of a caller-frame re-check, in units in the last place of its terms.
-_ROUNDING_ULPS = 64.0
+#: Rounding allowance of a caller-frame re-check, 64 units in the last place of its terms.
+_ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
+#: Rows of a planar (3) or spatial (6) wrench that are forces (1) or moments (lever).
+_CARRY_FORCE = {2: np.array([1.0, 1.0, 0.0]), 3: np.repeat([1.0, 0.0], 3)}
+_CARRY_LEVER = {2: np.array([0.0, 0.0, 1.0]), 3: np.repeat([0.0, 1.0], 3)}
 
 
 def _elapsed(stats: SolverStats, start: float) -> SolverStats:
@@ -148,12 +151,9 @@ def _check_caller_balance(
     dim = frame.dim
     r = frame.point
     lever = math.sqrt(frame.length * frame.length + float(r @ r))
-    e = np.abs(w @ k)
-    terms = np.abs(w) @ np.abs(k)
-    ulp = _ROUNDING_ULPS * float(np.finfo(np.float64).eps)
-    force_ok = e[:dim] <= 2.0 * band + ulp * (terms[:dim] + size)
-    moment_ok = e[dim:] <= 2.0 * band * lever + ulp * (terms[dim:] + lever * size)
-    if not (force_ok.all() and moment_ok.all()):
+    carry = _CARRY_LEVER[dim] * lever + _CARRY_FORCE[dim]
+    allowed = (2.0 * band + _ROUNDING * size) * carry + _ROUNDING * (np.abs(w) @ k)
+    if not bool((np.abs(w @ k) <= allowed).all()):  # k > 0: |k| = k
         raise CertificateError("closure: the multipliers do not balance in the caller's frame")
 
 
@@ -285,6 +285,15 @@ def force_closure(
     Returns
     -------
     ClosureResult
+
+    Notes
+    -----
+    The boundary band: certificates are checked at ``atol`` times the largest
+    normalised generator (an escape's powers ``>= -atol max|g|``; multipliers
+    ``> 0`` with ``|W k| <= atol max|g|``), so the pyramid decision is the
+    exact one whenever the signed distance of 0 to the boundary of the
+    generators' hull exceeds ``atol`` (``1e-9``) relative to their size; within
+    that band either answer may come, its certificate re-checked at ``atol``.
 
     Raises
     ------
