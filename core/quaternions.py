@@ -32,7 +32,7 @@ from typing import cast
 import numpy as np
 
 from mechmanip._spatial_kernels import run
-from mechmanip.errors import ValidationError
+from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.tolerances import GEOMETRY_ATOL, ROTATION_ATOL, UNIT_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import (
@@ -65,6 +65,11 @@ def _stack(q: ArrayLike, name: str) -> FloatArray:
 
 
 def _unit_stack(q: ArrayLike, name: str, atol: float) -> FloatArray:
+    if (isinstance(q, np.ndarray) and q.ndim == 1) or (isinstance(q, list | tuple) and len(q) == 4):
+        try:
+            return as_unit_vector(q, 4, name=name, atol=atol)
+        except ShapeError:  # e.g. a list of four quaternions: the stack check says what is wrong
+            pass
     return as_unit_vector_stack(q, 4, name=name, atol=atol)
 
 
@@ -224,7 +229,7 @@ def rotation_from_quaternion(q: ArrayLike, *, atol: float = UNIT_ATOL) -> FloatA
     """
     u = _unit_stack(q, "q", atol)
     if u.ndim == 1:
-        q0, q1, q2, q3 = u
+        q0, q1, q2, q3 = u.tolist()
         return np.array(
             [
                 [

@@ -620,13 +620,10 @@ def transform_parts(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> tuple[Float
         r = as_rotation_stack(m[..., :3, :3], name="transform rotation block", atol=atol)
         return r, m[..., :3, 3].copy()
     m = as_finite_array(t, name="transform", shape=(4, 4))
-    if float(np.max(np.abs(m[3] - [0.0, 0.0, 0.0, 1.0]))) > atol:
-        raise ValidationError(
-            f"Expected transform with last row (0, 0, 0, 1), got {tuple(m[3].tolist())}"
-        )
-    return as_rotation_matrix(m[:3, :3], name="transform rotation block", atol=atol), m[
-        :3, 3
-    ].copy()
+    w, x, y, z = m[3].tolist()
+    if max(abs(w), abs(x), abs(y), abs(z - 1.0)) > atol:
+        raise ValidationError(f"Expected transform with last row (0, 0, 0, 1), got {(w, x, y, z)}")
+    return as_rotation_matrix(m[:3, :3], name="transform rotation block", atol=atol), m[:3, 3]
 
 
 def _checked_transforms(t: ArrayLike) -> FloatArray:

@@ -380,8 +380,7 @@ def as_rotation_matrix(
     array([ 0., -1.,  0.])
     """
     r = as_matrix(value, 3, 3, name=name)
-    errs, dets = _rotation_defects(r)
-    err, det = float(errs), float(dets)
+    err, det = _rotation_defects_of_one(r)
     if err > atol or abs(det - 1.0) > atol:
         raise ValidationError(
             f"Expected {name} to be a rotation matrix (R^T R = I, det R = 1), "
@@ -491,6 +490,20 @@ def as_unit_vector_stack(
         raise NormalError(f"Expected {where} to be a unit vector, got {detail}")
     out: FloatArray = array / norm[..., None]
     return out
+
+
+def _rotation_defects_of_one(r: FloatArray) -> tuple[float, float]:
+    """:func:`_rotation_defects` of one 3x3 matrix, in Python floats (no NumPy call per entry)."""
+    (a, b, c), (d, e, f), (g, h, k) = r.tolist()
+    err = max(
+        abs(a * a + d * d + g * g - 1.0),
+        abs(b * b + e * e + h * h - 1.0),
+        abs(c * c + f * f + k * k - 1.0),
+        abs(a * b + d * e + g * h),
+        abs(a * c + d * f + g * k),
+        abs(b * c + e * f + h * k),
+    )
+    return err, a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g)
 
 
 def _rotation_defects(r: FloatArray) -> tuple[FloatArray, FloatArray]:
