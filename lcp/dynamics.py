@@ -310,6 +310,8 @@ class Simulator:
         self.velocity = np.zeros((nb, self.dof))
         self.time = 0.0
         self._steps = 0
+        self._edits = 0  # bumped by place/fix: with _steps, the key of the caches
+        self._cache: dict[str, tuple[tuple[int, int], object]] = {}
         self._face_choices: dict[tuple[int, ...], int] = {}  # kept on ties
         self.fixed = np.zeros(nb, dtype=bool)
         self.applied = np.zeros((nb, self.dof))
@@ -339,6 +341,7 @@ class Simulator:
             self.rotation[index] = (
                 np.eye(3) if angle == 0.0 else rotation_from_axis_angle(p[3:] / angle, angle)
             )
+        self._edits += 1
         self.velocity[index] = (
             np.zeros(self.dof)
             if velocity is None
@@ -386,6 +389,7 @@ class Simulator:
             )
         self.fixed[int(index)] = True
         self.velocity[int(index)] = 0.0
+        self._edits += 1
 
     def _rotation(self, i: int) -> FloatArray:
         """Body ``i``'s body-to-world rotation."""
@@ -398,8 +402,28 @@ class Simulator:
         # offsets of the candidate points from the centre of mass, in the world frame
         return np.asarray(self._points[i] @ self._rotation(i).T, dtype=np.float64)
 
+    def _cached(self, name: str, planar_constant: bool = False) -> object | None:
+        key = (0 if planar_constant and self.dim == 2 else self._steps, self._edits)
+        hit = self._cache.get(name)
+        return hit[1] if hit is not None and hit[0] == key else None
+
+    def _store(self, name: str, value: FloatArray, planar_constant: bool = False) -> FloatArray:
+        key = (0 if planar_constant and self.dim == 2 else self._steps, self._edits)
+        self._cache[name] = (key, value)
+        return value
+
     def _mass_matrix(self, *, inverse: bool = False) -> FloatArray:
-        """Block-diagonal generalised mass matrix (or its inverse, block by block)."""
+        """Block-diagonal generalised mass matrix (or its inverse, block by block), cached
+        for the current state (planar: for good, until a body is placed or fixed)."""
+        name = "minv" if inverse else "mass"
+        hit = self._cached(name, planar_constant=True)
+        if hit is not None:
+            return hit  # type: ignore[return-value]
+        matrix = self._build_mass_matrix(inverse=inverse)
+        matrix.setflags(write=False)
+        return self._store(name, matrix, True)
+
+    def _build_mass_matrix(self, *, inverse: bool = False) -> FloatArray:
         n = self.dof * len(self.bodies)
         out = np.zeros((n, n))
         for i, b in enumerate(self.bodies):
@@ -438,6 +462,9 @@ class Simulator:
         >>> float(sim.gaps()[0, 0, 0])
         2.0
         """
+        hit = self._cached("gaps")
+        if hit is not None:
+            return hit  # type: ignore[return-value]
         k = max(p.shape[0] for p in self._points)
         out = np.full((len(self.bodies), k, len(self.halfspaces)), np.inf)
         for i, b in enumerate(self.bodies):
@@ -446,7 +473,8 @@ class Simulator:
                 out[i, : self._points[i].shape[0], j] = (
                     world @ plane.normal - plane.offset - b.radius
                 )
-        return out
+        out.setflags(write=False)
+        return self._store("gaps", out)
 
     # -- one step ------------------------------------------------------------
     def step(self) -> StepResult:
