@@ -246,9 +246,15 @@ def _lemke_python(
     return z, ray, pivots, code
 
 
+#: Rounding of one product term, 2 ** -52 (a w_i below (n + 1) times this times the largest
+#: row's magnitude is rounding, not a violation).
+_ROUNDING = float(np.finfo(np.float64).eps)
+
+
 def residuals(m: np.ndarray, q: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, float, float]:
     """``(w, relative, absolute)``: ``w = M z + q``, the scale-free residual
-    ``max_i |min(z_i / max|z|, w_i / (|M| |z| + |q|)_i)|`` and
+    ``max_i |min(z_i / max|z|, w_i / (|M| |z| + |q|)_i)|`` (a ``w_i`` at the
+    rounding level of the largest row counts as 0) and
     ``max(-min z, -min w, |z . w|)``; ``inf`` when anything is not finite. The
     re-check of :mod:`mechmanip.lcp.complementarity`, independent of the pivots.
 
@@ -259,13 +265,12 @@ def residuals(m: np.ndarray, q: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, 
     """
     n = q.shape[0]
     w = np.empty(n)
+    sizes = np.empty(n)
     top = 0.0
     for j in range(n):
         top = max(top, abs(z[j]))
-    relative = 0.0
-    absolute = 0.0
-    dot = 0.0
     finite = top - top == 0.0
+    whole = 0.0
     for i in range(n):
         acc = q[i]
         size = abs(q[i])
@@ -273,9 +278,19 @@ def residuals(m: np.ndarray, q: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, 
             acc += m[i, j] * z[j]
             size += abs(m[i, j]) * abs(z[j])
         w[i] = acc
+        sizes[i] = size
+        whole = max(whole, size)
         finite = finite and acc - acc == 0.0 and size - size == 0.0
+    # a w_i at the rounding level of the whole product M z + q counts as 0: Lemke's
+    # pivots mix the rows, so its error is relative to the largest row, not each row
+    rounding = _ROUNDING * (n + 1) * whole
+    relative = 0.0
+    absolute = 0.0
+    dot = 0.0
+    for i in range(n):
+        acc = w[i]
         zr = z[i] / top if top > 0.0 else z[i]
-        wr = acc / size if size > 0.0 else 0.0  # size 0: every term of w_i is 0
+        wr = acc / sizes[i] if sizes[i] > 0.0 and abs(acc) > rounding else 0.0
         relative = max(relative, abs(min(zr, wr)))
         absolute = max(absolute, -z[i], -acc)
         dot += z[i] * acc
