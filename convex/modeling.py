@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -206,11 +207,21 @@ def _tight(atol: float) -> dict[str, float]:
 
 
 def _solve(problem: Any, solver: str, accuracy: float) -> None:
-    """Solve with Clarabel at ``accuracy``, or with another solver at its defaults."""
-    if solver.upper() == "CLARABEL":
-        problem.solve(solver=solver, **_tight(accuracy))
-    else:
-        problem.solve(solver=solver)
+    """Solve with Clarabel at ``accuracy``, or with another solver at its defaults.
+
+    cvxpy's "Solution may be inaccurate" warning is not passed on: the status
+    (``optimal_inaccurate``) is recorded in the result's stats, and the answer
+    is re-checked (and retried tighter, or decided by the direct solvers) by
+    the caller.
+    """
+    with warnings.catch_warnings():
+        warnings.filterwarnings(
+            "ignore", message="Solution may be inaccurate", category=UserWarning
+        )
+        if solver.upper() == "CLARABEL":
+            problem.solve(solver=solver, **_tight(accuracy))
+        else:
+            problem.solve(solver=solver)
 
 
 def solve_closure_cvxpy(
