@@ -24,7 +24,7 @@ from typing import Any
 
 from mechmanip import _deprecation
 from mechmanip.body import RigidBody
-from mechmanip.contact import Contact, ContactModel, wrench_matrix
+from mechmanip.contact import Contact, ContactModel, ContactSet, wrench_matrix
 from mechmanip.errors import (
     CertificateError,
     FrictionError,
@@ -64,6 +64,7 @@ __all__ = [
     "CertificateError",
     "Contact",
     "ContactModel",
+    "ContactSet",
     "Disc",
     "Faces",
     "FrictionError",
