@@ -592,17 +592,52 @@ def force_closure_batch(
     array([ True])
     """
     p = np.asarray(points, dtype=np.float64)
-    if p.ndim == 3 and p.shape[2] == 2:
-        return force_closure_planar_batch(points, normals, mu, atol=atol, unit_atol=unit_atol)
-    p, nrm, m = _batch_inputs(points, normals, mu, 3, unit_atol)
-    bsz = p.shape[0]
-    as_edge_count(edges)
-    g_all = _spatial_generators(p, nrm, m, int(edges), inscribed)
-    holds = np.empty(bsz, dtype=bool)
-    escape = np.zeros((bsz, 6))
-    for b in range(bsz):
-        test = full_space_test(g_all[b], atol=atol, rtol=rtol, start=0.0)
-        holds[b] = test.holds
-        if test.separating_vector is not None:
-            escape[b] = power_covector(test.separating_vector)
-    return holds, escape
+    planar = p.ndim == 3 and p.shape[2] == 2
+    p, nrm, m = _batch_inputs(points, normals, mu, 2 if planar else 3, unit_atol)
+    # Frame-free, as force_closure: each grasp is decided about its contacts'
+    # centroid with moments divided by its radius (an invertible linear map of
+    # wrench space, so the decision is the same and only the rounding improves);
+    # escape twists are mapped back to the caller's frame (power is preserved).
+    centre = p.mean(axis=1, keepdims=True)
+    radius = np.linalg.norm(p - centre, axis=2).max(axis=1)
+    radius = np.where(radius > 0.0, radius, 1.0)
+    local = (p - centre) / radius[:, None, None]
+    if planar:
+        holds, escape = force_closure_planar_batch(local, nrm, m, atol=atol, unit_atol=unit_atol)
+    else:
+        bsz = p.shape[0]
+        as_edge_count(edges)
+        g_all = _spatial_generators(local, nrm, m, int(edges), inscribed)
+        holds = np.empty(bsz, dtype=bool)
+        escape = np.zeros((bsz, 6))
+        for b in range(bsz):
+            test = full_space_test(g_all[b], atol=atol, rtol=rtol, start=0.0)
+            holds[b] = test.holds
+            if test.separating_vector is not None:
+                escape[b] = power_covector(test.separating_vector)
+    return holds, _batch_twists_to_caller(escape, centre[:, 0, :], radius)
+
+
+def _batch_twists_to_caller(
+    twists: FloatArray, centre: FloatArray, radius: FloatArray
+) -> FloatArray:
+    """Unit twists of the centred, radius-scaled frame, as unit twists of the caller's frame.
+
+    With caller wrenches ``(f, R n' + c x f)``, the twist of equal power is
+    ``omega = omega' / R`` and ``v0 = v' + c x omega`` (planar:
+    ``v = v' + omega (c_y, -c_x)``). Zero rows stay zero.
+    """
+    out = np.array(twists, dtype=np.float64, copy=True)
+    if out.shape[1] == 3:
+        omega = out[:, 2] / radius
+        out[:, 0] += omega * centre[:, 1]
+        out[:, 1] -= omega * centre[:, 0]
+        out[:, 2] = omega
+    else:
+        omega = out[:, :3] / radius[:, None]
+        out[:, 3:] += np.cross(centre, omega)
+        out[:, :3] = omega
+    norm = np.linalg.norm(out, axis=1)
+    nonzero = norm > 0.0
+    out[nonzero] /= norm[nonzero, None]
+    return out

@@ -336,3 +336,33 @@ def test_torque_scale_is_deprecated() -> None:
 
     with pytest.raises(ValidationError):
         force_closure(pair, torque_scale=2.0, length_scale=2.0)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_batch_decisions_and_escapes_are_frame_free(dim: int) -> None:
+    """force_closure_batch decides about each grasp's centroid: moving a batch by 1e6 or
+    scaling it by 1e-6..1e6 keeps every decision, and every escape twist is a
+    certificate in the caller's frame (each generator does non-negative power)."""
+    from mechmanip import Contact
+    from mechmanip.convex.closure import force_closure_batch
+    from mechmanip.screws import power_covector
+
+    rng = np.random.default_rng(17 + dim)
+    b, n = 300, 4 if dim == 3 else 3
+    d = rng.normal(size=(b, n, dim))
+    d /= np.linalg.norm(d, axis=2, keepdims=True)
+    pts = -d * rng.uniform(0.5, 1.5, size=(b, n, 1))
+    mu = rng.uniform(0.05, 0.8, size=(b, n))
+    base, _ = force_closure_batch(pts, d, mu)
+    assert 0 < base.sum() < b  # both answers occur
+    for shift, scale in ((1e6, 1.0), (0.0, 1e-6), (0.0, 1e6), (1e6, 1e3)):
+        moved = pts * scale + shift
+        holds, escape = force_closure_batch(moved, d, mu)
+        assert np.array_equal(holds, base), (shift, scale)
+        for k in np.nonzero(~holds)[0][:40]:
+            g = np.vstack(
+                [Contact(moved[k, i], d[k, i], mu[k, i]).wrench_generators() for i in range(n)]
+            )
+            power = g @ power_covector(escape[k])
+            size = np.abs(g) @ np.abs(power_covector(escape[k]))
+            assert np.all(power >= -1e-9 * size), (shift, scale, k)
