@@ -19,7 +19,6 @@ from mechmanip._values import ArrayValue
 from mechmanip.convex.limit_surface_features import sample_limit_surface
 from mechmanip.convex.support_distributions import (
     SupportDistribution,
-    barbell,  # noqa: F401  (the examples use it)
     center_of_friction,
 )
 from mechmanip.errors import SolverError, ValidationError
@@ -121,6 +120,7 @@ def fit_ellipsoid(
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> e = fit_ellipsoid(barbell())
     >>> e.a, e.c
     (2.0, 2.0)

@@ -25,7 +25,6 @@ from mechmanip.convex.limit_surface_inverse import limit_surface_gauge
 from mechmanip.convex.limit_surface_map import LoadSet, frictional_load
 from mechmanip.convex.support_distributions import (
     SupportDistribution,
-    barbell,  # noqa: F401  (the examples use it)
     center_of_friction,
 )
 from mechmanip.errors import ValidationError
@@ -49,6 +48,7 @@ class LimitSurfaceFacet(ArrayValue):
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> [f.sign for f in limit_surface_facets(barbell())]
     [1, -1, 1, -1]
     """
@@ -65,6 +65,7 @@ class LimitSurfaceVertex(ArrayValue):
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> len(limit_surface_vertices(barbell()))
     4
     """
@@ -81,6 +82,7 @@ def limit_surface_facets(support: SupportDistribution) -> list[LimitSurfaceFacet
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> f = limit_surface_facets(barbell())[0]
     >>> f.index, f.twist, f.loads.load
     (0, array([-1.,  0.,  1.]), array([-1.,  0.,  1.]))
@@ -109,6 +111,7 @@ def limit_surface_vertices(
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> v = limit_surface_vertices(barbell())
     >>> np.round(np.array([x.load for x in v]), 6)
     array([[ 0.,  0.,  2.],
@@ -158,6 +161,7 @@ def sample_limit_surface(support: SupportDistribution, count: int, *, seed: int 
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> p = sample_limit_surface(barbell(), 5)
     >>> p.shape
     (5, 3)
@@ -180,6 +184,7 @@ def limit_surface_section(
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> sec = limit_surface_section(barbell(), (0, 2), count=8)   # the square (figure 6.15)
     >>> np.round(sec[:3], 6)
     array([[2., 0., 0.],

@@ -29,7 +29,6 @@ from mechmanip._values import ArrayValue
 from mechmanip.convex.limit_surface_map import dissipated_power, load_jacobians
 from mechmanip.convex.support_distributions import (
     SupportDistribution,
-    barbell,  # noqa: F401  (the examples use it)
 )
 from mechmanip.errors import CertificateError, SolverError, ValidationError
 from mechmanip.results import SolverStats, Status
@@ -84,6 +83,7 @@ class NormalCone(ArrayValue):
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> cone = twist_from_load(barbell(), [2.0, 0.0, 0.0])   # a vertex
     >>> cone.is_vertex, np.round(cone.generators * math.sqrt(2), 6)
     (True, array([[ 1.,  0.,  1.],
@@ -155,6 +155,7 @@ def limit_surface_gauge(support: SupportDistribution, load: ArrayLike) -> float:
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> round(limit_surface_gauge(barbell(), [1.0, 0.0, 0.0]), 6)
     0.5
     """
@@ -289,6 +290,7 @@ def twist_from_load(
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> cone = twist_from_load(barbell(), [1.0, 0.0, 1.0])   # the centre of a facet
     >>> round(cone.gauge, 6), np.round(cone.twist * math.sqrt(2), 6), cone.resting
     (1.0, array([1., 0., 1.]), (1,))

@@ -32,7 +32,6 @@ import numpy as np
 from mechmanip._values import ArrayValue
 from mechmanip.convex.support_distributions import (
     SupportDistribution,
-    barbell,  # noqa: F401  (the examples use it)
 )
 from mechmanip.errors import ValidationError
 from mechmanip.tolerances import GEOMETRY_ATOL, INTERIOR_POINT_ATOL
@@ -77,6 +76,7 @@ def dissipated_power(support: SupportDistribution, twist: ArrayLike) -> float:
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> dissipated_power(barbell(), [0, 0, 1])
     2.0
     """
@@ -105,6 +105,7 @@ class LoadSet(ArrayValue):
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> s = frictional_load(barbell(), [1.0, 0.0, 1.0])   # about the support (0, 1)
     >>> s.unique, s.stationary, s.load
     (False, (1,), array([1., 0., 1.]))
@@ -125,6 +126,7 @@ class LoadSet(ArrayValue):
 
         Examples
         --------
+        >>> from mechmanip.convex.support_distributions import barbell
         >>> frictional_load(barbell(), [1.0, 0.0, 0.0]).sample(2)
         array([[2., 0., 0.],
                [2., 0., 0.]])
@@ -143,6 +145,7 @@ class LoadSet(ArrayValue):
 
         Examples
         --------
+        >>> from mechmanip.convex.support_distributions import barbell
         >>> frictional_load(barbell(), [1.0, 0.0, 1.0]).contains([2.0, 0.0, 0.0])
         True
         """
@@ -202,6 +205,7 @@ def frictional_load(
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> frictional_load(barbell(), [0.0, 1.0, 0.0]).load
     array([0., 2., 0.])
     """
@@ -233,6 +237,7 @@ def friction_on_slider(support: SupportDistribution, twist: ArrayLike) -> FloatA
 
     Examples
     --------
+    >>> from mechmanip.convex.support_distributions import barbell
     >>> friction_on_slider(barbell(), [0.0, 0.0, 1.0])   # opposes the rotation
     array([ 0.,  0., -2.])
     """

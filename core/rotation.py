@@ -83,6 +83,7 @@ __all__ = [
     "quaternion_rotate",
     "random_quaternions",
     "random_rotations",
+    "rodrigues_matrix",
     "rotation_angle",
     "rotation_from_axis_angle",
     "rotation_from_euler_zyz",
@@ -249,11 +250,23 @@ def rotation_from_axis_angle(
         )
     ns = as_unit_vector_stack(axis, 3, name="axis", atol=atol)
     theta_s = as_finite_array(angle, name="angle")
-    return _rodrigues(ns, np.sin(theta_s), 1.0 - np.cos(theta_s))
+    return rodrigues_matrix(ns, np.sin(theta_s), 1.0 - np.cos(theta_s))
 
 
-def _rodrigues(w: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
-    """``I + a [w] + b [w]^2`` entry by entry, for stacks ``w (..., 3)`` and ``a, b (...)``."""
+def rodrigues_matrix(w: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
+    """``I + a [w] + b [w]^2`` entry by entry, for stacks ``w (..., 3)`` and ``a, b (...)``.
+
+    Rodrigues' formula (eq. 3.26) with ``a = sin(theta)``, ``b = 1 - cos(theta)``;
+    the exponential of a twist (:mod:`mechmanip.se3`) uses it with other
+    coefficients. The caller has validated ``w`` (no checks here: a hot path).
+
+    Examples
+    --------
+    >>> rodrigues_matrix(np.array([0.0, 0.0, 1.0]), np.array(1.0), np.array(1.0)).round(12)
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    """
     fast = run("rodrigues", (w, 1), (np.asarray(a), 0), (np.asarray(b), 0))
     if fast is not None:
         return cast(FloatArray, fast)

@@ -54,7 +54,7 @@ import numpy as np
 from mechmanip._spatial_kernels import run
 from mechmanip.errors import ShapeError, ValidationError
 from mechmanip.quaternions import axis_angle_from_quaternion, quaternion_from_rotation
-from mechmanip.rotation import cross_matrix, invert_transform, transform_parts
+from mechmanip.rotation import cross_matrix, invert_transform, rodrigues_matrix, transform_parts
 from mechmanip.tolerances import ROTATION_ATOL, SKEW_ATOL
 from mechmanip.typing import ArrayLike, FloatArray
 from mechmanip.validation import as_finite_array, as_vector_stack
@@ -253,7 +253,7 @@ def rotation_from_rotation_vector(v: ArrayLike) -> FloatArray:
             ]
         )
     a_s, b_s, _ = _exp_coefficients(_norm3(w))
-    return _rodrigues(w, a_s, b_s)
+    return rodrigues_matrix(w, a_s, b_s)
 
 
 def _norm3(w: FloatArray) -> FloatArray:
@@ -271,28 +271,6 @@ def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
         ),
         axis=-1,
     )
-
-
-def _rodrigues(w: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
-    """``I + a [w] + b [w]^2`` entry by entry, for stacks ``w (..., 3)`` and ``a, b (...)``."""
-    fast = run("rodrigues", (w, 1), (np.asarray(a), 0), (np.asarray(b), 0))
-    if fast is not None:
-        return cast(FloatArray, fast)
-    x, y, z = w[..., 0], w[..., 1], w[..., 2]
-    bx, by, bz = b * x, b * y, b * z
-    ax, ay, az = a * x, a * y, a * z
-    entries = np.broadcast_arrays(
-        1.0 - (by * y + bz * z),
-        bx * y - az,
-        bx * z + ay,
-        bx * y + az,
-        1.0 - (bx * x + bz * z),
-        by * z - ax,
-        bx * z - ay,
-        by * z + ax,
-        1.0 - (bx * x + by * y),
-    )
-    return np.stack(entries, axis=-1).reshape((*entries[0].shape, 3, 3))
 
 
 def rotation_vector_from_rotation(
@@ -344,7 +322,7 @@ def transform_from_twist(xi: ArrayLike, theta: float | ArrayLike = 1.0) -> Float
     a, b, c = _exp_coefficients(_norm3(w))
     wv = _cross(w, v0)
     d = v0 + b[..., None] * wv + c[..., None] * _cross(w, wv)
-    return _assemble(_rodrigues(w, a, b), d)
+    return _assemble(rodrigues_matrix(w, a, b), d)
 
 
 def twist_from_transform(t: ArrayLike, *, atol: float = ROTATION_ATOL) -> FloatArray:
